@@ -1,0 +1,55 @@
+# Which kind of build this is, and where the third-party pieces come from.
+#
+# Cross builds cannot use find_package for host packages (the toolchain files
+# restrict the search root), so header-only Eigen is taken from Debian's
+# arch-independent /usr/include/eigen3 explicitly, and GoogleTest is built from
+# Debian's source package (/usr/src/googletest) for the target.
+
+if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
+  set(WBC_BAREMETAL ON)
+else()
+  set(WBC_BAREMETAL OFF)
+endif()
+
+# Host tools (code generator, simulator, QP tool, tuner) and their oracles
+# (MuJoCo, KDL) only make sense where we are not cross-compiling.
+if(NOT CMAKE_CROSSCOMPILING)
+  set(WBC_HOST_TOOLS ON)
+else()
+  set(WBC_HOST_TOOLS OFF)
+endif()
+
+option(WBC_BUILD_TESTS "Build tests" ON)
+option(WBC_BUILD_BENCHMARKS "Build benchmarks (host only)" ${WBC_HOST_TOOLS})
+
+find_path(WBC_EIGEN3_INCLUDE_DIR Eigen/Core
+  PATHS /usr/include/eigen3
+  NO_CMAKE_FIND_ROOT_PATH NO_DEFAULT_PATH REQUIRED)
+add_library(wbc_eigen INTERFACE)
+add_library(wbc::eigen ALIAS wbc_eigen)
+target_include_directories(wbc_eigen SYSTEM INTERFACE "${WBC_EIGEN3_INCLUDE_DIR}")
+# On a board Eigen's asserts would call abort() and its IO pulls in iostreams.
+if(WBC_BAREMETAL)
+  target_compile_definitions(wbc_eigen INTERFACE EIGEN_NO_DEBUG EIGEN_NO_IO)
+endif()
+
+if(WBC_BUILD_TESTS AND NOT WBC_BAREMETAL)
+  if(CMAKE_CROSSCOMPILING)
+    set(INSTALL_GTEST OFF CACHE BOOL "" FORCE)
+    set(BUILD_GMOCK ON CACHE BOOL "" FORCE)
+    add_subdirectory(/usr/src/googletest "${CMAKE_BINARY_DIR}/third_party/googletest" EXCLUDE_FROM_ALL SYSTEM)
+  else()
+    find_package(GTest REQUIRED)
+  endif()
+  include(GoogleTest)
+endif()
+
+if(WBC_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()
+
+find_program(WBC_CCACHE ccache)
+if(WBC_CCACHE)
+  set(CMAKE_C_COMPILER_LAUNCHER "${WBC_CCACHE}")
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${WBC_CCACHE}")
+endif()
