@@ -29,3 +29,12 @@ if(WBC_BAREMETAL AND WBC_BUILD_TESTS)
                          ENVIRONMENT "WBC_QEMU_TIMEOUT=3")
   endforeach()
 endif()
+
+if(NOT WBC_BAREMETAL)
+  add_library(wbc_allocation_counter STATIC allocation_counter.cpp)
+  add_library(wbc::allocation_counter ALIAS wbc_allocation_counter)
+  target_include_directories(wbc_allocation_counter PUBLIC "${PROJECT_SOURCE_DIR}")
+  target_link_libraries(wbc_allocation_counter PRIVATE wbc::warnings)
+  wbc_add_gtest(allocation_counter_test SOURCES allocation_counter_test.cpp
+                LIBS wbc::allocation_counter wbc::eigen)
+endif()
