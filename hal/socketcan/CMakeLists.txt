@@ -1,0 +1,1 @@
+# SocketCAN driver (Linux): added with its seams below.
