@@ -1,1 +1,25 @@
-# central firmware
+# Central firmware (Linux: host and aarch64): the real-time loop, the cycle
+# (read states, controller, send commands), and the virtual robot it runs
+# against without hardware.
+add_library(wbc_central STATIC central_cycle.cpp rt_loop.cpp virtual_robot.cpp)
+add_library(wbc::central ALIAS wbc_central)
+target_link_libraries(wbc_central PUBLIC wbc::can_config wbc::joint_firmware wbc::virtual_can wbc::sim_plant
+                      PRIVATE wbc::warnings)
+find_package(Threads REQUIRED)
+target_link_libraries(wbc_central PUBLIC Threads::Threads)
+
+add_executable(wbc-central central_main.cpp)
+target_link_libraries(wbc-central PRIVATE wbc::central wbc::warnings)
+if(WBC_HOST_TOOLS)
+  target_link_libraries(wbc-central PRIVATE wbc::can_config_yaml)
+  target_compile_definitions(wbc-central PRIVATE WBC_CENTRAL_HAS_YAML)
+endif()
+
+wbc_add_gtest(central_cycle_test SOURCES test/central_cycle_test.cpp LIBS wbc::central)
+wbc_add_gtest(central_rt_loop_test SOURCES test/rt_loop_test.cpp LIBS wbc::central)
+if(WBC_BUILD_TESTS)
+  # The executable itself, briefly, on the virtual robot (any target with an emulator).
+  add_test(NAME central_runs_on_virtual_robot COMMAND wbc-central --cycles 200 --no-mlock)
+  set_tests_properties(central_runs_on_virtual_robot PROPERTIES LABELS "unit" TIMEOUT 120
+                       PASS_REGULAR_EXPRESSION "joints fresh 6 of 6")
+endif()

@@ -91,13 +91,177 @@ constexpr bool IsFinite(float value) {
 
 enum class EncodeStatus : uint8_t { kOk, kClamped, kNonFinite };
 
+/// Packs the raw values of a frame's fields (in table order, which the
+/// table's static_asserts guarantee is ascending) into `data`, MSB first, in
+/// one pass: a streaming writer costs a few instructions per field, where a
+/// read-modify-write of each field would cost tens (the joint tick's budget).
+/// Gaps between fields and bits after the last field up to the byte are zero.
+/// The inverse: the raw value of every field, in table order.
+
+
+// Everything below is inline: the codecs call it in loops over constexpr
+// tables, and inlined, the compiler resolves each row's kind and widths at
+// compile time (the joint tick's instruction budget depends on it).
+
 /// Raw integer for a physical value: non-finite values are refused; values
 /// outside [min, max] (table or run-time range) are clamped first and
 /// reported as such, so what goes on the wire is always decodable.
-EncodeStatus EncodeField(const FieldSpec& field, const ValueRange* ranges, float value, uint32_t& raw);
 
 /// Physical value of a raw integer; false when it lies outside [min, max]
 /// (an out-of-range frame, to be rejected).
-bool DecodeField(const FieldSpec& field, const ValueRange* ranges, uint32_t raw, float& value);
+
+// Implementations.
+
+
+namespace detail {
+
+inline float MaxRaw(unsigned width) {
+  return static_cast<float>((width >= 32u) ? 0xFFFFFFFFu : ((1u << width) - 1u));
+}
+
+// Accumulates at most 7 pending bits plus one chunk of up to 16 bits, so a
+// 32-bit accumulator never overflows.
+class BitWriter {
+ public:
+  explicit BitWriter(uint8_t* out) : out_(out) {}
+  void Put(uint32_t value, unsigned width) {
+    while (width > 16u) {
+      width -= 16u;
+      PutChunk(value >> width, 16u);
+    }
+    PutChunk(value, width);
+  }
+  void Finish() {
+    if (pending_ > 0u) *out_++ = static_cast<uint8_t>(acc_ << (8u - pending_));
+    pending_ = 0u;
+  }
+
+ private:
+  void PutChunk(uint32_t value, unsigned width) {
+    acc_ = (acc_ << width) | (value & ((1u << width) - 1u));
+    pending_ += width;
+    while (pending_ >= 8u) {
+      pending_ -= 8u;
+      *out_++ = static_cast<uint8_t>(acc_ >> pending_);
+    }
+    acc_ &= (1u << pending_) - 1u;
+  }
+  uint8_t* out_;
+  uint32_t acc_ = 0u;
+  unsigned pending_ = 0u;
+};
+
+class BitReader {
+ public:
+  explicit BitReader(const uint8_t* in) : in_(in) {}
+  uint32_t Get(unsigned width) {
+    uint32_t value = 0u;
+    while (width > 16u) {
+      width -= 16u;
+      value = (value << 16u) | GetChunk(16u);
+    }
+    return (value << width) | GetChunk(width);
+  }
+
+ private:
+  uint32_t GetChunk(unsigned width) {
+    while (available_ < width) {
+      acc_ = (acc_ << 8u) | *in_++;
+      available_ += 8u;
+    }
+    available_ -= width;
+    const uint32_t value = (acc_ >> available_) & ((1u << width) - 1u);
+    acc_ &= (1u << available_) - 1u;
+    return value;
+  }
+  const uint8_t* in_;
+  uint32_t acc_ = 0u;
+  unsigned available_ = 0u;
+};
+
+}  // namespace detail
+
+inline void PackFields(const FieldSpec* fields, unsigned count, const uint32_t* raw, uint8_t* data) {
+  detail::BitWriter writer(data);
+  unsigned cursor = 0u;
+#pragma GCC unroll 16
+  for (unsigned i = 0; i < count; ++i) {
+    if (fields[i].bit_offset > cursor) writer.Put(0u, fields[i].bit_offset - cursor);
+    writer.Put(raw[i], fields[i].bit_width);
+    cursor = fields[i].bit_offset + fields[i].bit_width;
+  }
+  writer.Finish();
+}
+
+inline void UnpackFields(const FieldSpec* fields, unsigned count, const uint8_t* data, uint32_t* raw) {
+  detail::BitReader reader(data);
+  unsigned cursor = 0u;
+#pragma GCC unroll 16
+  for (unsigned i = 0; i < count; ++i) {
+    if (fields[i].bit_offset > cursor) (void)reader.Get(fields[i].bit_offset - cursor);
+    raw[i] = reader.Get(fields[i].bit_width);
+    cursor = fields[i].bit_offset + fields[i].bit_width;
+  }
+}
+
+inline EncodeStatus EncodeField(const FieldSpec& field, const ValueRange* ranges, float value, uint32_t& raw) {
+  if (!IsFinite(value)) return EncodeStatus::kNonFinite;
+  EncodeStatus status = EncodeStatus::kOk;
+  switch (field.kind) {
+    case FieldKind::kRaw: {
+      const float max_raw = detail::MaxRaw(field.bit_width);
+      if (value < 0.0f || value > max_raw) status = EncodeStatus::kClamped;
+      const float clamped = value < 0.0f ? 0.0f : (value > max_raw ? max_raw : value);
+      raw = static_cast<uint32_t>(clamped);
+      return status;
+    }
+    case FieldKind::kLinear: {
+      float clamped = value;
+      if (clamped < field.min) clamped = field.min, status = EncodeStatus::kClamped;
+      if (clamped > field.max) clamped = field.max, status = EncodeStatus::kClamped;
+      const int32_t counts = RoundToInt((clamped - field.offset) / field.scale);
+      raw = field.is_signed ? (static_cast<uint32_t>(counts) & ((field.bit_width >= 32u) ? 0xFFFFFFFFu : ((1u << field.bit_width) - 1u)))
+                            : static_cast<uint32_t>(counts);
+      return status;
+    }
+    case FieldKind::kRangeMapped: {
+      const ValueRange& range = ranges[field.range_slot];
+      float clamped = value;
+      if (clamped < range.min) clamped = range.min, status = EncodeStatus::kClamped;
+      if (clamped > range.max) clamped = range.max, status = EncodeStatus::kClamped;
+      // Truncation, not rounding: the de-facto MIT-mode firmware converts with
+      // (int)((x - min) * (2^n - 1) / span), and a compatible encoder must put
+      // the same integer on the wire.
+      const float span = range.max - range.min;
+      const float counts = span > 0.0f ? (clamped - range.min) * detail::MaxRaw(field.bit_width) / span : 0.0f;
+      raw = static_cast<uint32_t>(counts);
+      return status;
+    }
+  }
+  return EncodeStatus::kNonFinite;
+}
+
+inline bool DecodeField(const FieldSpec& field, const ValueRange* ranges, uint32_t raw, float& value) {
+  switch (field.kind) {
+    case FieldKind::kRaw:
+      value = static_cast<float>(raw);
+      return true;
+    case FieldKind::kLinear: {
+      const float counts = field.is_signed ? static_cast<float>(SignExtend(raw, field.bit_width))
+                                           : static_cast<float>(raw);
+      value = counts * field.scale + field.offset;
+      // Half an LSB of slack: the encoder rounds to the nearest count, so the
+      // limit itself may come back a fraction of an LSB outside.
+      const float slack = 0.5f * field.scale;
+      return value >= field.min - slack && value <= field.max + slack;
+    }
+    case FieldKind::kRangeMapped: {
+      const ValueRange& range = ranges[field.range_slot];
+      value = static_cast<float>(raw) * (range.max - range.min) / detail::MaxRaw(field.bit_width) + range.min;
+      return true;  // every raw value of a mapped field is inside its range
+    }
+  }
+  return false;
+}
 
 }  // namespace wbc::protocol

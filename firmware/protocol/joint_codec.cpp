@@ -13,21 +13,25 @@ constexpr uint8_t kCounterMask = 0x0Fu;
 template <unsigned N>
 EncodeStatus EncodeValues(const FieldSpec (&fields)[N], const float (&values)[N], uint8_t* data) {
   EncodeStatus worst = EncodeStatus::kOk;
+  uint32_t raw[N];
+#pragma GCC unroll 16
   for (unsigned i = 0; i < N; ++i) {
-    uint32_t raw = 0;
-    const EncodeStatus status = EncodeField(fields[i], nullptr, values[i], raw);
+    const EncodeStatus status = EncodeField(fields[i], nullptr, values[i], raw[i]);
     if (status == EncodeStatus::kNonFinite) return status;
     if (status == EncodeStatus::kClamped) worst = status;
-    WriteBits(data, fields[i].bit_offset, fields[i].bit_width, raw);
   }
+  PackFields(fields, N, raw, data);
   return worst;
 }
 
 template <unsigned N>
 bool DecodeValues(const FieldSpec (&fields)[N], const uint8_t* data, float (&values)[N]) {
   bool in_range = true;
+  uint32_t raws[N];
+  UnpackFields(fields, N, data, raws);
+#pragma GCC unroll 16
   for (unsigned i = 0; i < N; ++i) {
-    const uint32_t raw = ReadBits(data, fields[i].bit_offset, fields[i].bit_width);
+    const uint32_t raw = raws[i];
     if (fields[i].kind == FieldKind::kRaw) {
       values[i] = static_cast<float>(raw);
       in_range = in_range && values[i] <= fields[i].max;
@@ -46,7 +50,7 @@ void PrepareNativeFrame(uint32_t can_id, hal::CanFrame& frame) {
   frame.error_state_indicator = false;
   frame.remote = false;
   frame.length = kNativeFrameBytes;
-  for (uint8_t& byte : frame.data) byte = 0;
+  // Only the payload is sent; PackFields writes every byte of it.
 }
 
 DecodeResult CheckNativeFrame(const hal::CanFrame& frame, uint32_t expected_id) {

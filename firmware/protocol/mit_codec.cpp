@@ -14,22 +14,22 @@ template <unsigned N>
 EncodeStatus EncodeMapped(const FieldSpec (&fields)[N], const MitRanges& ranges, const float (&values)[N],
                           uint8_t* data) {
   EncodeStatus worst = EncodeStatus::kOk;
+  uint32_t raw[N];
+#pragma GCC unroll 16
   for (unsigned i = 0; i < N; ++i) {
-    uint32_t raw = 0;
-    const EncodeStatus status = EncodeField(fields[i], ranges.slot, values[i], raw);
+    const EncodeStatus status = EncodeField(fields[i], ranges.slot, values[i], raw[i]);
     if (status == EncodeStatus::kNonFinite) return status;
     if (status == EncodeStatus::kClamped) worst = status;
-    WriteBits(data, fields[i].bit_offset, fields[i].bit_width, raw);
   }
+  PackFields(fields, N, raw, data);
   return worst;
 }
 
 template <unsigned N>
 void DecodeMapped(const FieldSpec (&fields)[N], const MitRanges& ranges, const uint8_t* data, float (&values)[N]) {
-  for (unsigned i = 0; i < N; ++i) {
-    (void)DecodeField(fields[i], ranges.slot, ReadBits(data, fields[i].bit_offset, fields[i].bit_width),
-                      values[i]);
-  }
+  uint32_t raw[N];
+  UnpackFields(fields, N, data, raw);
+  for (unsigned i = 0; i < N; ++i) (void)DecodeField(fields[i], ranges.slot, raw[i], values[i]);
 }
 
 bool IsClassic(const hal::CanFrame& frame, uint8_t length) {

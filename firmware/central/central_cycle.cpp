@@ -1,0 +1,124 @@
+#include "firmware/central/central_cycle.hpp"
+
+namespace wbc::central {
+
+void PlaceholderHoldController::Compute(const std::vector<JointSnapshot>& joints,
+                                        std::vector<hal::JointCommand>& commands) {
+  if (hold_position_.size() != joints.size()) {  // first call only: sized once
+    hold_position_.assign(joints.size(), 0.0f);
+    captured_.assign(joints.size(), false);
+  }
+  for (size_t i = 0; i < joints.size(); ++i) {
+    hal::JointCommand& c = commands[i];
+    c = hal::JointCommand{};
+    if (!joints[i].fresh) {
+      c.mode = hal::JointMode::kDamping;
+      continue;
+    }
+    if (!captured_[i]) {
+      hold_position_[i] = joints[i].state.position_rad;
+      captured_[i] = true;
+    }
+    c.mode = hal::JointMode::kImpedance;
+    c.position_rad = hold_position_[i];
+    c.stiffness_Nm_per_rad = stiffness_;
+    c.damping_Nms_per_rad = damping_;
+  }
+}
+
+CentralCycle::CentralCycle(const protocol::CanConfig& config, std::vector<hal::CanBus*> buses,
+                           JointController& controller, uint32_t stale_cycles)
+    : config_(config), buses_(std::move(buses)), controller_(controller), stale_cycles_(stale_cycles) {
+  for (size_t b = 0; b < config_.buses.size(); ++b) {
+    for (const protocol::JointCanEntry& joint : config_.buses[b].joints) {
+      JointSlot slot;
+      slot.bus = b;
+      slot.command_id = joint.command_id;
+      slot.state_id = joint.state_id;
+      slots_.push_back(slot);
+    }
+  }
+  joints_.assign(slots_.size(), JointSnapshot{});
+  commands_.assign(slots_.size(), hal::JointCommand{});
+}
+
+int CentralCycle::JointIndex(const std::string& name) const {
+  int index = 0;
+  for (const auto& bus : config_.buses) {
+    for (const auto& joint : bus.joints) {
+      if (joint.name == name) return index;
+      ++index;
+    }
+  }
+  return -1;
+}
+
+void CentralCycle::ReadStates() {
+  // Bounded: at most this many frames per bus per cycle (a babbling node
+  // cannot hold the cycle).
+  constexpr int kMaxFramesPerBus = 256;
+  for (size_t b = 0; b < buses_.size(); ++b) {
+    hal::CanFrame frame;
+    for (int n = 0; n < kMaxFramesPerBus && buses_[b]->Receive(frame); ++n) {
+      JointSlot* slot = nullptr;
+      size_t index = 0;
+      for (size_t i = 0; i < slots_.size(); ++i) {
+        if (slots_[i].bus == b && slots_[i].state_id == frame.id) {
+          slot = &slots_[i];
+          index = i;
+          break;
+        }
+      }
+      if (slot == nullptr) {
+        ++stats_.unknown_identifiers;
+        stats_.states_rejected.Count(protocol::DecodeResult::kWrongId);
+        continue;
+      }
+      hal::JointState state;
+      uint8_t counter = 0;
+      protocol::DecodeResult result = protocol::DecodeJointState(frame, slot->state_id, state, counter);
+      if (result == protocol::DecodeResult::kOk) result = slot->state_sequence.Check(counter);
+      if (result != protocol::DecodeResult::kOk) {
+        stats_.states_rejected.Count(result);
+        continue;
+      }
+      ++stats_.states_accepted;
+      joints_[index].state = state;
+      joints_[index].last_valid_cycle = stats_.cycles;
+      joints_[index].ever_received = true;
+    }
+  }
+  for (JointSnapshot& joint : joints_) {
+    joint.fresh = joint.ever_received && stats_.cycles - joint.last_valid_cycle <= stale_cycles_;
+    if (!joint.fresh) ++stats_.stale_joint_cycles;
+  }
+}
+
+void CentralCycle::SendCommands() {
+  for (size_t i = 0; i < slots_.size(); ++i) {
+    JointSlot& slot = slots_[i];
+    hal::CanFrame frame;
+    if (protocol::EncodeJointCommand(commands_[i], slot.command_counter, slot.command_id, frame) ==
+        protocol::EncodeStatus::kNonFinite) {
+      // A controller that produced NaN gets its joint damped, not a bad frame.
+      hal::JointCommand damping;
+      damping.mode = hal::JointMode::kDamping;
+      (void)protocol::EncodeJointCommand(damping, slot.command_counter, slot.command_id, frame);
+    }
+    slot.command_counter = static_cast<uint8_t>((slot.command_counter + 1u) & 0x0Fu);
+    if (buses_[slot.bus]->Send(frame) == hal::CanSendResult::kQueued) {
+      ++stats_.commands_sent;
+    } else {
+      ++stats_.send_failures;
+    }
+  }
+}
+
+void CentralCycle::RunCycle() {
+  ReadStates();
+  controller_.Compute(joints_, commands_);
+  SendCommands();
+  ++stats_.cycles;
+}
+
+}  // namespace wbc::central

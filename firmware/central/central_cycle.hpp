@@ -1,0 +1,107 @@
+#pragma once
+// One cycle of the central controller. THE ORDER (documented here and only
+// here; docs/readme-hal.md quotes it):
+//   1. ReadStates    drain every bus; each state frame is validated
+//                    (identifier → joint, format, length, CRC, ranges,
+//                    sequence counter) and either updates that joint's state
+//                    or is counted as rejected; joints whose last valid state
+//                    is older than `stale_cycles` are flagged stale.
+//   2. Compute       the controller maps the joint states to joint commands
+//                    (until the whole-body controller lands, the
+//                    PlaceholderHoldController below).
+//   3. SendCommands  every command is encoded with its joint's counter and
+//                    queued on its bus without blocking; a full queue or a
+//                    bus-off controller is counted, never waited for.
+// The real-time loop (central_main.cpp) calls RunCycle once per period,
+// right after the periodic timer wakes it.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "firmware/protocol/can_config.hpp"
+#include "firmware/protocol/joint_codec.hpp"
+#include "hal/can_bus.hpp"
+#include "hal/joint_types.hpp"
+
+namespace wbc::central {
+
+struct JointSnapshot {
+  hal::JointState state;
+  bool fresh = false;            ///< a valid state within stale_cycles
+  uint64_t last_valid_cycle = 0;
+  bool ever_received = false;
+};
+
+class JointController {
+ public:
+  virtual ~JointController() = default;
+  /// commands.size() == joints.size(), fixed at start-up.
+  virtual void Compute(const std::vector<JointSnapshot>& joints, std::vector<hal::JointCommand>& commands) = 0;
+
+ protected:
+  JointController() = default;
+  JointController(const JointController&) = default;
+  JointController& operator=(const JointController&) = default;
+};
+
+/// PLACEHOLDER CONTROLLER, not a robot controller: it stands in until the
+/// whole-body controller exists. Each joint holds the first position it
+/// reported, with fixed impedance gains; a joint not heard from gets a
+/// damping command.
+class PlaceholderHoldController final : public JointController {
+ public:
+  PlaceholderHoldController(float stiffness_Nm_per_rad, float damping_Nms_per_rad)
+      : stiffness_(stiffness_Nm_per_rad), damping_(damping_Nms_per_rad) {}
+  void Compute(const std::vector<JointSnapshot>& joints, std::vector<hal::JointCommand>& commands) override;
+
+ private:
+  float stiffness_;
+  float damping_;
+  std::vector<float> hold_position_;
+  std::vector<bool> captured_;
+};
+
+struct CentralStatistics {
+  uint64_t cycles = 0;
+  uint64_t states_accepted = 0;
+  protocol::RejectCounters states_rejected;
+  uint64_t unknown_identifiers = 0;  ///< frames no joint on that bus owns (also in states_rejected as kWrongId)
+  uint64_t commands_sent = 0;
+  uint64_t send_failures = 0;
+  uint64_t stale_joint_cycles = 0;   ///< sum over cycles of joints flagged stale
+};
+
+class CentralCycle {
+ public:
+  /// One CanBus per configured bus, same order as config.buses.
+  CentralCycle(const protocol::CanConfig& config, std::vector<hal::CanBus*> buses, JointController& controller,
+               uint32_t stale_cycles = 3);
+  void RunCycle();
+  const std::vector<JointSnapshot>& Joints() const { return joints_; }
+  const std::vector<hal::JointCommand>& Commands() const { return commands_; }
+  const CentralStatistics& Statistics() const { return stats_; }
+  /// Flat index of a joint (bus order, then position on the bus), or -1.
+  int JointIndex(const std::string& name) const;
+
+ private:
+  void ReadStates();
+  void SendCommands();
+
+  struct JointSlot {
+    size_t bus;
+    uint32_t command_id;
+    uint32_t state_id;
+    uint8_t command_counter = 0;
+    protocol::SequenceChecker state_sequence{3};
+  };
+  protocol::CanConfig config_;
+  std::vector<hal::CanBus*> buses_;
+  JointController& controller_;
+  uint32_t stale_cycles_;
+  std::vector<JointSlot> slots_;
+  std::vector<JointSnapshot> joints_;
+  std::vector<hal::JointCommand> commands_;
+  CentralStatistics stats_;
+};
+
+}  // namespace wbc::central

@@ -1,0 +1,126 @@
+// wbc-central: the central controller's real-time loop. On the host (and on
+// an aarch64 board without its CAN hardware) it runs against the virtual
+// robot: virtual CAN buses with the real joint firmware on simulated
+// series-elastic joints, advanced by one period per cycle.
+//   wbc-central [--cycles N] [--period-us P] [--fifo PRIO] [--cpu C] [--no-mlock] [--config robot.yaml]
+// Each cycle: wait for the absolute deadline, advance the virtual robot by one
+// period, then CentralCycle::RunCycle (order documented in central_cycle.hpp).
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+
+#include "firmware/central/central_cycle.hpp"
+#include "firmware/central/rt_loop.hpp"
+#include "firmware/central/virtual_robot.hpp"
+#if defined(WBC_CENTRAL_HAS_YAML)
+#include "firmware/protocol/can_config_yaml.hpp"
+#endif
+
+namespace {
+
+/// Without a configuration file: two buses of three joints (a bench set-up).
+wbc::protocol::CanConfig BenchConfig() {
+  wbc::protocol::CanConfig config;
+  for (int b = 0; b < 2; ++b) {
+    wbc::protocol::CanBusConfig bus;
+    bus.name = "can" + std::to_string(b);
+    for (uint32_t j = 0; j < 3; ++j) {
+      const uint32_t base = 0x100u * static_cast<uint32_t>(b + 1);
+      bus.joints.push_back({"joint" + std::to_string(b) + std::to_string(j), base + 1 + j, base + 0x81 + j, {}});
+    }
+    config.buses.push_back(bus);
+  }
+  return config;
+}
+
+int Usage() {
+  std::fprintf(stderr, "usage: wbc-central [--cycles N] [--period-us P] [--fifo PRIO] [--cpu C] [--no-mlock] "
+                       "[--config robot.yaml]\n");
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  long cycles = 1000;
+  long period_us = 1000;
+  wbc::central::RealTimeOptions rt;
+  std::string config_path;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    auto value = [&](long& out) {
+      if (i + 1 >= argc) return false;
+      char* end = nullptr;
+      out = std::strtol(argv[++i], &end, 10);
+      return end != nullptr && *end == '\0';
+    };
+    long v = 0;
+    if (arg == "--cycles" && value(v) && v > 0) {
+      cycles = v;
+    } else if (arg == "--period-us" && value(v) && v >= 100) {
+      period_us = v;
+    } else if (arg == "--fifo" && value(v) && v >= 1 && v <= 99) {
+      rt.fifo_priority = static_cast<int>(v);
+    } else if (arg == "--cpu" && value(v) && v >= 0) {
+      rt.cpu = static_cast<int>(v);
+    } else if (arg == "--no-mlock") {
+      rt.lock_memory = false;
+    } else if (arg == "--config" && i + 1 < argc) {
+      config_path = argv[++i];
+    } else {
+      return Usage();
+    }
+  }
+  wbc::protocol::CanConfig config = BenchConfig();
+  if (!config_path.empty()) {
+#if defined(WBC_CENTRAL_HAS_YAML)
+    std::string error;
+    if (!wbc::protocol::LoadCanConfig(config_path, config, error)) {
+      std::fprintf(stderr, "wbc-central: %s\n", error.c_str());
+      return 1;
+    }
+#else
+    std::fprintf(stderr, "wbc-central: this build has no YAML reader; --config is a host-build option\n");
+    return 1;
+#endif
+  }
+  const std::string invalid = wbc::protocol::ValidateCanConfig(config);
+  if (!invalid.empty()) {
+    std::fprintf(stderr, "wbc-central: invalid CAN configuration: %s\n", invalid.c_str());
+    return 1;
+  }
+
+  // Everything is allocated before the loop starts (and then locked).
+  wbc::central::VirtualRobot robot(config);
+  wbc::central::PlaceholderHoldController controller(200.0f, 5.0f);
+  wbc::central::CentralCycle cycle(config, robot.CentralBuses(), controller);
+  const wbc::central::RealTimeReport report = wbc::central::ApplyRealTimeOptions(rt);
+  std::fputs(report.messages.c_str(), stdout);
+  std::printf("controller: PLACEHOLDER hold controller (until the whole-body controller lands)\n");
+
+  const uint64_t period_ns = static_cast<uint64_t>(period_us) * 1000u;
+  wbc::central::LinuxPeriodicTimer timer(period_ns);
+  uint64_t virtual_time_ns = 0;
+  for (long c = 0; c < cycles; ++c) {
+    (void)timer.WaitNextPeriod();  // misses are counted by the timer
+    // The virtual robot advances one period per cycle, missed or not: on a
+    // slow host (or under an emulator) simulating the missed time would make
+    // every following cycle slower still.
+    virtual_time_ns += period_ns;
+    robot.AdvanceTo(virtual_time_ns);
+    cycle.RunCycle();
+  }
+  const auto& s = cycle.Statistics();
+  const auto& d = timer.Statistics();
+  size_t fresh = 0;
+  for (const auto& joint : cycle.Joints()) fresh += joint.fresh ? 1u : 0u;
+  std::printf("cycles %llu, missed deadlines %llu, late wake-ups %llu, worst lateness %.1f us\n",
+              static_cast<unsigned long long>(s.cycles), static_cast<unsigned long long>(d.missed_deadlines),
+              static_cast<unsigned long long>(d.late_wakeups), static_cast<double>(d.worst_lateness_ns) * 1e-3);
+  std::printf("states accepted %llu, rejected %u, commands sent %llu, send failures %llu, joints fresh %zu of %zu\n",
+              static_cast<unsigned long long>(s.states_accepted), s.states_rejected.Rejected(),
+              static_cast<unsigned long long>(s.commands_sent), static_cast<unsigned long long>(s.send_failures), fresh,
+              cycle.Joints().size());
+  return fresh == cycle.Joints().size() ? 0 : 1;
+}

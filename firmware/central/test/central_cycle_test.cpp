@@ -1,0 +1,88 @@
+// The central cycle on the virtual robot (simulated time, no sleeping): every
+// joint answers, the placeholder holds them, foreign and corrupt state frames
+// are counted, a silent joint goes stale and gets damping commands.
+#include <gtest/gtest.h>
+
+#include "firmware/central/central_cycle.hpp"
+#include "firmware/central/virtual_robot.hpp"
+
+namespace wbc::central {
+namespace {
+
+protocol::CanConfig TwoBuses() {
+  protocol::CanConfig config;
+  protocol::CanBusConfig a{"a", {}, 1000.0, 20e-6, {{"j0", 0x101, 0x181, {}}, {"j1", 0x102, 0x182, {}}}};
+  protocol::CanBusConfig b{"b", {}, 1000.0, 20e-6,
+                           {{"j2", 0x101, 0x181, {}}, {"j3", 0x102, 0x182, {}}, {"j4", 0x103, 0x183, {}}}};
+  config.buses = {a, b};
+  return config;
+}
+
+struct Rig {
+  Rig() : config(TwoBuses()), robot(config), controller(200.0f, 5.0f), cycle(config, robot.CentralBuses(), controller) {}
+  void Run(int cycles) {
+    for (int c = 0; c < cycles; ++c) {
+      t_ns += 1000000;
+      robot.AdvanceTo(t_ns);
+      cycle.RunCycle();
+    }
+  }
+  protocol::CanConfig config;
+  VirtualRobot robot;
+  PlaceholderHoldController controller;
+  CentralCycle cycle;
+  uint64_t t_ns = 0;
+};
+
+TEST(CentralCycle, AllJointsAnswerAndAreHeld) {
+  Rig rig;
+  rig.Run(200);
+  const auto& s = rig.cycle.Statistics();
+  EXPECT_EQ(s.cycles, 200u);
+  EXPECT_EQ(s.commands_sent, 200u * 5u);
+  EXPECT_EQ(s.send_failures, 0u);
+  // Each command is answered; the first cycle has nothing to read yet.
+  EXPECT_GE(s.states_accepted, 199u * 5u);
+  EXPECT_EQ(s.states_rejected.Rejected(), 0u);
+  for (size_t j = 0; j < 5; ++j) {
+    EXPECT_TRUE(rig.cycle.Joints()[j].fresh) << j;
+    EXPECT_EQ(rig.cycle.Commands()[j].mode, hal::JointMode::kImpedance);
+    EXPECT_EQ(rig.robot.Board(j).Mode(), hal::JointMode::kImpedance);
+    EXPECT_EQ(rig.robot.Board(j).Counters().rejected.Rejected(), 0u);
+  }
+  // Same identifiers on two buses do not mix: joint j2 (bus b, 0x101) is a different board from j0.
+  EXPECT_EQ(rig.cycle.JointIndex("j2"), 2);
+}
+
+TEST(CentralCycle, ForeignAndCorruptStatesAreCounted) {
+  Rig rig;
+  rig.Run(10);
+  auto& bus = rig.robot.Bus(0);
+  auto& rogue = bus.AddNode("rogue");
+  hal::JointState fake;
+  hal::CanFrame frame;
+  (void)protocol::EncodeJointState(fake, 0, 0x1F0, frame);  // nobody's id
+  ASSERT_EQ(rogue.Send(frame), hal::CanSendResult::kQueued);
+  (void)protocol::EncodeJointState(fake, 0, 0x181, frame);
+  frame.data[2] ^= 0x40;  // corrupt
+  ASSERT_EQ(rogue.Send(frame), hal::CanSendResult::kQueued);
+  rig.Run(5);
+  const auto& s = rig.cycle.Statistics();
+  EXPECT_EQ(s.unknown_identifiers, 1u);
+  EXPECT_EQ(s.states_rejected[protocol::DecodeResult::kWrongId], 1u);
+  EXPECT_EQ(s.states_rejected[protocol::DecodeResult::kBadChecksum], 1u);
+}
+
+TEST(CentralCycle, SilentJointGoesStaleAndIsDamped) {
+  Rig rig;
+  rig.Run(10);
+  rig.robot.Bus(1).ForceBusOff(rig.robot.BoardNode(3), /*auto_recover=*/false);
+  rig.Run(10);
+  EXPECT_FALSE(rig.cycle.Joints()[3].fresh);
+  EXPECT_EQ(rig.cycle.Commands()[3].mode, hal::JointMode::kDamping);
+  EXPECT_TRUE(rig.cycle.Joints()[4].fresh);
+  EXPECT_GT(rig.cycle.Statistics().stale_joint_cycles, 0u);
+}
+
+}  // namespace
+}  // namespace wbc::central

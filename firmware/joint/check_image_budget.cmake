@@ -1,0 +1,31 @@
+# Reads the section sizes of a linked Cortex-M4 image (arm-none-eabi-size -A)
+# and fails when flash or RAM exceed the joint-controller budget.
+#   cmake -DSIZE=<size tool> -DIMAGE=<elf> -DFLASH_LIMIT=<bytes> -DRAM_LIMIT=<bytes> -P check_image_budget.cmake
+# Flash: vector table, code, read-only data, unwind tables, and the initial
+# values of .data (copied to RAM at reset). RAM: .data, .bss and the stack
+# reserved by the linker script.
+execute_process(COMMAND "${SIZE}" -A "${IMAGE}" OUTPUT_VARIABLE table RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "${SIZE} -A ${IMAGE} failed (${rc})")
+endif()
+string(REPLACE "\n" ";" lines "${table}")
+set(flash 0)
+set(ram 0)
+foreach(line IN LISTS lines)
+  if(line MATCHES "^(\\.[A-Za-z0-9_.]+)[ \t]+([0-9]+)[ \t]+([0-9]+)")
+    set(name "${CMAKE_MATCH_1}")
+    set(bytes "${CMAKE_MATCH_2}")
+    if(name MATCHES "^\\.(isr_vector|text|rodata|ARM\\.extab|ARM\\.exidx)$")
+      math(EXPR flash "${flash} + ${bytes}")
+    elseif(name STREQUAL ".data")
+      math(EXPR flash "${flash} + ${bytes}")
+      math(EXPR ram "${ram} + ${bytes}")
+    elseif(name MATCHES "^\\.(bss|stack|heap)$")
+      math(EXPR ram "${ram} + ${bytes}")
+    endif()
+  endif()
+endforeach()
+message(STATUS "[figure] ${IMAGE}: flash ${flash} bytes (limit ${FLASH_LIMIT}), RAM ${ram} bytes incl. stack (limit ${RAM_LIMIT})")
+if(flash GREATER FLASH_LIMIT OR ram GREATER RAM_LIMIT OR flash EQUAL 0)
+  message(FATAL_ERROR "joint firmware image over budget (or unreadable): flash ${flash}/${FLASH_LIMIT}, RAM ${ram}/${RAM_LIMIT}")
+endif()

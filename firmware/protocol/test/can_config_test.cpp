@@ -1,0 +1,118 @@
+// The CAN section of the robot configuration, and the bus-schedule check:
+// the Davis et al. 2007 analysis on a frame set computed by hand, loads of a
+// parsed configuration, refusal above the limit, and the default robot.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "firmware/protocol/bus_schedule.hpp"
+#include "firmware/protocol/can_config_yaml.hpp"
+
+namespace wbc::protocol {
+namespace {
+
+const std::string kData = std::string(WBC_SOURCE_DIR) + "/firmware/protocol/test/data/";
+
+TEST(CanConfigYaml, ParsesBusesJointsAndRanges) {
+  CanConfig config;
+  std::string error;
+  ASSERT_TRUE(LoadCanConfig(kData + "two_bus_robot.yaml", config, error)) << error;
+  ASSERT_EQ(config.buses.size(), 2u);
+  EXPECT_DOUBLE_EQ(config.utilization_limit, 0.6);
+  EXPECT_EQ(config.buses[0].timing.data_bit_rate_bps, 5000000u);
+  EXPECT_DOUBLE_EQ(config.buses[1].rate_hz, 500.0);
+  ASSERT_EQ(config.buses[0].joints.size(), 3u);
+  EXPECT_EQ(config.buses[0].joints[1].command_id, 0x102u);
+  EXPECT_EQ(config.buses[0].joints[2].mit_ranges.slot[kSlotPosition].max, 4.0f);
+  EXPECT_EQ(config.buses[0].joints[2].mit_ranges.slot[kSlotKp].max, 500.0f);  // default kept
+  size_t bus = 9, index = 9;
+  ASSERT_TRUE(FindJoint(config, "elbow", bus, index));
+  EXPECT_EQ(bus, 1u);
+  EXPECT_EQ(index, 1u);
+}
+
+TEST(CanConfigYaml, RefusesWithAClearReason) {
+  CanConfig config;
+  std::string error;
+  EXPECT_FALSE(ParseCanConfig("robot: x\n", config, error));
+  EXPECT_EQ(error, "no top-level `can:` section");
+  EXPECT_FALSE(ParseCanConfig("can:\n  buses:\n    - name: a\n      joints:\n        - {name: j, command_id: 0x101, state_id: 0x101}\n",
+                              config, error));
+  EXPECT_NE(error.find("used twice"), std::string::npos) << error;
+  EXPECT_FALSE(ParseCanConfig("can:\n  buses:\n    - name: a\n      joints:\n        - {name: j, command_id: 0x901, state_id: 0x1}\n",
+                              config, error));
+  EXPECT_NE(error.find("exceeds 11 bits"), std::string::npos) << error;
+  EXPECT_FALSE(ParseCanConfig("can:\n  buses:\n    - name: a\n      joints:\n        - {name: j, state_id: 0x1}\n", config,
+                              error));
+  EXPECT_NE(error.find("command_id and state_id are required"), std::string::npos) << error;
+  EXPECT_FALSE(ParseCanConfig("can: [\n", config, error));
+  EXPECT_NE(error.find("YAML"), std::string::npos) << error;
+}
+
+TEST(DavisAnalysis, HandComputedThreeFrameExample) {
+  // C = 1 ms each, T = 2.5, 3.5, 3.5 ms, tau_bit = 8 us (125 kbit/s), no jitter.
+  // By hand (the equations of bus_schedule.hpp):
+  //   A: B = 1, w = 1, R = 2.
+  //   B: B = 1, busy period 5 → Q = 2; q = 0: w = 2, R = 3; q = 1: w = 4, R = 4 - 3.5 + 1 = 1.5 → R = 3.
+  //   C: B = 0, busy period 7 → Q = 2; q = 0: w = 2, R = 3; q = 1: w = 6, R = 6 - 3.5 + 1 = 3.5.
+  // C's worst case is its second instance, which the original (refuted)
+  // analysis never looked at: it would have reported 3.
+  std::vector<FrameTiming> frames = {
+      {"c", true, 3, 1e-3, 3.5e-3, 0.0, 0.0}, {"a", true, 1, 1e-3, 2.5e-3, 0.0, 0.0}, {"b", true, 2, 1e-3, 3.5e-3, 0.0, 0.0}};
+  ASSERT_TRUE(DavisResponseTimes(frames, 8e-6));
+  EXPECT_EQ(frames[0].joint, "a");
+  EXPECT_NEAR(frames[0].response_s, 2e-3, 1e-12);
+  EXPECT_NEAR(frames[1].response_s, 3e-3, 1e-12);
+  EXPECT_NEAR(frames[2].response_s, 3.5e-3, 1e-12);
+  // Full utilisation has no finite busy period.
+  std::vector<FrameTiming> full = {{"x", true, 1, 1e-3, 1e-3, 0.0, 0.0}};
+  EXPECT_FALSE(DavisResponseTimes(full, 1e-6));
+}
+
+TEST(BusSchedule, LoadsMatchHandComputationAndLimitRefuses) {
+  CanConfig config;
+  std::string error;
+  ASSERT_TRUE(LoadCanConfig(kData + "two_bus_robot.yaml", config, error)) << error;
+  ScheduleReport report = AnalyseSchedule(config);
+  ASSERT_EQ(report.buses.size(), 2u);
+  // leg: 6 FD 12-byte frames of 64.6 us per 1 ms = 38.76 %.
+  EXPECT_NEAR(report.buses[0].utilization, 6 * 64.6e-6 / 1e-3, 1e-9);
+  // arm at 2 Mbit/s data: 34 us + 153 bits * 0.5 us = 110.5 us; 4 per 2 ms = 22.1 %.
+  EXPECT_NEAR(report.buses[1].utilization, 4 * 110.5e-6 / 2e-3, 1e-9);
+  EXPECT_TRUE(report.accepted) << report.reason;
+  // The lowest-priority frame on leg (0x183) waits for all five others and
+  // its own command's jitter chain: R = J + w + C bounded by the busy period.
+  const FrameTiming& last = report.buses[0].frames.back();
+  EXPECT_EQ(last.id, 0x183u);
+  EXPECT_GT(last.response_s, 5 * 64.6e-6);
+  EXPECT_LT(last.response_s, 1e-3);
+  std::printf("%s", FormatSchedule(report, config.utilization_limit).c_str());
+  // Two more joints on leg → 10 frames, 64.6 % > 60 %: refused.
+  config.buses[0].joints.push_back({"toe", 0x104, 0x184, {}});
+  config.buses[0].joints.push_back({"heel", 0x105, 0x185, {}});
+  report = AnalyseSchedule(config);
+  EXPECT_FALSE(report.accepted);
+  EXPECT_NE(report.reason.find("bus leg: utilisation 64.6 % above the limit of 60.0 %"), std::string::npos)
+      << report.reason;
+}
+
+TEST(BusSchedule, DefaultRobot) {
+  const std::string path = std::string(WBC_SOURCE_DIR) + "/boards/default_robot/robot.yaml";
+  CanConfig config;
+  std::string error;
+  if (!LoadCanConfig(path, config, error)) {
+    if (error.find("no top-level `can:` section") != std::string::npos || error.find("cannot open") != std::string::npos) {
+      GTEST_SKIP() << "default robot configuration has no can: section yet (" << error << ")";
+    }
+    FAIL() << error;
+  }
+  const ScheduleReport report = AnalyseSchedule(config);
+  std::printf("[figure] default robot bus schedule:\n%s", FormatSchedule(report, config.utilization_limit).c_str());
+  EXPECT_TRUE(report.accepted) << report.reason;
+  size_t joints = 0;
+  for (const auto& bus : config.buses) joints += bus.joints.size();
+  EXPECT_EQ(joints, 30u);
+}
+
+}  // namespace
+}  // namespace wbc::protocol
