@@ -27,9 +27,11 @@ void PlaceholderHoldController::Compute(const std::vector<JointSnapshot>& joints
 }
 
 CentralCycle::CentralCycle(const protocol::CanConfig& config, std::vector<hal::CanBus*> buses,
-                           JointController& controller, uint32_t stale_cycles)
-    : config_(config), buses_(std::move(buses)), controller_(controller), stale_cycles_(stale_cycles) {
+                           JointController& controller, double cycle_rate_hz, uint32_t stale_periods)
+    : config_(config), buses_(std::move(buses)), controller_(controller), stale_periods_(stale_periods) {
   for (size_t b = 0; b < config_.buses.size(); ++b) {
+    const double ratio = cycle_rate_hz / config_.buses[b].rate_hz;
+    bus_divider_.push_back(ratio < 1.5 ? 1u : static_cast<uint32_t>(ratio + 0.5));
     for (const protocol::JointCanEntry& joint : config_.buses[b].joints) {
       JointSlot slot;
       slot.bus = b;
@@ -88,8 +90,10 @@ void CentralCycle::ReadStates() {
       joints_[index].ever_received = true;
     }
   }
-  for (JointSnapshot& joint : joints_) {
-    joint.fresh = joint.ever_received && stats_.cycles - joint.last_valid_cycle <= stale_cycles_;
+  for (size_t i = 0; i < joints_.size(); ++i) {
+    JointSnapshot& joint = joints_[i];
+    const uint64_t limit = static_cast<uint64_t>(stale_periods_) * bus_divider_[slots_[i].bus];
+    joint.fresh = joint.ever_received && stats_.cycles - joint.last_valid_cycle <= limit;
     if (!joint.fresh) ++stats_.stale_joint_cycles;
   }
 }
@@ -97,6 +101,7 @@ void CentralCycle::ReadStates() {
 void CentralCycle::SendCommands() {
   for (size_t i = 0; i < slots_.size(); ++i) {
     JointSlot& slot = slots_[i];
+    if (stats_.cycles % bus_divider_[slot.bus] != 0) continue;
     hal::CanFrame frame;
     if (protocol::EncodeJointCommand(commands_[i], slot.command_counter, slot.command_id, frame) ==
         protocol::EncodeStatus::kNonFinite) {

@@ -9,8 +9,10 @@
 //   2. Compute       the controller maps the joint states to joint commands
 //                    (until the whole-body controller lands, the
 //                    PlaceholderHoldController below).
-//   3. SendCommands  every command is encoded with its joint's counter and
-//                    queued on its bus without blocking; a full queue or a
+//   3. SendCommands  every command of a bus whose period has come (a bus at
+//                    rate_hz below the cycle rate is served every
+//                    cycle_rate / rate_hz cycles) is encoded with its joint's
+//                    counter and queued without blocking; a full queue or a
 //                    bus-off controller is counted, never waited for.
 // The real-time loop (central_main.cpp) calls RunCycle once per period,
 // right after the periodic timer wakes it.
@@ -74,8 +76,10 @@ struct CentralStatistics {
 class CentralCycle {
  public:
   /// One CanBus per configured bus, same order as config.buses.
+  /// A joint is stale when its bus has sent `stale_periods` commands since its
+  /// last valid state.
   CentralCycle(const protocol::CanConfig& config, std::vector<hal::CanBus*> buses, JointController& controller,
-               uint32_t stale_cycles = 3);
+               double cycle_rate_hz = 1000.0, uint32_t stale_periods = 3);
   void RunCycle();
   const std::vector<JointSnapshot>& Joints() const { return joints_; }
   const std::vector<hal::JointCommand>& Commands() const { return commands_; }
@@ -97,7 +101,8 @@ class CentralCycle {
   protocol::CanConfig config_;
   std::vector<hal::CanBus*> buses_;
   JointController& controller_;
-  uint32_t stale_cycles_;
+  uint32_t stale_periods_;
+  std::vector<uint32_t> bus_divider_;  ///< cycles per command period, per bus
   std::vector<JointSlot> slots_;
   std::vector<JointSnapshot> joints_;
   std::vector<hal::JointCommand> commands_;

@@ -94,7 +94,7 @@ int main(int argc, char** argv) {
   // Everything is allocated before the loop starts (and then locked).
   wbc::central::VirtualRobot robot(config);
   wbc::central::PlaceholderHoldController controller(200.0f, 5.0f);
-  wbc::central::CentralCycle cycle(config, robot.CentralBuses(), controller);
+  wbc::central::CentralCycle cycle(config, robot.CentralBuses(), controller, 1e6 / static_cast<double>(period_us));
   const wbc::central::RealTimeReport report = wbc::central::ApplyRealTimeOptions(rt);
   std::fputs(report.messages.c_str(), stdout);
   std::printf("controller: PLACEHOLDER hold controller (until the whole-body controller lands)\n");

@@ -12,7 +12,7 @@ namespace {
 protocol::CanConfig TwoBuses() {
   protocol::CanConfig config;
   protocol::CanBusConfig a{"a", {}, 1000.0, 20e-6, {{"j0", 0x101, 0x181, {}}, {"j1", 0x102, 0x182, {}}}};
-  protocol::CanBusConfig b{"b", {}, 1000.0, 20e-6,
+  protocol::CanBusConfig b{"b", {}, 500.0, 20e-6,
                            {{"j2", 0x101, 0x181, {}}, {"j3", 0x102, 0x182, {}}, {"j4", 0x103, 0x183, {}}}};
   config.buses = {a, b};
   return config;
@@ -39,10 +39,11 @@ TEST(CentralCycle, AllJointsAnswerAndAreHeld) {
   rig.Run(200);
   const auto& s = rig.cycle.Statistics();
   EXPECT_EQ(s.cycles, 200u);
-  EXPECT_EQ(s.commands_sent, 200u * 5u);
+  // Bus a at 1 kHz: 2 joints every cycle; bus b at 500 Hz: 3 joints every other cycle.
+  EXPECT_EQ(s.commands_sent, 200u * 2u + 100u * 3u);
   EXPECT_EQ(s.send_failures, 0u);
   // Each command is answered; the first cycle has nothing to read yet.
-  EXPECT_GE(s.states_accepted, 199u * 5u);
+  EXPECT_GE(s.states_accepted, 199u * 2u + 99u * 3u);
   EXPECT_EQ(s.states_rejected.Rejected(), 0u);
   for (size_t j = 0; j < 5; ++j) {
     EXPECT_TRUE(rig.cycle.Joints()[j].fresh) << j;

@@ -112,6 +112,22 @@ TEST(BusSchedule, DefaultRobot) {
   size_t joints = 0;
   for (const auto& bus : config.buses) joints += bus.joints.size();
   EXPECT_EQ(joints, 30u);
+  // The layout the configuration avoids: one bus per leg (6 joints at 1 kHz),
+  // even with an 8 Mbit/s data phase, is refused on deadlines (load 63.7 %
+  // is under the limit, but the last reply's worst case exceeds 1 ms).
+  ASSERT_GE(config.buses.size(), 2u);
+  CanConfig merged = config;
+  for (const auto& joint : merged.buses[1].joints) merged.buses[0].joints.push_back(joint);
+  merged.buses.erase(merged.buses.begin() + 1);
+  merged.buses[0].timing.data_bit_rate_bps = 8000000;
+  for (size_t i = 0; i < merged.buses[0].joints.size(); ++i) {
+    merged.buses[0].joints[i].command_id = 0x101 + static_cast<uint32_t>(i);
+    merged.buses[0].joints[i].state_id = 0x181 + static_cast<uint32_t>(i);
+  }
+  const ScheduleReport refused = AnalyseSchedule(merged);
+  EXPECT_FALSE(refused.accepted);
+  EXPECT_NEAR(refused.buses[0].utilization, 12 * 53.1e-6 / 1e-3, 1e-3);
+  EXPECT_NE(refused.reason.find("exceeds its period"), std::string::npos) << refused.reason;
 }
 
 }  // namespace
