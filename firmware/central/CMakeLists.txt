@@ -15,7 +15,7 @@ if(WBC_HOST_TOOLS)
   target_compile_definitions(wbc-central PRIVATE WBC_CENTRAL_HAS_YAML)
 endif()
 
-wbc_add_gtest(central_cycle_test SOURCES test/central_cycle_test.cpp LIBS wbc::central)
+wbc_add_gtest(central_cycle_test SOURCES test/central_cycle_test.cpp LIBS wbc::central wbc::allocation_counter)
 wbc_add_gtest(central_rt_loop_test SOURCES test/rt_loop_test.cpp LIBS wbc::central)
 if(WBC_BUILD_TESTS)
   # The executable itself, briefly, on the virtual robot (any target with an emulator).

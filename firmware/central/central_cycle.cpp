@@ -1,5 +1,7 @@
 #include "firmware/central/central_cycle.hpp"
 
+#include "firmware/protocol/mit_codec.hpp"
+
 namespace wbc::central {
 
 void PlaceholderHoldController::Compute(const std::vector<JointSnapshot>& joints,
@@ -37,6 +39,7 @@ CentralCycle::CentralCycle(const protocol::CanConfig& config, std::vector<hal::C
       slot.bus = b;
       slot.command_id = joint.command_id;
       slot.state_id = joint.state_id;
+      slot.mit_ranges = joint.mit_ranges;
       slots_.push_back(slot);
     }
   }
@@ -77,9 +80,27 @@ void CentralCycle::ReadStates() {
         continue;
       }
       hal::JointState state;
-      uint8_t counter = 0;
-      protocol::DecodeResult result = protocol::DecodeJointState(frame, slot->state_id, state, counter);
-      if (result == protocol::DecodeResult::kOk) result = slot->state_sequence.Check(counter);
+      protocol::DecodeResult result = protocol::DecodeResult::kOk;
+      if (config_.format == protocol::WireFormat::kMit) {
+        // MIT-mode replies carry no counter or CRC (the format has no room):
+        // only the length, format and the motor-id byte can be checked.
+        protocol::MitReply reply;
+        if (!protocol::DecodeMitReply(frame, slot->mit_ranges, reply)) {
+          result = frame.length != protocol::kMitReplyBytes ? protocol::DecodeResult::kWrongLength
+                                                            : protocol::DecodeResult::kWrongFormat;
+        } else if (reply.motor_id != (slot->command_id & 0xFFu)) {
+          result = protocol::DecodeResult::kWrongId;
+        } else {
+          state.mode = hal::JointMode::kImpedance;
+          state.position_rad = reply.position_rad;
+          state.velocity_rad_per_s = reply.velocity_rad_per_s;
+          state.torque_Nm = reply.torque_Nm;
+        }
+      } else {
+        uint8_t counter = 0;
+        result = protocol::DecodeJointState(frame, slot->state_id, state, counter);
+        if (result == protocol::DecodeResult::kOk) result = slot->state_sequence.Check(counter);
+      }
       if (result != protocol::DecodeResult::kOk) {
         stats_.states_rejected.Count(result);
         continue;
@@ -103,8 +124,21 @@ void CentralCycle::SendCommands() {
     JointSlot& slot = slots_[i];
     if (stats_.cycles % bus_divider_[slot.bus] != 0) continue;
     hal::CanFrame frame;
-    if (protocol::EncodeJointCommand(commands_[i], slot.command_counter, slot.command_id, frame) ==
-        protocol::EncodeStatus::kNonFinite) {
+    if (config_.format == protocol::WireFormat::kMit) {
+      // MIT mode has no modes: disabled and damping become kp = 0 frames
+      // (damping keeps its kd), so the actuator never holds a stale setpoint.
+      hal::JointCommand c = commands_[i];
+      if (c.mode == hal::JointMode::kDisabled || c.mode == hal::JointMode::kDamping) {
+        const float kd = c.mode == hal::JointMode::kDamping ? c.damping_Nms_per_rad : 0.0f;
+        c = hal::JointCommand{};
+        c.damping_Nms_per_rad = kd;
+      }
+      if (protocol::EncodeMitCommand(protocol::MitFromJointCommand(c), slot.mit_ranges, slot.command_id, frame) ==
+          protocol::EncodeStatus::kNonFinite) {
+        (void)protocol::EncodeMitCommand(protocol::MitCommand{}, slot.mit_ranges, slot.command_id, frame);
+      }
+    } else if (protocol::EncodeJointCommand(commands_[i], slot.command_counter, slot.command_id, frame) ==
+               protocol::EncodeStatus::kNonFinite) {
       // A controller that produced NaN gets its joint damped, not a bad frame.
       hal::JointCommand damping;
       damping.mode = hal::JointMode::kDamping;

@@ -3,9 +3,10 @@
 // here; docs/readme-hal.md quotes it):
 //   1. ReadStates    drain every bus; each state frame is validated
 //                    (identifier → joint, format, length, CRC, ranges,
-//                    sequence counter) and either updates that joint's state
-//                    or is counted as rejected; joints whose last valid state
-//                    is older than `stale_cycles` are flagged stale.
+//                    sequence counter; for MIT-mode replies length, format
+//                    and motor id) and either updates that joint's state or
+//                    is counted as rejected; joints whose last valid state is
+//                    older than `stale_periods` bus periods are flagged stale.
 //   2. Compute       the controller maps the joint states to joint commands
 //                    (until the whole-body controller lands, the
 //                    PlaceholderHoldController below).
@@ -22,6 +23,7 @@
 
 #include "firmware/protocol/can_config.hpp"
 #include "firmware/protocol/joint_codec.hpp"
+#include "firmware/protocol/mit_codec.hpp"
 #include "hal/can_bus.hpp"
 #include "hal/joint_types.hpp"
 
@@ -97,6 +99,7 @@ class CentralCycle {
     uint32_t state_id;
     uint8_t command_counter = 0;
     protocol::SequenceChecker state_sequence{3};
+    protocol::MitRanges mit_ranges;
   };
   protocol::CanConfig config_;
   std::vector<hal::CanBus*> buses_;

@@ -11,7 +11,7 @@ target_link_libraries(wbc_joint_firmware PUBLIC wbc::protocol wbc::control_joint
 target_compile_options(wbc_joint_firmware PUBLIC -ffp-contract=off)
 
 wbc_add_gtest(joint_board_safety_test SOURCES test/joint_board_safety_test.cpp
-              LIBS wbc::joint_firmware wbc::sim_plant)
+              LIBS wbc::joint_firmware wbc::sim_plant wbc::allocation_counter)
 wbc_add_gtest(joint_board_tracking_test SOURCES test/joint_board_tracking_test.cpp
               LIBS wbc::joint_firmware wbc::sim_plant)
 

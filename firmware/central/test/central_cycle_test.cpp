@@ -5,6 +5,7 @@
 
 #include "firmware/central/central_cycle.hpp"
 #include "firmware/central/virtual_robot.hpp"
+#include "tests/harness/allocation_counter.hpp"
 
 namespace wbc::central {
 namespace {
@@ -83,6 +84,61 @@ TEST(CentralCycle, SilentJointGoesStaleAndIsDamped) {
   EXPECT_EQ(rig.cycle.Commands()[3].mode, hal::JointMode::kDamping);
   EXPECT_TRUE(rig.cycle.Joints()[4].fresh);
   EXPECT_GT(rig.cycle.Statistics().stale_joint_cycles, 0u);
+}
+
+TEST(CentralCycle, MitModeFramesBothWays) {
+  // A bus of off-the-shelf MIT-mode actuators, played by a test node.
+  protocol::CanConfig config;
+  config.format = protocol::WireFormat::kMit;
+  protocol::MitRanges ranges;
+  ranges.slot[protocol::kSlotPosition] = {-4.0f, 4.0f};
+  config.buses = {protocol::CanBusConfig{"m", {}, 1000.0, 20e-6, {{"a", 0x01, 0x11, ranges}, {"b", 0x02, 0x12, {}}}}};
+  hal::VirtualCanBus bus(hal::CanBitTiming{});
+  auto& central_node = bus.AddNode("central");
+  auto& motors = bus.AddNode("motors");
+  PlaceholderHoldController controller(50.0f, 1.0f);
+  CentralCycle cycle(config, {&central_node}, controller);
+  uint64_t t = 0;
+  for (int c = 0; c < 5; ++c) {
+    // The motors answer with their reply frame (id byte = motor id).
+    hal::CanFrame reply;
+    (void)protocol::EncodeMitReply({0x01, 1.0f, 0.0f, 0.5f}, ranges, 0x11, reply);
+    ASSERT_EQ(motors.Send(reply), hal::CanSendResult::kQueued);
+    (void)protocol::EncodeMitReply({0x02, -0.5f, 0.0f, 0.0f}, protocol::MitRanges{}, 0x12, reply);
+    ASSERT_EQ(motors.Send(reply), hal::CanSendResult::kQueued);
+    t += 1000000;
+    bus.AdvanceTo(t);
+    cycle.RunCycle();
+  }
+  EXPECT_EQ(cycle.Statistics().states_rejected.Rejected(), 0u);
+  EXPECT_NEAR(cycle.Joints()[0].state.position_rad, 1.0f, 8.0f / 65535.0f);
+  EXPECT_NEAR(cycle.Joints()[1].state.position_rad, -0.5f, 25.0f / 65535.0f);
+  // The commands on the wire are 8-byte MIT frames holding those positions.
+  bus.AdvanceTo(t + 1000000);
+  hal::CanFrame frame;
+  int seen = 0;
+  while (motors.Receive(frame)) {
+    if (frame.id != 0x01) continue;
+    protocol::MitCommand command;
+    ASSERT_TRUE(protocol::DecodeMitCommand(frame, ranges, command));
+    EXPECT_NEAR(command.position_rad, 1.0f, 2.0f * 8.0f / 65535.0f);
+    EXPECT_NEAR(command.kp_Nm_per_rad, 50.0f, 500.0f / 4095.0f);
+    ++seen;
+  }
+  EXPECT_GE(seen, 4);
+}
+
+TEST(CentralCycle, NoHeapAfterStartUp) {
+  Rig rig;
+  rig.Run(5);  // start-up: the placeholder sizes its tables on its first call
+  wbc::testing::AllocationCounter counter;
+  for (int c = 0; c < 100; ++c) {
+    rig.t_ns += 1000000;
+    rig.robot.AdvanceTo(rig.t_ns);
+    rig.cycle.RunCycle();
+  }
+  EXPECT_EQ(counter.Count(), 0u);
+  EXPECT_EQ(rig.cycle.Statistics().send_failures, 0u);
 }
 
 }  // namespace

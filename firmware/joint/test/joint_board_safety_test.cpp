@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "firmware/joint/test/board_fixture.hpp"
+#include "tests/harness/allocation_counter.hpp"
 
 namespace wbc::firmware {
 namespace {
@@ -174,6 +175,24 @@ TEST(JointBoard, LimitsDampOrDisable) {
   s = loop.Sample();
   (void)loop.board.Tick(s, state, due);
   EXPECT_FLOAT_EQ(loop.board.DesiredTorqueNm(), c.torque_limit_Nm);
+}
+
+TEST(JointBoard, NoHeapInFramesAndTicks) {
+  ClosedLoop loop(Config(), {});
+  ASSERT_EQ(loop.board.Configure(loop.config), ConfigError::kNone);
+  hal::CanFrame frame;
+  const hal::JointCommand command = Hold(0.3f);
+  wbc::testing::AllocationCounter counter;
+  for (int i = 0; i < 2000; ++i) {
+    if (i % 10 == 0) {
+      (void)protocol::EncodeJointCommand(command, loop.counter, loop.config.command_id, frame);
+      loop.counter = static_cast<uint8_t>((loop.counter + 1) & 0xF);
+      loop.board.OnCommandFrame(frame);
+    }
+    loop.Tick();
+  }
+  EXPECT_EQ(counter.Count(), 0u);
+  EXPECT_EQ(loop.states_sent, 200);
 }
 
 }  // namespace
