@@ -1,4 +1,5 @@
 # Control code: pure computation on fixed-size types. No HAL, no OS calls,
 # no heap; every header here builds for the Cortex-M4 as well as the host.
 add_subdirectory(math)
+add_subdirectory(qp)
 add_subdirectory(joint)
