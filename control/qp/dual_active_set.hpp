@@ -23,11 +23,13 @@
 //   problems all reported kInfeasible, within the iteration bound.
 // - Steps are O(n^2) with the Householder/Givens updates of
 //   factor_updates.hpp, never a refactorisation. On random WBC shapes
-//   (control_qp_bench, x86-64, a loaded 2-core machine; see the README for
-//   the table) a cold solve of n = 110, 70 equalities, 150 rows takes ~145
-//   add/drop steps and ~1.8 ms CPU, 33x one Eigen LLT of H; a warm solve of
-//   the next tick re-adds ~40 rows, needs 0 further steps and takes
-//   ~0.9 ms, 16x the LLT. The warm cost is dominated by rebuilding
+//   (control_qp_bench, x86-64 host; table in docs/readme-qp.md) a cold
+//   solve of n = 110, 70 equalities, 150 rows takes 145 add/drop steps and
+//   1.39 ms CPU, 27x one Eigen LLT of H (51 us); a warm solve of the next
+//   tick re-adds 40 rows, needs 0 further steps and takes 0.56 ms, 11x the
+//   LLT. A profile of that warm solve (perf): 35% J'n products and the
+//   Householder reflections' own products, 20% applying reflections to J,
+//   9% inverting U, 7% the LLT. The warm cost is dominated by rebuilding
 //   J = U^-1 Q for a near-full active set (O(n^2 q) with q ~ n), which a
 //   dual LDL' method (DAQP) would also pay on every tick where H changes;
 //   the 3x-LLT aim of the issue is not met (see the README).
@@ -60,6 +62,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "control/qp/cost_factor.hpp"
 #include "control/qp/factor_updates.hpp"
 #include "control/qp/kkt_residuals.hpp"
 #include "control/qp/qp_problem.hpp"
@@ -290,56 +293,7 @@ Status Workspace<Cap>::CertifyInfeasible(const Problem<Cap>& p, int code) {
 
 template <class Cap>
 bool Workspace<Cap>::Factor(const Problem<Cap>& p, Scalar rho, Scalar* diag_scale) {
-  using std::abs;
-  using std::max;
-  using std::sqrt;
-  const Index n = n_;
-  auto F = F_.topLeftCorner(n, n);
-  Scalar scale = 0;
-  if (p.cost_form == CostForm::kHessian) {
-    // Eigen's in-place LLT on our storage (no copy, no heap), lower triangle.
-    for (Index j = 0; j < n; ++j) {
-      F.col(j).tail(n - j) = p.H.col(j).segment(j, n - j);
-      scale = max(scale, abs(p.H(j, j)));
-      F(j, j) += rho;
-    }
-    Eigen::Ref<Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>> F_ref(F);
-    Eigen::LLT<Eigen::Ref<Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>>, Eigen::Lower> llt(F_ref);
-    if (llt.info() != Eigen::Success) {
-      *diag_scale = scale;
-      return false;
-    }
-    // U = L': copy the strict lower triangle across.
-    for (Index j = 0; j < n; ++j) {
-      for (Index i = j + 1; i < n; ++i) {
-        F(j, i) = F(i, j);
-        F(i, j) = 0;
-      }
-    }
-  } else {
-    for (Index j = 0; j < n; ++j) {
-      F.col(j).head(j + 1) = p.R.col(j).head(j + 1);
-      F.col(j).tail(n - j - 1).setZero();
-      scale = max(scale, p.R.col(j).head(j + 1).squaredNorm());
-    }
-    if (rho > 0) {
-      const Scalar root = sqrt(rho);
-      for (Index j = 0; j < n; ++j) {
-        work_.head(n).setZero();
-        work_(j) = root;
-        internal::FoldRowIntoUpperFactor(F_, work_, n, static_cast<typename Cap::VectorN*>(nullptr), Scalar(0));
-      }
-    }
-  }
-  *diag_scale = scale;
-  // A pivot this small makes U^-1 meaningless: treat H as singular.
-  Scalar min_pivot = kInf;
-  for (Index j = 0; j < n; ++j) min_pivot = std::min(min_pivot, F(j, j) * F(j, j));
-  if (!(min_pivot > options_.singular_tolerance * max(scale + rho, std::numeric_limits<Scalar>::min()))) {
-    return false;
-  }
-  internal::InvertUpperTriangular(F_, J0_, n);
-  return J0_.topLeftCorner(n, n).allFinite();
+  return internal::FactorCost(p, n_, rho, options_.singular_tolerance, F_, J0_, work_, diag_scale);
 }
 
 template <class Cap>

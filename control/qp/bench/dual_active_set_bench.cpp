@@ -4,8 +4,8 @@
 // problems (the second with a perturbed g and b_eq) solved alternately, each
 // warm-started from the other's active set, as in a control loop.
 //   build/host/bench/control_qp_bench
-// Counters: iterations and warm_adds per solve, llt_floor_us, x_floor (the
-// solve time over the LLT time).
+// Counters: iterations and warm_adds per solve, llt_floor_us (median of 201
+// LLTs), x_floor (mean wall time of one solve over llt_floor_us).
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Cholesky>
@@ -77,6 +77,7 @@ void Solve(benchmark::State& state, bool warm, bool least_squares) {
   tick->workspace.Solve(tick->problem[1], options, tick->solution);
   long k = 0;
   long iterations = 0, warm_adds = 0;
+  const auto start = std::chrono::steady_clock::now();
   for (auto _ : state) {
     const wbc::qp::Status status = tick->workspace.Solve(tick->problem[k % 2], options, tick->solution);
     if (status != wbc::qp::Status::kOptimal) state.SkipWithError("not optimal");
@@ -88,8 +89,10 @@ void Solve(benchmark::State& state, bool warm, bool least_squares) {
   state.counters["warm_adds"] = static_cast<double>(warm_adds) / static_cast<double>(std::max(1L, k));
   state.counters["active"] = tick->solution.num_active;
   state.counters["llt_floor_us"] = floor_us;
-  state.counters["x_floor"] = benchmark::Counter(
-      static_cast<double>(k) * floor_us * 1e-6, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  const double elapsed_us =
+      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+  // Wall time of one solve over one LLT (both measured here, same thread).
+  state.counters["x_floor"] = elapsed_us / static_cast<double>(std::max(1L, k)) / floor_us;
 }
 
 void BM_Cold(benchmark::State& state) { Solve(state, false, false); }
