@@ -9,3 +9,4 @@ if(WBC_BAREMETAL)
 else()
   add_subdirectory(host)
 endif()
+add_subdirectory(default_robot)  # the default robot's generated model, every target

@@ -1,0 +1,15 @@
+# The wbc default robot: URDF (default_robot.urdf), robot configuration
+# (robot.yaml) and the model generated from both (generated/, checked in so
+# the cross targets build it without running the generator; a host test in
+# codegen/ proves it equals fresh output).
+add_library(wbc_default_robot_model INTERFACE)
+add_library(wbc::default_robot_model ALIAS wbc_default_robot_model)
+target_link_libraries(wbc_default_robot_model INTERFACE wbc::model_fixed)
+
+# The generated model on the target: float and double against values the
+# generic model computed on the host (test/expected_leg_values.hpp; the host
+# test codegen_default_robot_expected_test proves they are current).
+wbc_add_gtest(default_robot_model_test SOURCES test/default_robot_model_test.cpp
+              LIBS wbc::default_robot_model)
+wbc_add_selftest_image(default_robot_model_selftest SOURCES test/default_robot_model_selftest.cpp
+                       LIBS wbc::default_robot_model)

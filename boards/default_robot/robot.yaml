@@ -1,0 +1,167 @@
+# Robot configuration of the wbc default robot (schema: docs/readme-codegen.md).
+# What the URDF (default_robot.urdf) does not say: the frames the controller
+# uses, joint groups, and per-joint actuator data. Read by wbc-codegen; the
+# top-level sections `can` and `rates` belong to the HAL and the firmware and
+# are skipped by the generator.
+schema_version: 1
+robot: default_robot
+base:
+  link: pelvis
+  floating: true
+
+frames:
+  # Soles: origin at the sole centre on the ground, z up; corners of the
+  # 0.24 m x 0.12 m foot box.
+  - name: l_sole
+    link: l_sole
+    role: sole
+    contact_points: [[0.12, 0.06, 0.0], [0.12, -0.06, 0.0], [-0.12, -0.06, 0.0], [-0.12, 0.06, 0.0]]
+  - name: r_sole
+    link: r_sole
+    role: sole
+    contact_points: [[0.12, 0.06, 0.0], [0.12, -0.06, 0.0], [-0.12, -0.06, 0.0], [-0.12, 0.06, 0.0]]
+  - name: l_hand
+    link: l_palm
+    role: hand
+  - name: r_hand
+    link: r_palm
+    role: hand
+  - name: torso
+    link: torso
+    role: torso
+  - name: head
+    link: head
+    role: head
+  - name: imu
+    link: imu
+    role: imu
+
+joint_groups:
+  left_leg: [l_hip_yaw, l_hip_roll, l_hip_pitch, l_knee_pitch, l_ankle_pitch, l_ankle_roll]
+  right_leg: [r_hip_yaw, r_hip_roll, r_hip_pitch, r_knee_pitch, r_ankle_pitch, r_ankle_roll]
+  waist: [waist_yaw, waist_pitch]
+  left_arm: [l_shoulder_pitch, l_shoulder_roll, l_shoulder_yaw, l_elbow_pitch, l_wrist_yaw, l_wrist_pitch, l_wrist_roll]
+  right_arm: [r_shoulder_pitch, r_shoulder_roll, r_shoulder_yaw, r_elbow_pitch, r_wrist_yaw, r_wrist_pitch, r_wrist_roll]
+  neck: [neck_yaw, neck_pitch]
+
+# gear_ratio: motor turns per joint turn; rotor_inertia: kg m^2 at the motor;
+# spring_stiffness: N m/rad of the series-elastic spring (legs), 0 = rigid;
+# torque_limit: N m, overrides the URDF effort limit where given.
+actuators:
+  l_hip_yaw: {gear_ratio: 100, rotor_inertia: 0.00012, spring_stiffness: 2500}
+  l_hip_roll: {gear_ratio: 160, rotor_inertia: 0.0002, spring_stiffness: 4000}
+  l_hip_pitch: {gear_ratio: 160, rotor_inertia: 0.0002, spring_stiffness: 4000}
+  l_knee_pitch: {gear_ratio: 160, rotor_inertia: 0.0002, spring_stiffness: 5000}
+  l_ankle_pitch: {gear_ratio: 120, rotor_inertia: 0.00015, spring_stiffness: 3000}
+  l_ankle_roll: {gear_ratio: 120, rotor_inertia: 0.00015, spring_stiffness: 3000}
+  r_hip_yaw: {gear_ratio: 100, rotor_inertia: 0.00012, spring_stiffness: 2500}
+  r_hip_roll: {gear_ratio: 160, rotor_inertia: 0.0002, spring_stiffness: 4000}
+  r_hip_pitch: {gear_ratio: 160, rotor_inertia: 0.0002, spring_stiffness: 4000}
+  r_knee_pitch: {gear_ratio: 160, rotor_inertia: 0.0002, spring_stiffness: 5000}
+  r_ankle_pitch: {gear_ratio: 120, rotor_inertia: 0.00015, spring_stiffness: 3000}
+  r_ankle_roll: {gear_ratio: 120, rotor_inertia: 0.00015, spring_stiffness: 3000}
+  waist_yaw: {gear_ratio: 120, rotor_inertia: 1.0e-4}
+  waist_pitch: {gear_ratio: 160, rotor_inertia: 1.5e-4}
+  l_shoulder_pitch: {gear_ratio: 120, rotor_inertia: 8e-05}
+  l_shoulder_roll: {gear_ratio: 120, rotor_inertia: 8e-05}
+  l_shoulder_yaw: {gear_ratio: 100, rotor_inertia: 6e-05}
+  l_elbow_pitch: {gear_ratio: 100, rotor_inertia: 6e-05}
+  l_wrist_yaw: {gear_ratio: 80, rotor_inertia: 3e-05}
+  l_wrist_pitch: {gear_ratio: 80, rotor_inertia: 3e-05}
+  l_wrist_roll: {gear_ratio: 80, rotor_inertia: 3e-05}
+  r_shoulder_pitch: {gear_ratio: 120, rotor_inertia: 8e-05}
+  r_shoulder_roll: {gear_ratio: 120, rotor_inertia: 8e-05}
+  r_shoulder_yaw: {gear_ratio: 100, rotor_inertia: 6e-05}
+  r_elbow_pitch: {gear_ratio: 100, rotor_inertia: 6e-05}
+  r_wrist_yaw: {gear_ratio: 80, rotor_inertia: 3e-05}
+  r_wrist_pitch: {gear_ratio: 80, rotor_inertia: 3e-05}
+  r_wrist_roll: {gear_ratio: 80, rotor_inertia: 3e-05}
+  neck_yaw: {gear_ratio: 80, rotor_inertia: 2.0e-5, torque_limit: 8}
+  neck_pitch: {gear_ratio: 80, rotor_inertia: 2.0e-5, torque_limit: 8}
+
+# CAN layout of the joint boards (schema: docs/readme-hal.md, read by
+# firmware/protocol/can_config_yaml.cpp; skipped by wbc-codegen). Native
+# protocol: CAN FD, 12-byte frames, bit-rate switch; one command from the
+# central and one state reply per joint per period. Each leg has two buses
+# (hip; knee and ankle) at 1 kHz, waist and neck share one at 1 kHz, each arm
+# has one at 500 Hz; all 1 Mbit/s arbitration, 5 Mbit/s data. The schedule
+# check (Davis et al. 2007) refuses a bus above utilization_limit or any frame
+# past its period: one bus per leg at 1 kHz (64 % load at 8 Mbit/s data)
+# fails it, because the last reply's worst case exceeds 1 ms.
+can:
+  format: native
+  utilization_limit: 0.75
+  board_period_us: 100
+  buses:
+    - name: can0
+      nominal_bitrate: 1000000
+      data_bitrate: 5000000
+      rate_hz: 1000
+      send_jitter_us: 20
+      joints:
+        - {name: l_hip_yaw, command_id: 0x101, state_id: 0x181}
+        - {name: l_hip_roll, command_id: 0x102, state_id: 0x182}
+        - {name: l_hip_pitch, command_id: 0x103, state_id: 0x183}
+    - name: can1
+      nominal_bitrate: 1000000
+      data_bitrate: 5000000
+      rate_hz: 1000
+      send_jitter_us: 20
+      joints:
+        - {name: l_knee_pitch, command_id: 0x101, state_id: 0x181}
+        - {name: l_ankle_pitch, command_id: 0x102, state_id: 0x182}
+        - {name: l_ankle_roll, command_id: 0x103, state_id: 0x183}
+    - name: can2
+      nominal_bitrate: 1000000
+      data_bitrate: 5000000
+      rate_hz: 1000
+      send_jitter_us: 20
+      joints:
+        - {name: r_hip_yaw, command_id: 0x101, state_id: 0x181}
+        - {name: r_hip_roll, command_id: 0x102, state_id: 0x182}
+        - {name: r_hip_pitch, command_id: 0x103, state_id: 0x183}
+    - name: can3
+      nominal_bitrate: 1000000
+      data_bitrate: 5000000
+      rate_hz: 1000
+      send_jitter_us: 20
+      joints:
+        - {name: r_knee_pitch, command_id: 0x101, state_id: 0x181}
+        - {name: r_ankle_pitch, command_id: 0x102, state_id: 0x182}
+        - {name: r_ankle_roll, command_id: 0x103, state_id: 0x183}
+    - name: can4
+      nominal_bitrate: 1000000
+      data_bitrate: 5000000
+      rate_hz: 1000
+      send_jitter_us: 20
+      joints:
+        - {name: waist_yaw, command_id: 0x101, state_id: 0x181}
+        - {name: waist_pitch, command_id: 0x102, state_id: 0x182}
+        - {name: neck_yaw, command_id: 0x103, state_id: 0x183}
+        - {name: neck_pitch, command_id: 0x104, state_id: 0x184}
+    - name: can5
+      nominal_bitrate: 1000000
+      data_bitrate: 5000000
+      rate_hz: 500
+      send_jitter_us: 20
+      joints:
+        - {name: l_shoulder_pitch, command_id: 0x101, state_id: 0x181}
+        - {name: l_shoulder_roll, command_id: 0x102, state_id: 0x182}
+        - {name: l_shoulder_yaw, command_id: 0x103, state_id: 0x183}
+        - {name: l_elbow_pitch, command_id: 0x104, state_id: 0x184}
+        - {name: l_wrist_yaw, command_id: 0x105, state_id: 0x185}
+        - {name: l_wrist_pitch, command_id: 0x106, state_id: 0x186}
+        - {name: l_wrist_roll, command_id: 0x107, state_id: 0x187}
+    - name: can6
+      nominal_bitrate: 1000000
+      data_bitrate: 5000000
+      rate_hz: 500
+      send_jitter_us: 20
+      joints:
+        - {name: r_shoulder_pitch, command_id: 0x101, state_id: 0x181}
+        - {name: r_shoulder_roll, command_id: 0x102, state_id: 0x182}
+        - {name: r_shoulder_yaw, command_id: 0x103, state_id: 0x183}
+        - {name: r_elbow_pitch, command_id: 0x104, state_id: 0x184}
+        - {name: r_wrist_yaw, command_id: 0x105, state_id: 0x185}
+        - {name: r_wrist_pitch, command_id: 0x106, state_id: 0x186}
+        - {name: r_wrist_roll, command_id: 0x107, state_id: 0x187}
