@@ -65,6 +65,23 @@ TEST(DualActiveSet, RandomFeasibleWbcProblemsMeetKkt) {
   EXPECT_GT(total_active, 10 * kRandomProblems);
 }
 
+TEST(DualActiveSet, KktCheckRejectsAPerturbedAnswer) {
+  // The KKT tolerance above means something only if a wrong answer fails it.
+  auto f = std::make_unique<Fixture>();
+  std::mt19937_64 rng(5);
+  testing::FillFeasible(testing::RandomShape{}, rng, f->problem);
+  ASSERT_EQ(f->workspace.Solve(f->problem, f->options, f->solution), Status::kOptimal);
+  ASSERT_LT(f->Kkt().Max(), 1e-8);
+  f->solution.x(0) += 1e-4;
+  EXPECT_GT(f->Kkt().Max(), 1e-8);
+  f->solution.x(0) -= 1e-4;
+  int bound = 0;
+  while (bound < f->problem.num_vars && f->solution.z_bounds(bound) == 0.0) ++bound;
+  ASSERT_LT(bound, f->problem.num_vars) << "no active bound to flip";
+  f->solution.z_bounds(bound) = -f->solution.z_bounds(bound);
+  EXPECT_GT(f->Kkt().Max(), 1e-8);
+}
+
 TEST(DualActiveSet, RandomInfeasibleProblemsAreReportedInfeasible) {
   auto f = std::make_unique<Fixture>();
   for (int seed = 0; seed < kRandomProblems / 4; ++seed) {
