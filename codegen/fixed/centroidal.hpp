@@ -38,7 +38,7 @@ void CentroidalMomentumMatrix(Data<Model, S>& d, const ConfigVector<Model, S>& q
   for (int i = 1; i < Model::kNumBodies; ++i) {
     const BodyData& b = Model::kBodies[i];
     A.col(kB + b.joint_index) += detail::C<S>(b.multiplier) *
-                                 about_com(detail::CompositeTimes(d, i, detail::MotionAxisWorld(d, i)));
+                                 about_com(detail::CompositeTimes(d, i, d.S_W[i]));
   }
   if constexpr (Model::kFloatingBase) {
     const Eigen::Matrix<S, 6, 6> X = detail::BaseAxesWorld(d);

@@ -12,6 +12,20 @@ namespace wbc::model {
 
 namespace detail {
 
+/// Joint i's motion axis about the world origin: [linear; angular].
+template <class Model, typename S>
+Vector6<S> MotionAxisWorld(const Data<Model, S>& d, int i) {
+  Vector6<S> s;
+  if (Model::kBodies[i].type == JointType::kRevolute) {
+    s.template head<3>() = d.p_WB[i].cross(d.axis_W[i]);
+    s.template tail<3>() = d.axis_W[i];
+  } else {
+    s.template head<3>() = d.axis_W[i];
+    s.template tail<3>().setZero();
+  }
+  return s;
+}
+
 /// After ForwardKinematics: composite inertias of every subtree (m_c, h_c,
 /// I_c) about the world origin, in world axes.
 template <class Model, typename S>
@@ -25,26 +39,13 @@ void CompositeInertiasWorld(Data<Model, S>& d) {
     d.h_c[i] = m * c_W;
     d.I_c[i] = d.R_WB[i] * Inertia<S>(b.I_Cm) * d.R_WB[i].transpose() + m * PointInertia<S>(c_W);
   }
+  for (int i = 1; i < Model::kNumBodies; ++i) d.S_W[i] = MotionAxisWorld(d, i);
   for (int i = Model::kNumBodies - 1; i > 0; --i) {
     const int p = Model::kBodies[i].parent;
     d.m_c[p] += d.m_c[i];
     d.h_c[p] += d.h_c[i];
     d.I_c[p] += d.I_c[i];
   }
-}
-
-/// Joint i's motion axis about the world origin: [linear; angular].
-template <class Model, typename S>
-Vector6<S> MotionAxisWorld(const Data<Model, S>& d, int i) {
-  Vector6<S> s;
-  if (Model::kBodies[i].type == JointType::kRevolute) {
-    s.template head<3>() = d.p_WB[i].cross(d.axis_W[i]);
-    s.template tail<3>() = d.axis_W[i];
-  } else {
-    s.template head<3>() = d.axis_W[i];
-    s.template tail<3>().setZero();
-  }
-  return s;
 }
 
 /// Composite inertia of subtree i times a motion s (about the world origin).
@@ -78,28 +79,32 @@ void MassMatrix(Data<Model, S>& d, const ConfigVector<Model, S>& q, MassMatrixTy
   ForwardKinematics(d, q);
   detail::CompositeInertiasWorld(d);
   M.setZero();
-  [[maybe_unused]] Eigen::Matrix<S, 6, 6> base_axes;
-  if constexpr (Model::kFloatingBase) base_axes = detail::BaseAxesWorld(d);
   for (int i = Model::kNumBodies - 1; i > 0; --i) {
     const BodyData& bi = Model::kBodies[i];
-    const Vector6<S> F = detail::CompositeTimes(d, i, detail::MotionAxisWorld(d, i));
+    const Vector6<S> F = detail::CompositeTimes(d, i, d.S_W[i]);
     const int ci = kB + bi.joint_index;
     const S mi = detail::C<S>(bi.multiplier);
-    M(ci, ci) += mi * mi * detail::MotionAxisWorld(d, i).dot(F);
+    M(ci, ci) += mi * mi * d.S_W[i].dot(F);
     for (int j = bi.parent; j > 0; j = Model::kBodies[j].parent) {
       const BodyData& bj = Model::kBodies[j];
       const int cj = kB + bj.joint_index;
-      const S value = mi * detail::C<S>(bj.multiplier) * detail::MotionAxisWorld(d, j).dot(F);
+      const S value = mi * detail::C<S>(bj.multiplier) * d.S_W[j].dot(F);
       M(ci, cj) += value;
       M(cj, ci) += value;
     }
     if constexpr (Model::kFloatingBase) {
-      const Vector6<S> column = mi * (base_axes.transpose() * F);
+      // The base twist's columns: F moved to the base origin, in base axes.
+      const auto& R = d.R_WB[0];
+      const Eigen::Matrix<S, 3, 1> f = F.template head<3>();
+      Vector6<S> column;
+      column.template head<3>() = mi * (R.transpose() * f);
+      column.template tail<3>() = mi * (R.transpose() * (F.template tail<3>() - d.p_WB[0].cross(f)));
       M.template block<6, 1>(0, ci) += column;
       M.template block<1, 6>(ci, 0) += column.transpose();
     }
   }
   if constexpr (Model::kFloatingBase) {
+    const Eigen::Matrix<S, 6, 6> base_axes = detail::BaseAxesWorld(d);
     for (int k = 0; k < 6; ++k) {
       M.template block<6, 1>(0, k) =
           base_axes.transpose() * detail::CompositeTimes(d, 0, base_axes.col(k).eval());

@@ -10,8 +10,10 @@
 
 namespace wbc::model {
 
+/// Each body's placement in its parent at q (R_PB, p_PB, q_body) and the
+/// base pose in the world: all that the body-frame recursions (RNEA) need.
 template <class Model, typename S>
-void ForwardKinematics(Data<Model, S>& d, const ConfigVector<Model, S>& q) {
+void JointPlacements(Data<Model, S>& d, const ConfigVector<Model, S>& q) {
   using Mat3 = Eigen::Matrix<S, 3, 3>;
   using detail::C;
   constexpr int kBaseQ = Model::kFloatingBase ? 7 : 0;
@@ -32,25 +34,64 @@ void ForwardKinematics(Data<Model, S>& d, const ConfigVector<Model, S>& q) {
     const BodyData& b = Model::kBodies[i];
     const S qi = C<S>(b.multiplier) * q(kBaseQ + b.joint_index) + C<S>(b.offset);
     d.q_body[i] = qi;
-    const Mat3 R_PJ = detail::Mat<S>(b.R_PJ);
-    const Eigen::Matrix<S, 3, 1> axis = detail::Vec<S>(b.axis);
+    Mat3& R = d.R_PB[i];
     if (b.type == JointType::kRevolute) {
-      // Rodrigues: R = 1 + sin(q) [a] + (1 - cos(q)) [a]^2.
       using std::cos;
       using std::sin;
-      const S s = sin(qi), c1 = S(1) - cos(qi);
-      Mat3 K;
-      K << S(0), -axis.z(), axis.y(), axis.z(), S(0), -axis.x(), -axis.y(), axis.x(), S(0);
-      d.R_PB[i] = R_PJ * (Mat3::Identity() + s * K + c1 * (K * K));
+      const S c = cos(qi), s = sin(qi);
+      if (b.axis_index >= 0) {
+        // About +-e_k: column k stays, the other two turn in their plane.
+        const int k = b.axis_index, i1 = (k + 1) % 3, i2 = (k + 2) % 3;
+        const S ss = C<S>(b.axis_sign) * s;
+        if (b.R_PJ_is_identity) {
+          R.setIdentity();
+          R(i1, i1) = c;
+          R(i1, i2) = -ss;
+          R(i2, i1) = ss;
+          R(i2, i2) = c;
+        } else {
+          const Mat3 A = detail::Mat<S>(b.R_PJ);
+          R.col(k) = A.col(k);
+          R.col(i1) = c * A.col(i1) + ss * A.col(i2);
+          R.col(i2) = c * A.col(i2) - ss * A.col(i1);
+        }
+      } else {
+        // Rodrigues: R = cos(q) 1 + sin(q) [a] + (1 - cos(q)) a a^T.
+        const Eigen::Matrix<S, 3, 1> a = detail::Vec<S>(b.axis);
+        Mat3 K;
+        K << S(0), -a.z(), a.y(), a.z(), S(0), -a.x(), -a.y(), a.x(), S(0);
+        const Mat3 Rj = c * Mat3::Identity() + s * K + (S(1) - c) * (a * a.transpose());
+        R = b.R_PJ_is_identity ? Rj : (detail::Mat<S>(b.R_PJ) * Rj).eval();
+      }
       d.p_PB[i] = detail::Vec<S>(b.p_PJ);
     } else {
-      d.R_PB[i] = R_PJ;
-      d.p_PB[i] = detail::Vec<S>(b.p_PJ) + R_PJ * (axis * qi);
+      R = detail::Mat<S>(b.R_PJ);
+      d.p_PB[i] = detail::Vec<S>(b.p_PJ) + R * (detail::Vec<S>(b.axis) * qi);
     }
-    d.R_WB[i] = d.R_WB[b.parent] * d.R_PB[i];
-    d.p_WB[i] = d.R_WB[b.parent] * d.p_PB[i] + d.p_WB[b.parent];
-    d.axis_W[i] = d.R_WB[i] * axis;
   }
+}
+
+/// After JointPlacements: every body's pose and joint axis in the world.
+template <class Model, typename S>
+void WorldPlacements(Data<Model, S>& d) {
+  for (int i = 1; i < Model::kNumBodies; ++i) {
+    const BodyData& b = Model::kBodies[i];
+    d.R_WB[i].noalias() = d.R_WB[b.parent] * d.R_PB[i];
+    d.p_WB[i].noalias() = d.R_WB[b.parent] * d.p_PB[i];
+    d.p_WB[i] += d.p_WB[b.parent];
+    if (b.axis_index >= 0) {
+      d.axis_W[i] = detail::C<S>(b.axis_sign) * d.R_WB[i].col(b.axis_index);
+    } else {
+      d.axis_W[i].noalias() = d.R_WB[i] * detail::Vec<S>(b.axis);
+    }
+  }
+}
+
+/// All body poses in the world (and in their parents).
+template <class Model, typename S>
+void ForwardKinematics(Data<Model, S>& d, const ConfigVector<Model, S>& q) {
+  JointPlacements(d, q);
+  WorldPlacements(d);
 }
 
 /// Pose of a frame in the world; needs ForwardKinematics first.
@@ -66,7 +107,7 @@ void FramePose(const Data<Model, S>& d, int frame, Eigen::Matrix<S, 3, 3>& R_WF,
 
 namespace wbc::model {
 
-/// After ForwardKinematics: body spatial velocities (v, w) and accelerations
+/// After JointPlacements (or ForwardKinematics): body spatial velocities (v, w) and accelerations
 /// (a, alpha), each in its body frame, from the generalised velocity and
 /// acceleration. with_gravity adds the base acceleration +g_up (the RNEA way
 /// to include gravity); a == nullptr means zero acceleration.

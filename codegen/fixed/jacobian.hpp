@@ -59,7 +59,7 @@ template <class Model, typename S>
 void FrameVelocityAndBias(Data<Model, S>& d, const ConfigVector<Model, S>& q,
                           const TangentVector<Model, S>& v, int frame, Vector6<S>& velocity,
                           Vector6<S>& bias) {
-  ForwardKinematics(d, q);
+  ForwardKinematics(d, q);  // PointMotion needs R_WB of the frame's body
   ForwardVelocities(d, v, nullptr, /*with_gravity=*/false);
   const FrameData& f = Model::kFrames[frame];
   detail::PointMotion(d, f.body, detail::Vec<S>(f.p_BF), velocity, bias);

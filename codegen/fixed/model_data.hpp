@@ -26,11 +26,16 @@ struct BodyData {
   double multiplier;   // q_body = multiplier * q[joint_index] + offset (1, 0 unless mimic)
   double offset;
   double axis[3];      // unit joint axis in the joint (= body) frame
+  int axis_index;      // k when axis = axis_sign * e_k (the common case, cheaper), else -1
+  double axis_sign;
+  bool R_PJ_is_identity;
   double R_PJ[9];      // joint frame in the parent body frame at q = 0, row-major
   double p_PJ[3];
   double mass;
   double p_BCm[3];     // centre of mass in the body frame
   double I_Cm[6];      // rotational inertia about the CoM, body axes: xx yy zz xy xz yz
+  double h_B[3];       // first moment mass * p_BCm (precomputed for the recursions)
+  double I_Bo[6];      // rotational inertia about the body origin, body axes
 };
 
 struct FrameData {
@@ -74,6 +79,7 @@ struct Data {
   std::array<Mat3, kN> R_PB, R_WB;
   std::array<Vec3, kN> p_PB, p_WB;
   std::array<Vec3, kN> axis_W;  // joint axis in the world
+  std::array<Eigen::Matrix<S, 6, 1>, kN> S_W;  // joint motion axis about the world origin
   // Velocities and accelerations, body frame; spatial forces, body frame.
   std::array<S, kN> qd_body{}, qdd_body{};
   std::array<Vec3, kN> v, w, a, alpha, f, n;

@@ -11,7 +11,7 @@ namespace wbc::model {
 namespace detail {
 
 /// Body forces from the velocities and accelerations in d, then the
-/// backward pass into tau. Needs ForwardKinematics and ForwardVelocities.
+/// backward pass into tau. Needs JointPlacements and ForwardVelocities.
 template <class Model, typename S>
 void RneaBackward(Data<Model, S>& d, TangentVector<Model, S>& tau) {
   using Vec3 = Eigen::Matrix<S, 3, 1>;
@@ -19,8 +19,8 @@ void RneaBackward(Data<Model, S>& d, TangentVector<Model, S>& tau) {
   for (int i = 0; i < Model::kNumBodies; ++i) {
     const BodyData& b = Model::kBodies[i];
     const S m = C<S>(b.mass);
-    const Vec3 h = m * Vec<S>(b.p_BCm);  // first moment
-    const Eigen::Matrix<S, 3, 3> I_o = Inertia<S>(b.I_Cm) + m * PointInertia<S>(Vec<S>(b.p_BCm));
+    const Vec3 h = Vec<S>(b.h_B);  // first moment m c
+    const Eigen::Matrix<S, 3, 3> I_o = Inertia<S>(b.I_Bo);
     const Vec3 &v = d.v[i], &w = d.w[i];
     // Momentum [m v - h x w; h x v + I_o w] and its rate of change.
     const Vec3 pl = m * v - h.cross(w);
@@ -31,8 +31,8 @@ void RneaBackward(Data<Model, S>& d, TangentVector<Model, S>& tau) {
   tau.setZero();
   for (int i = Model::kNumBodies - 1; i > 0; --i) {
     const BodyData& b = Model::kBodies[i];
-    const Vec3 axis = Vec<S>(b.axis);
-    const S t = b.type == JointType::kRevolute ? axis.dot(d.n[i]) : axis.dot(d.f[i]);
+    const Vec3& load = b.type == JointType::kRevolute ? d.n[i] : d.f[i];
+    const S t = b.axis_index >= 0 ? C<S>(b.axis_sign) * load(b.axis_index) : Vec<S>(b.axis).dot(load);
     tau(kB + b.joint_index) += C<S>(b.multiplier) * t;
     const Vec3 f_P = d.R_PB[i] * d.f[i];
     d.f[b.parent] += f_P;
@@ -50,7 +50,7 @@ template <class Model, typename S>
 void InverseDynamics(Data<Model, S>& d, const ConfigVector<Model, S>& q,
                      const TangentVector<Model, S>& v, const TangentVector<Model, S>& a,
                      TangentVector<Model, S>& tau) {
-  ForwardKinematics(d, q);
+  JointPlacements(d, q);
   ForwardVelocities(d, v, &a, /*with_gravity=*/true);
   detail::RneaBackward(d, tau);
 }
@@ -59,7 +59,7 @@ void InverseDynamics(Data<Model, S>& d, const ConfigVector<Model, S>& q,
 template <class Model, typename S>
 void NonlinearEffects(Data<Model, S>& d, const ConfigVector<Model, S>& q,
                       const TangentVector<Model, S>& v, TangentVector<Model, S>& h) {
-  ForwardKinematics(d, q);
+  JointPlacements(d, q);
   ForwardVelocities(d, v, nullptr, /*with_gravity=*/true);
   detail::RneaBackward(d, h);
 }
@@ -68,7 +68,7 @@ void NonlinearEffects(Data<Model, S>& d, const ConfigVector<Model, S>& q,
 template <class Model, typename S>
 void GravityTorques(Data<Model, S>& d, const ConfigVector<Model, S>& q,
                     TangentVector<Model, S>& g) {
-  ForwardKinematics(d, q);
+  JointPlacements(d, q);
   ForwardVelocities(d, TangentVector<Model, S>::Zero().eval(), nullptr, /*with_gravity=*/true);
   detail::RneaBackward(d, g);
 }

@@ -1,5 +1,6 @@
 #include "codegen/generator/emit_cpp.hpp"
 
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <set>
@@ -114,19 +115,37 @@ std::string EmitModelHeader(const RobotModel& model, const EmitOptions& o) {
       << "  static constexpr int kNumFrames = " << nf << ";\n"
       << "  static constexpr double kTotalMass = " << Num(model.total_mass()) << ";\n\n";
 
-  out << "  // name, parent, joint type, joint index, mimic multiplier, offset, axis, R_PJ, p_PJ,\n"
-      << "  // mass, CoM, inertia about the CoM (xx yy zz xy xz yz)\n"
+  out << "  // name, parent, joint type, joint index, mimic multiplier, offset,\n"
+      << "  // axis, axis index (axis = sign e_k) or -1, sign, R_PJ is identity, R_PJ, p_PJ,\n"
+      << "  // mass, CoM, inertia about the CoM (xx yy zz xy xz yz),\n"
+      << "  // first moment m CoM, inertia about the body origin\n"
       << "  static constexpr std::array<wbc::model::BodyData, kNumBodies> kBodies = {{\n";
   for (int i = 0; i < nb; ++i) {
     const Body& b = model.bodies[static_cast<size_t>(i)];
     const char* type = i == 0 ? "kBase" : b.type == JointType::kPrismatic ? "kPrismatic" : "kRevolute";
     const Eigen::Matrix3d& I = b.I_Cm_B;
+    int axis_index = -1;
+    double axis_sign = 1.0;
+    for (int k = 0; k < 3; ++k) {
+      if (std::abs(std::abs(b.axis(k)) - 1.0) < 1e-15) {
+        axis_index = k;
+        axis_sign = b.axis(k) > 0 ? 1.0 : -1.0;
+      }
+    }
+    const bool identity = b.X_PJ.R.isIdentity(0.0);
+    const Eigen::Vector3d h = b.mass * b.p_BCm;
+    const Eigen::Matrix3d I_o =
+        I + b.mass * (b.p_BCm.squaredNorm() * Eigen::Matrix3d::Identity() - b.p_BCm * b.p_BCm.transpose());
+    auto sym = [](const Eigen::Matrix3d& M) {
+      return "{" + Num(M(0, 0)) + ", " + Num(M(1, 1)) + ", " + Num(M(2, 2)) + ", " + Num(M(0, 1)) +
+             ", " + Num(M(0, 2)) + ", " + Num(M(1, 2)) + "}";
+    };
     out << "      {" << Str(b.name) << ", " << b.parent << ", wbc::model::JointType::" << type
         << ", " << b.joint_index << ", " << Num(b.multiplier) << ", " << Num(b.offset) << ",\n"
-        << "       " << Vec(b.axis) << ", " << Mat(b.X_PJ.R) << ", " << Vec(b.X_PJ.p) << ",\n"
-        << "       " << Num(b.mass) << ", " << Vec(b.p_BCm) << ", {" << Num(I(0, 0)) << ", "
-        << Num(I(1, 1)) << ", " << Num(I(2, 2)) << ", " << Num(I(0, 1)) << ", " << Num(I(0, 2))
-        << ", " << Num(I(1, 2)) << "}},  // " << i << "\n";
+        << "       " << Vec(b.axis) << ", " << axis_index << ", " << Num(axis_sign) << ", "
+        << (identity ? "true" : "false") << ", " << Mat(b.X_PJ.R) << ", " << Vec(b.X_PJ.p) << ",\n"
+        << "       " << Num(b.mass) << ", " << Vec(b.p_BCm) << ", " << sym(I) << ",\n"
+        << "       " << Vec(h) << ", " << sym(I_o) << "},  // " << i << "\n";
   }
   out << "  }};\n\n";
 
