@@ -48,8 +48,11 @@ if(WBC_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
 endif()
 
+# ccache with the source tree as base directory: paths inside it are hashed
+# relative, so a fresh clone in another folder (CI) reuses the cache.
 find_program(WBC_CCACHE ccache)
 if(WBC_CCACHE)
-  set(CMAKE_C_COMPILER_LAUNCHER "${WBC_CCACHE}")
-  set(CMAKE_CXX_COMPILER_LAUNCHER "${WBC_CCACHE}")
+  set(WBC_CCACHE_LAUNCHER "${CMAKE_COMMAND}" -E env "CCACHE_BASEDIR=${CMAKE_SOURCE_DIR}" "${WBC_CCACHE}")
+  set(CMAKE_C_COMPILER_LAUNCHER ${WBC_CCACHE_LAUNCHER})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${WBC_CCACHE_LAUNCHER})
 endif()

@@ -5,15 +5,29 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bin=build/host/bin
+robot=boards/default_robot
 
 if [[ -x "$bin/wbc-sim" ]]; then
-  exec "$bin/wbc-sim" --robot boards/default_robot/robot.yaml
+  exec "$bin/wbc-sim" --config "$robot/robot.yaml"
 fi
 
-echo "make demo: the host simulator (wbc-sim) is not built yet; it is the subject of a later issue."
-echo "make demo: running what exists instead: the foundation self-checks on host and Cortex-M4."
+cat <<TXT
+make demo: the host simulator (wbc-sim) does not exist yet (a later issue), so this
+           is not yet a simulation of the robot. What runs instead:
+  1. wbc-codegen: the default robot's joint order, from its URDF and robot.yaml;
+  2. wbc-qp: one Maros-Meszaros problem through the in-house QP solver (when ../shared is there);
+  3. wbc-central: the central firmware's real-time loop for 2 s against a virtual
+     robot (virtual joint boards on the virtual CAN bus), with the PLACEHOLDER
+     controller that stands in until the whole-body controller lands.
+TXT
 echo
-build/host/tests/control_math_so3_test --gtest_brief=1
-if [[ -x build/cortex-m4/tests/control_math_so3_selftest.elf ]] || { cmake --preset cortex-m4 >/dev/null && cmake --build --preset cortex-m4 >/dev/null; }; then
-  scripts/qemu-m4.sh build/cortex-m4/tests/control_math_so3_selftest.elf
+"$bin/wbc-codegen" joints --urdf "$robot/default_robot.urdf" --config "$robot/robot.yaml"
+echo
+mm=../shared/qp/maros_meszaros/CVXQP1_S.QPS
+if [[ -f "$mm" ]]; then
+  "$bin/wbc-qp" "$mm" | head -c 600
+  echo
+  echo
 fi
+# --no-mlock: a demo need not pin memory; the loop says when it misses deadlines.
+"$bin/wbc-central" --config "$robot/robot.yaml" --cycles 2000 --no-mlock
