@@ -3,3 +3,6 @@
 add_subdirectory(math)
 add_subdirectory(qp)
 add_subdirectory(joint)
+add_subdirectory(ik)
+add_subdirectory(dcm)
+add_subdirectory(behaviour)
