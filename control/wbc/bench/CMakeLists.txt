@@ -1,0 +1,1 @@
+# benchmark: see wbc_tick_benchmark

@@ -1,0 +1,200 @@
+#pragma once
+// Contact force parameterisations and their constraints, in the sole frame
+// (z = contact normal). A contact's variables ρ give its wrench at the sole
+// origin, sole axes, as w_local = L ρ (LocalWrenchMap):
+//   kSurface  ρ = [f; m] itself (Feng III: a 6-D contact wrench),
+//   kPoints   ρ = corner forces f_i, w = Σ [f_i; p_i × f_i],
+//   kPyramid  ρ = generator magnitudes, f_i = Σ_k β_ik ρ_ik (Hopkins (11)),
+// and the world-aligned wrench at the sole origin is blockdiag(R_WF, R_WF) w_local.
+// Free functions over fixed-size blocks; no heap.
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "control/wbc/controller_config.hpp"
+
+namespace wbc::whole_body {
+
+/// The most variables one contact can have (4 generators per corner).
+inline constexpr int kMaxContactVars = 4 * kMaxCorners;
+using LocalWrenchMatrix = Eigen::Matrix<double, 6, kMaxContactVars>;
+
+constexpr int ContactNumVars(const ContactConfig& c) {
+  switch (c.model) {
+    case ContactModel::kSurface: return 6;
+    case ContactModel::kPoints: return 3 * c.num_corners;
+    case ContactModel::kPyramid: return 4 * c.num_corners;
+  }
+  return 0;
+}
+
+/// Inequality rows (beyond variable bounds) a contact adds to the QP.
+constexpr int ContactNumRows(const ContactConfig& c) {
+  switch (c.model) {
+    case ContactModel::kSurface: return 8;                    // 4 friction + 4 CoP
+    case ContactModel::kPoints: return 4 * c.num_corners + 1;  // 4 friction per corner + total normal
+    case ContactModel::kPyramid: return 1;                    // total normal force
+  }
+  return 0;
+}
+
+/// The sole rectangle spanned by the corners (CoP bounds d^-, d^+ of Feng III-B).
+struct SoleRectangle {
+  double x_min = 0, x_max = 0, y_min = 0, y_max = 0;
+};
+
+inline SoleRectangle SoleRectangleOf(const ContactConfig& c) {
+  SoleRectangle r{c.corners[0][0], c.corners[0][0], c.corners[0][1], c.corners[0][1]};
+  for (int i = 1; i < c.num_corners; ++i) {
+    const auto idx = static_cast<std::size_t>(i);
+    r.x_min = std::min(r.x_min, c.corners[idx][0]);
+    r.x_max = std::max(r.x_max, c.corners[idx][0]);
+    r.y_min = std::min(r.y_min, c.corners[idx][1]);
+    r.y_max = std::max(r.y_max, c.corners[idx][1]);
+  }
+  return r;
+}
+
+/// Generator k (0..3) of a corner's friction pyramid, unit length, sole axes:
+/// (±μ, 0, 1) and (0, ±μ, 1) normalised (Hopkins (11)). Its normal share is
+/// 1 / sqrt(1 + μ²), which the total-normal-force row uses.
+inline Eigen::Vector3d PyramidGenerator(double mu, int k) {
+  const double s = 1.0 / std::sqrt(1.0 + mu * mu);
+  switch (k) {
+    case 0: return {mu * s, 0.0, s};
+    case 1: return {-mu * s, 0.0, s};
+    case 2: return {0.0, mu * s, s};
+    default: return {0.0, -mu * s, s};
+  }
+}
+
+/// w_local = L ρ; the first ContactNumVars(c) columns are set, the rest zero.
+inline void LocalWrenchMap(const ContactConfig& c, LocalWrenchMatrix& L) {
+  L.setZero();
+  auto corner = [&](int i) {
+    const auto& p = c.corners[static_cast<std::size_t>(i)];
+    return Eigen::Vector3d(p[0], p[1], p[2]);
+  };
+  switch (c.model) {
+    case ContactModel::kSurface:
+      L.leftCols<6>().setIdentity();
+      break;
+    case ContactModel::kPoints:
+      for (int i = 0; i < c.num_corners; ++i) {
+        const Eigen::Vector3d p = corner(i);
+        for (int a = 0; a < 3; ++a) {
+          const Eigen::Vector3d e = Eigen::Vector3d::Unit(a);
+          L.col(3 * i + a).head<3>() = e;
+          L.col(3 * i + a).tail<3>() = p.cross(e);
+        }
+      }
+      break;
+    case ContactModel::kPyramid:
+      for (int i = 0; i < c.num_corners; ++i) {
+        const Eigen::Vector3d p = corner(i);
+        for (int k = 0; k < 4; ++k) {
+          const Eigen::Vector3d beta = PyramidGenerator(c.friction, k);
+          L.col(4 * i + k).head<3>() = beta;
+          L.col(4 * i + k).tail<3>() = p.cross(beta);
+        }
+      }
+      break;
+  }
+}
+
+/// Writes the contact's inequality rows into C (rows row.., columns col..)
+/// with their sides, and its variable bounds into x_lower/x_upper (from
+/// col), for a normal force in [fz_min, fz_max]. Returns the rows written
+/// (ContactNumRows). The constraints, in sole axes:
+///   kSurface: |fx|, |fy| <= μ fz (Feng III-B, linearised cone on the
+///             resultant), x_min <= -my/fz <= x_max, y_min <= mx/fz <= y_max
+///             (CoP in the sole, Feng III-B), fz in [fz_min, fz_max] (bound);
+///   kPoints:  per corner |fx_i|, |fy_i| <= μ fz_i, fz_i >= 0 (bounds), Σ fz_i
+///             in [fz_min, fz_max];
+///   kPyramid: ρ >= 0 (bounds; Hopkins (16)), Σ normal in [fz_min, fz_max].
+/// An inactive contact (LQP (5), taken off) has no variables at all.
+template <class MatC, class VecL, class VecU, class VecX>
+int WriteContactConstraints(const ContactConfig& c, double fz_min, double fz_max, Eigen::Index col,
+                            Eigen::Index row, MatC& C, VecL& c_lower, VecU& c_upper, VecX& x_lower,
+                            VecX& x_upper) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const double mu = c.friction;
+  int r = 0;
+  auto one_sided = [&](double lower, double upper) {
+    c_lower(row + r) = lower;
+    c_upper(row + r) = upper;
+    ++r;
+  };
+  switch (c.model) {
+    case ContactModel::kSurface: {
+      const SoleRectangle s = SoleRectangleOf(c);
+      const Eigen::Index fx = col, fy = col + 1, fz = col + 2, mx = col + 3, my = col + 4;
+      for (Eigen::Index k = 0; k < 6; ++k) {
+        x_lower(col + k) = -kInf;
+        x_upper(col + k) = kInf;
+      }
+      x_lower(fz) = fz_min;
+      x_upper(fz) = fz_max;
+      // fx - μ fz <= 0, fx + μ fz >= 0, and the same for fy.
+      for (Eigen::Index t : {fx, fy}) {
+        C(row + r, t) = 1.0;
+        C(row + r, fz) = -mu;
+        one_sided(-kInf, 0.0);
+        C(row + r, t) = 1.0;
+        C(row + r, fz) = mu;
+        one_sided(0.0, kInf);
+      }
+      // x_min fz <= -my <= x_max fz; y_min fz <= mx <= y_max fz.
+      C(row + r, my) = -1.0;
+      C(row + r, fz) = -s.x_max;
+      one_sided(-kInf, 0.0);
+      C(row + r, my) = -1.0;
+      C(row + r, fz) = -s.x_min;
+      one_sided(0.0, kInf);
+      C(row + r, mx) = 1.0;
+      C(row + r, fz) = -s.y_max;
+      one_sided(-kInf, 0.0);
+      C(row + r, mx) = 1.0;
+      C(row + r, fz) = -s.y_min;
+      one_sided(0.0, kInf);
+      break;
+    }
+    case ContactModel::kPoints: {
+      const Eigen::Index total = row + 4 * c.num_corners;
+      for (int i = 0; i < c.num_corners; ++i) {
+        const Eigen::Index base = col + 3 * i;
+        x_lower(base) = -kInf;
+        x_upper(base) = kInf;
+        x_lower(base + 1) = -kInf;
+        x_upper(base + 1) = kInf;
+        x_lower(base + 2) = 0.0;
+        x_upper(base + 2) = std::max(0.0, fz_max);
+        for (Eigen::Index t : {base, base + 1}) {
+          C(row + r, t) = 1.0;
+          C(row + r, base + 2) = -mu;
+          one_sided(-kInf, 0.0);
+          C(row + r, t) = 1.0;
+          C(row + r, base + 2) = mu;
+          one_sided(0.0, kInf);
+        }
+        C(total, base + 2) = 1.0;
+      }
+      one_sided(fz_min, fz_max);
+      break;
+    }
+    case ContactModel::kPyramid: {
+      const double normal = 1.0 / std::sqrt(1.0 + mu * mu);
+      for (int k = 0; k < 4 * c.num_corners; ++k) {
+        x_lower(col + k) = 0.0;
+        x_upper(col + k) = kInf;
+        C(row, col + k) = normal;
+      }
+      one_sided(fz_min, fz_max);
+      break;
+    }
+  }
+  return r;
+}
+
+}  // namespace wbc::whole_body
