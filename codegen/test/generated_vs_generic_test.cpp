@@ -15,7 +15,9 @@
 #include "codegen/generic/crba.hpp"
 #include "codegen/generic/jacobian.hpp"
 #include "codegen/generic/rnea.hpp"
+#include "codegen/test/robot_corpus.hpp"
 #include "tests/harness/allocation_counter.hpp"
+#include "tests/harness/test_scale.hpp"
 #include WBC_ROBOT_HEADER
 
 // One suite name per robot, so the discovered ctest names do not collide.
@@ -31,15 +33,9 @@ using Model = wbc::robots::WBC_ROBOT_NAMESPACE::Model;
 using Config = gen::ConfigVector<Model, double>;
 using Tangent = gen::TangentVector<Model, double>;
 
-#if defined(__SANITIZE_ADDRESS__) || defined(__aarch64__)
-constexpr int kStates = 3;
-#else
-constexpr int kStates = 20;
-#endif
+constexpr int kStates = wbc::testing::CasesForThisBuild(20, 3, 3);
 
-double Rel(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
-  return (a - b).norm() / std::max(1.0, b.norm());
-}
+using wbc::codegen::testing::Rel;
 
 wbc::codegen::RobotModel LoadGeneric() {
   const std::string config_path = WBC_ROBOT_CONFIG;

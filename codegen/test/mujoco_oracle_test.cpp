@@ -23,50 +23,17 @@
 #include "codegen/generic/crba.hpp"
 #include "codegen/generic/rnea.hpp"
 #include "codegen/test/mujoco_urdf.hpp"
+#include "codegen/test/robot_corpus.hpp"
+#include "tests/harness/test_scale.hpp"
 
 namespace wbc::codegen {
 namespace {
 
-#if defined(__SANITIZE_ADDRESS__)
-constexpr int kStates = 2;
-#else
-constexpr int kStates = 6;
-#endif
+constexpr int kStates = wbc::testing::CasesForThisBuild(6, 2, 6);
 
-std::vector<std::string> Urdfs() {
-  std::vector<std::string> out = {std::string(WBC_SOURCE_DIR) + "/boards/default_robot/default_robot.urdf"};
-  const std::filesystem::path dir(WBC_SHARED_ROBOTS_DIR);
-  if (std::filesystem::exists(dir)) {
-    for (const auto& d : std::filesystem::directory_iterator(dir)) {
-      if (!d.is_directory()) continue;
-      for (const auto& f : std::filesystem::directory_iterator(d.path())) {
-        if (f.path().extension() == ".urdf") out.push_back(f.path().string());
-      }
-    }
-  }
-  std::sort(out.begin() + 1, out.end());
-  return out;
-}
-
-double Rel(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
-  return (a - b).norm() / std::max(1.0, b.norm());
-}
-
-std::map<std::string, double>& Worst() {
-  static std::map<std::string, double> w;
-  return w;
-}
-void Record(const std::string& robot, const std::string& check, double e) {
-  double& w = Worst()[robot + " " + check];
-  w = std::max(w, e);
-}
-class Report : public ::testing::Environment {
- public:
-  void TearDown() override {
-    for (const auto& [k, v] : Worst()) std::printf("worst vs MuJoCo %-45s %.3e\n", k.c_str(), v);
-  }
-};
-const auto* const kReport = ::testing::AddGlobalTestEnvironment(new Report);
+using testing::Record;
+using testing::Rel;
+const auto* const kReport = testing::RegisterWorstErrorReport("worst vs MuJoCo");
 
 class AgainstMujoco : public ::testing::TestWithParam<std::string> {};
 
@@ -180,9 +147,9 @@ TEST_P(AgainstMujoco, AgreesOnRandomStates) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Robots, AgainstMujoco, ::testing::ValuesIn(Urdfs()), [](const auto& param_info) {
-  return std::filesystem::path(param_info.param).stem().string();
-});
+INSTANTIATE_TEST_SUITE_P(Robots, AgainstMujoco,
+                         ::testing::ValuesIn(testing::RobotUrdfs(WBC_SOURCE_DIR, WBC_SHARED_ROBOTS_DIR)),
+                         testing::UrdfTestName);
 
 }  // namespace
 }  // namespace wbc::codegen

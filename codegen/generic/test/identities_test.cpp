@@ -6,50 +6,21 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
-#include <filesystem>
-#include <map>
 
 #include "codegen/generic/centroidal.hpp"
 #include "codegen/generic/crba.hpp"
 #include "codegen/generic/jacobian.hpp"
 #include "codegen/generic/rnea.hpp"
+#include "codegen/test/robot_corpus.hpp"
+#include "tests/harness/test_scale.hpp"
 
 namespace wbc::codegen::generic {
 namespace {
 
-#if defined(__SANITIZE_ADDRESS__) || defined(__aarch64__)
-constexpr int kStates = 2;
-#else
-constexpr int kStates = 5;
-#endif
+constexpr int kStates = wbc::testing::CasesForThisBuild(5, 2, 2);
 
-std::vector<std::string> SharedUrdfs() {
-  std::vector<std::string> out = {std::string(WBC_SOURCE_DIR) + "/boards/default_robot/default_robot.urdf"};
-  const std::filesystem::path dir(WBC_SHARED_ROBOTS_DIR);
-  if (!std::filesystem::exists(dir)) return out;
-  for (const auto& d : std::filesystem::directory_iterator(dir)) {
-    if (!d.is_directory()) continue;
-    for (const auto& f : std::filesystem::directory_iterator(d.path())) {
-      if (f.path().extension() == ".urdf") out.push_back(f.path().string());
-    }
-  }
-  std::sort(out.begin() + 1, out.end());
-  return out;
-}
-
-double Rel(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
-  return (a - b).norm() / std::max(1.0, b.norm());
-}
-
-// Worst error of each identity over all robots and states, printed at the end.
-std::map<std::string, double>& Worst() {
-  static std::map<std::string, double> w;
-  return w;
-}
-void Record(const std::string& robot, const std::string& check, double e) {
-  double& w = Worst()[robot + " " + check];
-  w = std::max(w, e);
-}
+using testing::Record;
+using testing::Rel;
 
 class Identities : public ::testing::TestWithParam<std::string> {};
 
@@ -163,18 +134,11 @@ TEST_P(Identities, MdotMinusTwoCIsSkewOnTheFixedBaseTree) {
   EXPECT_LT(e_cv, 1e-6);
 }
 
-INSTANTIATE_TEST_SUITE_P(SharedRobots, Identities, ::testing::ValuesIn(SharedUrdfs()),
-                         [](const auto& param_info) {
-                           return std::filesystem::path(param_info.param).stem().string();
-                         });
+INSTANTIATE_TEST_SUITE_P(SharedRobots, Identities,
+                         ::testing::ValuesIn(testing::RobotUrdfs(WBC_SOURCE_DIR, WBC_SHARED_ROBOTS_DIR)),
+                         testing::UrdfTestName);
 
-class Report : public ::testing::Environment {
- public:
-  void TearDown() override {
-    for (const auto& [k, v] : Worst()) std::printf("worst %-50s %.3e\n", k.c_str(), v);
-  }
-};
-const auto* const kReport = ::testing::AddGlobalTestEnvironment(new Report);
+const auto* const kReport = testing::RegisterWorstErrorReport("worst");
 
 }  // namespace
 }  // namespace wbc::codegen::generic

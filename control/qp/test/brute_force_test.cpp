@@ -12,19 +12,14 @@
 #include <vector>
 
 #include "control/qp/dual_active_set.hpp"
+#include "tests/harness/test_scale.hpp"
 
 namespace wbc::qp {
 namespace {
 
 using Cap = DynamicCapacity<double>;
 
-#if defined(__aarch64__)
-constexpr int kProblems = 60;
-#elif defined(__SANITIZE_ADDRESS__)
-constexpr int kProblems = 150;
-#else
-constexpr int kProblems = 600;
-#endif
+constexpr int kProblems = wbc::testing::CasesForThisBuild(600, 150, 60);
 
 struct Side {
   Eigen::VectorXd normal;

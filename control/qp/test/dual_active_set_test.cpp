@@ -11,20 +11,14 @@
 
 #include "control/qp/kkt_residuals.hpp"
 #include "control/qp/test/random_qp.hpp"
+#include "tests/harness/test_scale.hpp"
 
 namespace wbc::qp {
 namespace {
 
 using Cap = DynamicCapacity<double>;
 
-// Fewer problems where the code runs 5-20x slower; never none.
-#if defined(__aarch64__)
-constexpr int kRandomProblems = 60;
-#elif defined(__SANITIZE_ADDRESS__)
-constexpr int kRandomProblems = 300;
-#else
-constexpr int kRandomProblems = 2000;
-#endif
+constexpr int kRandomProblems = wbc::testing::CasesForThisBuild(2000, 300, 60);
 
 constexpr int kMaxVars = 110, kMaxEq = 70, kMaxIneq = 150;
 

@@ -13,6 +13,7 @@
 #include "control/qp/kkt_residuals.hpp"
 #include "control/qp/least_squares_cost.hpp"
 #include "control/qp/test/random_qp.hpp"
+#include "tests/harness/test_scale.hpp"
 
 namespace wbc::qp {
 namespace {
@@ -20,13 +21,7 @@ namespace {
 using DynCap = DynamicCapacity<double>;
 using FixedCap = Capacity<double, 110, 70, 150>;
 
-#if defined(__aarch64__)
-constexpr int kProblems = 10;
-#elif defined(__SANITIZE_ADDRESS__)
-constexpr int kProblems = 30;
-#else
-constexpr int kProblems = 100;
-#endif
+constexpr int kProblems = wbc::testing::CasesForThisBuild(100, 30, 10);
 
 template <class Cap>
 struct Bundle {
