@@ -1,0 +1,130 @@
+#pragma once
+// The step controller state machine of Hopkins et al. 2015, Fig. 4 and
+// IV-B.2:
+//
+//   double support --(preplanned transfer duration, swing foot unloaded)--> single support
+//   single support --(heel strike: swing sole loaded, sole force sensing)--> double support
+//   ... after the last step: a final double support, then done.
+//
+// Contact transitions use force ramps (ContactRamp): the trailing foot is
+// unloaded over the last contact_ramp_s of double support and lifts off only
+// when its ramp reached zero; a foot that lands is loaded over contact_ramp_s.
+// A heel strike is accepted once the swing is at least
+// heel_strike_earliest_fraction through (earlier loads are lift-off
+// transients); it is reported as early, on time or late against the
+// nominal swing duration, and a swing that is still unloaded
+// late_wait_s after its nominal end reports kTouchdownMissed (the machine
+// keeps waiting: the stance foot keeps balancing).
+//
+// Reactive toe-off (IV-B.2): if, in double support, the trailing leg's
+// measured knee or ankle pitch leaves its soft limits, the heel contacts of
+// that foot are shifted to the toe (kToeShifted, the CoP bound moves
+// forward), then, toe_pivot_delay_s later, disabled (kToePivot: the foot
+// pivots about its two toe contacts); when the toe pitch reaches its
+// critical limit the output asks the swing-foot task to stop the rotation
+// (hold_toe_pitch).
+//
+// Fixed-size state, no heap; the plan is copied at Start().
+#include <array>
+#include <cstdint>
+
+#include "control/behaviour/contact_ramp.hpp"
+#include "control/behaviour/footstep_plan.hpp"
+
+namespace wbc::behaviour {
+
+enum class StepPhase : std::uint8_t { kIdle, kDoubleSupport, kSingleSupport, kDone };
+const char* ToString(StepPhase phase);
+
+/// Which contact points of a foot the whole-body controller uses.
+enum class ContactMode : std::uint8_t {
+  kFull,        // the four sole corners
+  kToeShifted,  // the two heel contacts moved to the toe (toe-off starting)
+  kToePivot,    // heel contacts disabled: the foot pivots about the toe
+  kSwing,       // no contact
+};
+
+struct FootContact {
+  ContactMode mode = ContactMode::kFull;
+  double ramp = 1.0;  // scales the contact's admissible normal force, in [0, 1]
+};
+
+/// Bits of StepMachineOutput::events, set for the tick in which they happen.
+enum StepEvent : std::uint32_t {
+  kStepStart = 1u << 0,         // a double support (a step onset: replan the DCM) began
+  kLiftOff = 1u << 1,
+  kHeelStrikeEarly = 1u << 2,
+  kHeelStrikeOnTime = 1u << 3,
+  kHeelStrikeLate = 1u << 4,
+  kTouchdownMissed = 1u << 5,
+  kToeOffShift = 1u << 6,
+  kToeOffPivot = 1u << 7,
+  kFinished = 1u << 8,
+  kRejectedInput = 1u << 9,
+};
+
+struct StepMachineConfig {
+  double heel_strike_force_N = 150.0;
+  double heel_strike_earliest_fraction = 0.5;
+  double on_time_tolerance_s = 0.02;
+  double contact_ramp_s = 0.15;
+  double late_wait_s = 1.0;
+  bool enable_toe_off = true;
+  // Soft limits of the trailing leg (toe-off triggers outside [min, max]).
+  double knee_soft_min_rad = 0.1;   // a nearly straight knee
+  double knee_soft_max_rad = 2.4;
+  double ankle_soft_min_rad = -0.6;
+  double ankle_soft_max_rad = 0.6;
+  double toe_pivot_delay_s = 0.05;
+  double toe_pitch_critical_rad = 0.4;
+};
+
+struct StepMachineInput {
+  double dt_s = 0.0;
+  std::array<double, 2> sole_force_z_N{};  // measured vertical sole force, by Index(Foot)
+  std::array<double, 2> knee_pitch_rad{};
+  std::array<double, 2> ankle_pitch_rad{};
+  std::array<double, 2> toe_pitch_rad{};   // foot pitch about the toe line (toe-off rotation)
+};
+
+struct StepMachineOutput {
+  StepPhase phase = StepPhase::kIdle;
+  int step = 0;              // the step whose transfer (DS) or swing (SS) runs; num_steps in the final DS
+  Foot swing_foot = Foot::kLeft;  // in SS: the swinging foot; in DS: the foot that swings next
+  double phase_time_s = 0.0;
+  double phase_duration_s = 0.0;  // nominal
+  std::array<FootContact, 2> contacts{};
+  std::uint32_t events = 0;
+  bool late = false;            // SS past its nominal duration
+  bool hold_toe_pitch = false;  // toe pitch at its critical limit
+};
+
+class StepStateMachine {
+ public:
+  /// False (machine unchanged) when the plan fails CheckPlan.
+  bool Start(const FootstepPlan& plan, const StepMachineConfig& config);
+  /// One tick. Non-finite forces/joint angles count as "not loaded"/"inside
+  /// the soft limits" (never trigger a transition) and raise kRejectedInput.
+  void Tick(const StepMachineInput& input, StepMachineOutput& output);
+
+  const FootstepPlan& Plan() const { return plan_; }
+  StepPhase Phase() const { return phase_; }
+  std::uint32_t RejectedInputs() const { return rejected_; }
+
+ private:
+  void EnterDoubleSupport(std::uint32_t& events);
+  double TransferDuration() const;
+
+  FootstepPlan plan_{};
+  StepMachineConfig config_{};
+  StepPhase phase_ = StepPhase::kIdle;
+  int step_ = 0;
+  double time_ = 0.0;
+  bool missed_reported_ = false;
+  double toe_shift_time_ = -1.0;
+  std::array<ContactMode, 2> mode_{ContactMode::kFull, ContactMode::kFull};
+  std::array<ContactRamp, 2> ramp_{};
+  std::uint32_t rejected_ = 0;
+};
+
+}  // namespace wbc::behaviour

@@ -1,0 +1,202 @@
+#include "control/behaviour/walking_controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace wbc::behaviour {
+
+const char* ToString(WalkingStatus status) {
+  switch (status) {
+    case WalkingStatus::kOk: return "ok";
+    case WalkingStatus::kBadPlan: return "footstep plan refused (CheckPlan)";
+    case WalkingStatus::kBadMeasurement: return "measurement not finite";
+    case WalkingStatus::kPlannerFailed: return "DCM planner refused the segments";
+    case WalkingStatus::kNotStarted: return "not started";
+  }
+  return "unknown";
+}
+
+namespace {
+
+Eigen::Matrix3d YawRotation(double yaw) { return Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix(); }
+
+// A point on the sole's x axis (the CoP path), `along` ahead of its origin.
+Eigen::Vector3d SolePoint(const SolePose& s, double along) { return s.p_W + s.q_W * Eigen::Vector3d(along, 0.0, 0.0); }
+
+dcm::VrpSegment Segment(double T, const Eigen::Vector3d& a, const Eigen::Vector3d& b, double z) {
+  dcm::VrpSegment s;
+  s.duration_s = T;
+  s.p_WCopStart = a;
+  s.p_WCopEnd = b;
+  s.com_z_end_W = z;
+  return s;
+}
+
+}  // namespace
+
+bool WalkingController::MeasurementFinite(const WalkingMeasurement& m) const {
+  bool ok = m.p_WCom.allFinite() && m.v_WCom.allFinite() && m.k_WCom.allFinite();
+  for (const SolePose& s : m.sole) ok = ok && s.p_W.allFinite() && s.q_W.coeffs().allFinite();
+  return ok;  // forces and joint angles are screened by the state machine itself
+}
+
+WalkingStatus WalkingController::Start(const FootstepPlan& plan, const WalkingMeasurement& measured,
+                                       const WalkingConfig& config) {
+  if (!MeasurementFinite(measured)) return status_ = WalkingStatus::kBadMeasurement;
+  if (!machine_.Start(plan, config.machine)) return status_ = WalkingStatus::kBadPlan;
+  config_ = config;
+  config_.horizon_steps = std::clamp(config_.horizon_steps, 1, (dcm::kMaxDcmSegments - 2) / 2);
+  tracker_.SetGains(config_.tracker);
+  tracker_.Reset();
+  swing_integrator_ = SwingFootIntegrator(config_.swing_integrator_gain_per_s, config_.swing_integrator_limit_m);
+  replans_ = 0;
+  started_ = false;
+  blend_offset_.setZero();
+  last_ = WalkingReferences{};
+  last_.p_WCom = measured.p_WCom;
+  const SolePose mid = MidFeet(measured.sole[0], measured.sole[1]);
+  const Eigen::Matrix3d R = YawRotation(Yaw(mid.q_W));
+  pelvis_.Configure(1.0, R, R);
+  const WalkingStatus s = Replan(measured, 0);
+  if (s != WalkingStatus::kOk) return status_ = s;
+  started_ = true;
+  return status_ = WalkingStatus::kOk;
+}
+
+WalkingStatus WalkingController::Replan(const WalkingMeasurement& measured, int k) {
+  const FootstepPlan& plan = machine_.Plan();
+  const int n_steps = plan.num_steps;
+  const double h = config_.com_height_m;
+  const double shift = config_.cop_heel_to_toe_m;
+  std::array<SolePose, 2> feet = measured.sole;  // both feet are down at a step onset
+  dcm::DcmPlanRequest& req = request_;
+  req.num_segments = 0;
+  req.gravity_mps2 = config_.gravity_mps2;
+  req.max_dt_s = config_.plan_dt_s;
+  Eigen::Vector3d prev;
+  if (k == 0) {
+    prev = MidFeet(feet[0], feet[1]).p_W;
+  } else {
+    // Where the last single support's CoP ended: the previous stance foot,
+    // which is the foot about to swing now.
+    prev = SolePoint(feet[static_cast<std::size_t>(Index(Other(plan[k - 1].swing_foot)))], shift);
+  }
+  auto push = [&](const dcm::VrpSegment& s) { req.segments[static_cast<std::size_t>(req.num_segments++)] = s; };
+  const int j_end = std::min(n_steps, k + config_.horizon_steps);
+  for (int j = k; j < j_end; ++j) {
+    const SolePose& stance = feet[static_cast<std::size_t>(Index(Other(plan[j].swing_foot)))];
+    const Eigen::Vector3d a = SolePoint(stance, -shift), b = SolePoint(stance, shift);
+    const double z = stance.p_W.z() + h;
+    push(Segment(plan[j].transfer_duration_s, prev, a, z));  // double support: CoP onto the stance foot
+    push(Segment(plan[j].swing_duration_s, a, b, z));        // single support: heel to toe
+    prev = b;
+    feet[static_cast<std::size_t>(Index(plan[j].swing_foot))] = plan[j].target;
+  }
+  // The end of the horizon: come to rest between the feet.
+  const SolePose mid = MidFeet(feet[0], feet[1]);
+  const double T_final = j_end == n_steps ? plan.final_transfer_duration_s : plan[j_end].transfer_duration_s;
+  push(Segment(T_final, prev, mid.p_W, mid.p_W.z() + h));
+  push(Segment(std::max(config_.final_hold_s, 0.1), mid.p_W, mid.p_W, mid.p_W.z() + h));
+  req.p_WComStart = replans_ == 0 ? measured.p_WCom : last_.p_WCom;
+
+  const dcm::DcmPlanStatus status = planner_.Plan(req);
+  if (status != dcm::DcmPlanStatus::kOk) return WalkingStatus::kPlannerFailed;
+  dcm::DcmReference first;
+  planner_.Evaluate(0.0, first);
+  blend_offset_ = replans_ > 0 && config_.replan_blend_s > 0.0 ? Eigen::Vector3d(last_dcm_.xi - first.xi)
+                                                                : Eigen::Vector3d::Zero();
+  plan_time_s_ = 0.0;
+  ++replans_;
+  return WalkingStatus::kOk;
+}
+
+bool WalkingController::Tick(const WalkingMeasurement& measured, double dt_s, WalkingReferences& out) {
+  if (!started_ || !MeasurementFinite(measured) || !std::isfinite(dt_s) || dt_s < 0.0) {
+    status_ = started_ ? WalkingStatus::kBadMeasurement : WalkingStatus::kNotStarted;
+    out = last_;
+    out.valid = false;
+    return false;
+  }
+  StepMachineInput min;
+  min.dt_s = dt_s;
+  min.sole_force_z_N = measured.sole_force_z_N;
+  min.knee_pitch_rad = measured.knee_pitch_rad;
+  min.ankle_pitch_rad = measured.ankle_pitch_rad;
+  min.toe_pitch_rad = measured.toe_pitch_rad;
+  StepMachineOutput mo;
+  machine_.Tick(min, mo);
+  plan_time_s_ += dt_s;
+
+  if ((mo.events & kStepStart) != 0u) {
+    const WalkingStatus s = Replan(measured, mo.step);
+    if (s != WalkingStatus::kOk) {
+      // Keep the previous plan running: it is still a valid reference.
+      status_ = s;
+    }
+  }
+  const FootstepPlan& plan = machine_.Plan();
+  if ((mo.events & kLiftOff) != 0u) {
+    const Footstep& step = plan[mo.step];
+    const std::size_t sw = static_cast<std::size_t>(Index(step.swing_foot));
+    SwingParameters p;
+    p.duration_s = step.swing_duration_s;
+    p.apex_m = step.swing_apex_m;
+    p.touchdown_speed_mps = config_.touchdown_speed_mps;
+    p.max_extension_m = config_.max_extension_m;
+    swing_.Configure(measured.sole[sw], step.target, p);
+    swing_integrator_.Reset();
+    // Pelvis: to the heading between the stance foot and the foothold.
+    const SolePose heading = MidFeet(measured.sole[static_cast<std::size_t>(Index(Other(step.swing_foot)))], step.target);
+    pelvis_.Configure(step.swing_duration_s, last_.pelvis.R, YawRotation(Yaw(heading.q_W)));
+  }
+
+  dcm::DcmReference ref;
+  planner_.Evaluate(plan_time_s_, ref);
+  if (config_.replan_blend_s > 0.0) {
+    const double decay = std::exp(-plan_time_s_ / config_.replan_blend_s);
+    ref.xi += decay * blend_offset_;
+    ref.xi_dot -= (decay / config_.replan_blend_s) * blend_offset_;
+    // The VRP that goes with the blended reference, from Hopkins (4).
+    ref.p_WVrp = ref.xi - ref.xi_dot / (ref.omega - ref.omega_dot / ref.omega);
+  }
+  last_dcm_ = ref;
+
+  dcm::DcmTrackerInput tin;
+  tin.reference = ref;
+  tin.p_WCom = measured.p_WCom;
+  tin.v_WCom = measured.v_WCom;
+  tin.k_WCom = measured.k_WCom;
+  tin.mass_kg = config_.mass_kg;
+  tin.gravity_mps2 = config_.gravity_mps2;
+  dcm::DcmTrackerOutput tout;
+  const bool tracked = tracker_.Update(tin, dt_s, tout);
+
+  out.phase = mo.phase;
+  out.step = mo.step;
+  out.swing_foot = mo.swing_foot;
+  out.events = mo.events;
+  out.dcm = ref;
+  out.momentum = tout;
+  out.p_WCom = ref.p_WCom;
+  out.v_WCom = ref.v_WCom;
+  out.contacts = mo.contacts;
+  out.hold_toe_pitch = mo.hold_toe_pitch;
+  out.swing_active = mo.phase == StepPhase::kSingleSupport;
+  if (out.swing_active) {
+    SwingState s = swing_.Evaluate(mo.phase_time_s);
+    if (config_.swing_integrator) {
+      s.p_W = swing_integrator_.Update(s.p_W, measured.sole[static_cast<std::size_t>(Index(mo.swing_foot))].p_W, dt_s);
+    }
+    out.swing = s;
+    out.pelvis = pelvis_.Evaluate(mo.phase_time_s);
+  } else {
+    out.pelvis = pelvis_.Evaluate(1e9);  // held at the end of the last turn
+  }
+  // A failed replan leaves the previous plan running (still a valid
+  // reference); LastStatus() keeps the failure for diagnostics.
+  out.valid = tracked;
+  last_ = out;
+  return out.valid;
+}
+
+}  // namespace wbc::behaviour

@@ -1,0 +1,119 @@
+#pragma once
+// The step behaviour (Hopkins et al. 2015, IV-B): footstep plan in, balance
+// and motion references for the whole-body controller out.
+//
+// At every step onset (each double support, kStepStart) the time-varying
+// DCM plan is rebuilt over a horizon of `horizon_steps` steps from the
+// measured feet (IV-B.1: explicit CoP and vertical CoM trajectories, then
+// reverse-time integration; the horizon ends as if the robot stopped after
+// its last step, whose influence on the present decays like
+// exp(-omega * horizon)). In between, every tick: the state machine
+// (Fig. 4), the DCM tracker (II-B) giving the VRP and the momentum rate
+// objectives (19), the swing-foot trajectory with Feng's swing-foot
+// integrator (Feng V-A.1, eq. 4), the pelvis orientation (minimum jerk to
+// the heading between the feet), the contact states with their ramps.
+//
+// Where Hopkins uses MPC over a short preview window to meet the initial
+// boundary condition of a new plan, this controller starts the new CoM
+// reference from the old one and blends the DCM reference from its old
+// value into the new plan with exp(-t/replan_blend_s) (the blended
+// reference's VRP follows from (4)); the tracker absorbs what remains.
+// That substitution is this implementation's, not the paper's.
+//
+// Fixed capacity, no heap after construction (the object holds the ~230 KiB
+// DCM plan: keep it static or allocate it once at start-up).
+#include <array>
+#include <cstdint>
+
+#include "control/behaviour/feng_integrators.hpp"
+#include "control/behaviour/footstep_plan.hpp"
+#include "control/behaviour/min_jerk.hpp"
+#include "control/behaviour/step_state_machine.hpp"
+#include "control/behaviour/swing_trajectory.hpp"
+#include "control/dcm/dcm_tracker.hpp"
+#include "control/dcm/time_varying_dcm_planner.hpp"
+
+namespace wbc::behaviour {
+
+struct WalkingConfig {
+  double mass_kg = 61.0;
+  double gravity_mps2 = 9.81;
+  double com_height_m = 0.85;       // CoM above the CoP's ground height
+  int horizon_steps = 3;
+  double plan_dt_s = 0.01;
+  double final_hold_s = 2.0;        // rest segment closing the plan
+  double cop_heel_to_toe_m = 0.0;   // single support CoP moves from -this to +this along the sole's x
+  double replan_blend_s = 0.2;      // 0: no blend
+  double touchdown_speed_mps = 0.05;
+  double max_extension_m = 0.05;
+  bool swing_integrator = true;
+  double swing_integrator_gain_per_s = 2.0;
+  double swing_integrator_limit_m = 0.03;
+  dcm::DcmTrackerGains tracker{};
+  StepMachineConfig machine{};
+};
+
+struct WalkingMeasurement {
+  Eigen::Vector3d p_WCom = Eigen::Vector3d::Zero();
+  Eigen::Vector3d v_WCom = Eigen::Vector3d::Zero();
+  Eigen::Vector3d k_WCom = Eigen::Vector3d::Zero();  // angular momentum about the CoM
+  std::array<SolePose, 2> sole{};                    // forward kinematics, by Index(Foot)
+  std::array<double, 2> sole_force_z_N{};
+  std::array<double, 2> knee_pitch_rad{};
+  std::array<double, 2> ankle_pitch_rad{};
+  std::array<double, 2> toe_pitch_rad{};
+};
+
+struct WalkingReferences {
+  StepPhase phase = StepPhase::kIdle;
+  int step = 0;
+  Foot swing_foot = Foot::kLeft;
+  std::uint32_t events = 0;
+  dcm::DcmReference dcm{};             // the (blended) DCM reference
+  dcm::DcmTrackerOutput momentum{};    // desired VRP, eCMP, l'_d, k'_d (19)
+  Eigen::Vector3d p_WCom = Eigen::Vector3d::Zero();  // CoM reference
+  Eigen::Vector3d v_WCom = Eigen::Vector3d::Zero();
+  bool swing_active = false;
+  SwingState swing{};                   // the swing foot (with Feng's integrator), in SS
+  OrientationState pelvis{};
+  std::array<FootContact, 2> contacts{};
+  bool hold_toe_pitch = false;
+  bool valid = false;
+};
+
+enum class WalkingStatus : std::uint8_t { kOk, kBadPlan, kBadMeasurement, kPlannerFailed, kNotStarted };
+const char* ToString(WalkingStatus status);
+
+class WalkingController {
+ public:
+  WalkingStatus Start(const FootstepPlan& plan, const WalkingMeasurement& measured, const WalkingConfig& config);
+  /// One tick; false (references hold their last valid values, valid = false)
+  /// when not started, on bad measurements or when a replan fails.
+  bool Tick(const WalkingMeasurement& measured, double dt_s, WalkingReferences& out);
+
+  const dcm::TimeVaryingDcmPlanner& Planner() const { return planner_; }
+  WalkingStatus LastStatus() const { return status_; }
+  std::uint32_t Replans() const { return replans_; }
+
+ private:
+  WalkingStatus Replan(const WalkingMeasurement& measured, int step);
+  bool MeasurementFinite(const WalkingMeasurement& m) const;
+
+  WalkingConfig config_{};
+  StepStateMachine machine_{};
+  dcm::TimeVaryingDcmPlanner planner_{};
+  dcm::DcmTracker tracker_{};
+  dcm::DcmPlanRequest request_{};
+  SwingTrajectory swing_{};
+  SwingFootIntegrator swing_integrator_{};
+  MinJerkOrientation pelvis_{};
+  bool started_ = false;
+  double plan_time_s_ = 0.0;
+  Eigen::Vector3d blend_offset_ = Eigen::Vector3d::Zero();
+  dcm::DcmReference last_dcm_{};
+  WalkingReferences last_{};
+  WalkingStatus status_ = WalkingStatus::kNotStarted;
+  std::uint32_t replans_ = 0;
+};
+
+}  // namespace wbc::behaviour
