@@ -1,0 +1,78 @@
+// The YAML front end: the default robot's controller.yaml loads and drives a
+// standing tick; malformed input fails with the file, the key and the problem.
+#include <gtest/gtest.h>
+
+#include <memory>
+
+#include "boards/default_robot/generated/default_robot_model.hpp"
+#include "control/wbc/controller_config_yaml.hpp"
+#include "control/wbc/test/standing_setup.hpp"
+#include "control/wbc/whole_body_controller.hpp"
+
+namespace wbc::whole_body {
+namespace {
+
+using Model = wbc::robots::default_robot::Model;
+
+TEST(WbcConfigYaml, DefaultRobotControllerYamlLoadsAndStands) {
+  ControllerConfig cfg;
+  std::string error;
+  const std::string path = std::string(WBC_SOURCE_DIR) + "/boards/default_robot/controller.yaml";
+  ASSERT_TRUE(LoadControllerConfig(path, ModelNamesOf<Model>(), cfg, error)) << error;
+  EXPECT_EQ(cfg.num_contacts, 2);
+  EXPECT_EQ(cfg.contacts[0].frame, Model::kFrame_l_sole);
+  EXPECT_EQ(cfg.contacts[1].num_corners, 4);
+  EXPECT_DOUBLE_EQ(cfg.contacts[1].corners[1][1], -0.06);  // from robot.yaml through the model
+  EXPECT_EQ(cfg.formulation, Formulation::kFull);
+  EXPECT_GE(cfg.num_tasks, 10);
+  auto ctrl = std::make_unique<WholeBodyController<Model, 2>>(cfg);
+  ASSERT_TRUE(ctrl->ConfigOk()) << ctrl->ConfigError();
+  const int posture = ctrl->FindTask("posture");
+  ASSERT_GE(posture, 0);
+  EXPECT_DOUBLE_EQ(ctrl->config().tasks[static_cast<std::size_t>(posture)].joint_weight[14], 0.5);  // neck_yaw
+  const auto q = testing::StandingConfiguration<Model>(Model::kFrame_l_sole, Model::kFrame_r_sole,
+                                                       {{{2, -0.2}, {3, 0.4}, {4, -0.2}, {8, -0.2}, {9, 0.4}, {10, -0.2}}});
+  ctrl->SetState(q, model::TangentVector<Model, double>::Zero());
+  const auto& o = ctrl->Solve();
+  EXPECT_EQ(o.status, SolveStatus::kOk);
+  EXPECT_NEAR(o.wrench_local[0](2) + o.wrench_local[1](2), Model::kTotalMass * model::kStandardGravity, 1e-2);
+}
+
+std::string Parse(const std::string& text) {
+  ControllerConfig cfg;
+  std::string error;
+  EXPECT_FALSE(ParseControllerConfig(text, "bad.yaml", ModelNamesOf<Model>(), cfg, error));
+  return error;
+}
+
+TEST(WbcConfigYaml, ErrorsNameFileKeyAndProblem) {
+  EXPECT_EQ(Parse("other: 1\n"), "bad.yaml: controller: missing top-level section");
+  EXPECT_EQ(Parse("controller:\n  formulation: fast\n"),
+            "bad.yaml: controller.formulation: unknown value 'fast' (one of: full, reduced)");
+  EXPECT_EQ(Parse("controller:\n  tasks:\n    - {name: h, type: frame_pose, frame: r_plam}\n"),
+            "bad.yaml: controller.tasks[0].frame: unknown frame 'r_plam'");
+  EXPECT_EQ(Parse("controller:\n  tasks:\n    - {name: h, type: frame_pose}\n"),
+            "bad.yaml: controller.tasks[0].frame: missing (a frame task)");
+  EXPECT_EQ(Parse("controller:\n  contacts:\n    - {name: l, frame: l_sole, friction: -1}\n"),
+            "bad.yaml: controller.contacts[0].friction: must be positive");
+  EXPECT_EQ(Parse("controller:\n  contacts:\n    - {name: l, frame: torso}\n"),
+            "bad.yaml: controller.contacts[0].corners: missing, and the model has no contact points on this frame");
+  EXPECT_EQ(Parse("controller:\n  dt: fast\n"), "bad.yaml: controller.dt: expected a number");
+  EXPECT_EQ(Parse("controller:\n  tasks:\n    - {name: p, type: posture, joint_weight: {knee: 1}}\n"),
+            "bad.yaml: controller.tasks[0].joint_weight.knee: unknown joint 'knee'");
+  EXPECT_EQ(Parse("controller:\n  tasks:\n    - {name: p, type: posture, levle: 1}\n"),
+            "bad.yaml: controller.tasks[0].levle: unknown key");
+  EXPECT_EQ(Parse("controller:\n  tasks:\n    - {name: s, type: cop, contact: l_sole}\n"),
+            "bad.yaml: controller.tasks[0].contact: unknown contact 'l_sole' (contacts come before tasks)");
+  EXPECT_EQ(Parse("controller:\n  tasks:\n    - {name: p, type: posture}\n    - {name: p, type: posture}\n"),
+            "bad.yaml: controller.tasks[1].name: duplicate task name 'p'");
+  const std::string syntax = Parse("controller: [1, 2\n");
+  EXPECT_EQ(syntax.rfind("bad.yaml:", 0), 0u) << syntax;
+  ControllerConfig cfg;
+  std::string error;
+  EXPECT_FALSE(LoadControllerConfig("/nonexistent/controller.yaml", ModelNamesOf<Model>(), cfg, error));
+  EXPECT_EQ(error, "/nonexistent/controller.yaml: cannot open");
+}
+
+}  // namespace
+}  // namespace wbc::whole_body
