@@ -91,8 +91,18 @@ class VelocityIk {
     uint32_t solve_failures = 0;   ///< ticks with the safe output
   };
 
-  VelocityIk() { options_ = Options{}; }
-  explicit VelocityIk(const Options& options) : options_(options) {}
+  VelocityIk() : VelocityIk(Options{}) {}
+  /// Negative or non-finite weights are taken as 0; a dt that is not
+  /// positive and finite leaves the IK unable to initialise (configured() false).
+  explicit VelocityIk(const Options& options) : options_(options) {
+    auto weight = [](double w) { return std::isfinite(w) && w > 0.0 ? w : 0.0; };
+    options_.regularization_weight = weight(options_.regularization_weight);
+    options_.velocity_change_weight = weight(options_.velocity_change_weight);
+    options_.velocity_limit_scale = weight(options_.velocity_limit_scale);
+    configured_ = std::isfinite(options_.dt) && options_.dt > 0.0;
+  }
+
+  bool configured() const { return configured_; }
 
   const Options& options() const { return options_; }
 
@@ -100,7 +110,7 @@ class VelocityIk {
   /// the real robot states in the initialization stage"). Returns false (and
   /// stays uninitialised) for a non-finite q or a non-unit quaternion.
   bool Initialize(const Config& q_measured) {
-    if (!q_measured.allFinite()) return Reject();
+    if (!configured_ || !q_measured.allFinite()) return Reject();
     q_ik_ = q_measured;
     if constexpr (Model::kFloatingBase) {
       const double n = q_ik_.template segment<4>(3).norm();
@@ -257,6 +267,8 @@ class VelocityIk {
   const Counters& counters() const { return counters_; }
   qp::Status last_qp_status() const { return last_qp_status_; }
   int last_iterations() const { return last_iterations_; }
+  /// Proximal rounds of the last solve (0: the cost's Hessian was positive definite).
+  int last_proximal_iterations() const { return last_proximal_iterations_; }
 
   /// Pose of a frame at q_ik (valid after Initialize / Tick).
   void FramePoseOf(int frame, Mat3& R_WF, Vec3& p_WF) const {
@@ -335,6 +347,7 @@ class VelocityIk {
   }
 
   Options options_;
+  bool configured_ = false;
   qp::Options<double> qp_options_{};
   bool initialized_ = false;
   Config q_ik_ = Config::Zero();
@@ -342,6 +355,7 @@ class VelocityIk {
   Counters counters_{};
   qp::Status last_qp_status_ = qp::Status::kInvalidInput;
   int last_iterations_ = 0;
+  int last_proximal_iterations_ = 0;
 
   std::array<FrameTask, kMaxFrameTasks> frame_tasks_{};
   int num_frame_tasks_ = 0;
@@ -358,8 +372,6 @@ class VelocityIk {
   wbc::model::Data<Model, double> data_{};
   wbc::model::JacobianMatrix<Model, double> J_;
   Eigen::Matrix<double, 3, kNv> J_com_;
-  Eigen::Matrix<double, 1, kNv> row_;
-  Eigen::Matrix<double, 1, 1> b1_;
   Vec3 b3_, p_com_, p_tmp_;
   Mat3 R_tmp_;
   typename Cap::VectorN scratch_;
@@ -384,6 +396,32 @@ IkStatus VelocityIk<Model>::Tick() {
   // UpdateKinematics ran at the end of the previous tick (or Initialize).
   problem_.Reset(kNv, 0, 3 * num_cart_limits_);
   qp::BeginLeastSquaresCost(problem_);
+  // The one-variable tasks first, straight into the still empty factor:
+  // posture (Feng IV-A.2, rows of [0 I], b = Kp (q* - q_ik) + q_dot*),
+  // regularisation (IV-A.2, b = 0) and change in velocity (IV-A.3,
+  // b = q_dot_prev). On variable i they sum to W_i (x_i - c_i)^2 + const with
+  // W_i = sum w, c_i = sum w b / W_i, i.e. factor row sqrt(2 W_i) e_i and
+  // right-hand side sqrt(2 W_i) c_i: the same cost as folding each row with
+  // Givens (AddLeastSquaresTask), at O(n) instead of O(n^2) per row.
+  for (int i = 0; i < kNv; ++i) {
+    double W = options_.regularization_weight;
+    double wb = 0.0;
+    if (options_.velocity_change_weight > 0.0) {
+      W += options_.velocity_change_weight;
+      wb += options_.velocity_change_weight * qd_ik_(i);
+    }
+    if (posture_weight_ > 0.0 && i >= kB) {
+      const int j = i - kB;
+      W += posture_weight_;
+      wb += posture_weight_ * (posture_kp_ * (q_posture_(j) - q_ik_(kNq - kNj + j)) + qd_posture_(j));
+    }
+    if (W > 0.0) {
+      const double root = std::sqrt(2.0 * W);
+      problem_.R(i, i) = root;
+      problem_.factor_rhs(i) = root * (wb / W);
+      problem_.g(i) = -2.0 * wb;
+    }
+  }
   for (int k = 0; k < num_frame_tasks_; ++k) {
     const FrameTask& t = frame_tasks_[static_cast<std::size_t>(k)];
     if (t.weight > 0.0) AddPoseRows(t.frame, t.kind, t.weight, t.kp, t.p_d, t.R_d, t.V_d);
@@ -400,29 +438,6 @@ IkStatus VelocityIk<Model>::Tick() {
     b3_ = com_kp_ * (p_com_d_ - p_com_) + v_com_d_;
     qp::AddLeastSquaresTask(problem_, J_com_, b3_, com_weight_, scratch_);
   }
-  if (posture_weight_ > 0.0) {
-    // Feng IV-A.2, one row per joint (a row of [0 I]).
-    for (int j = 0; j < kNj; ++j) {
-      row_.setZero();
-      row_(0, kB + j) = 1.0;
-      b1_(0) = posture_kp_ * (q_posture_(j) - q_ik_(kNq - kNj + j)) + qd_posture_(j);
-      qp::AddLeastSquaresTask(problem_, row_, b1_, posture_weight_, scratch_);
-    }
-  }
-  for (int i = 0; i < kNv; ++i) {
-    // Feng IV-A.2 (regularisation, q_dot* = 0) and IV-A.3 (change in velocity).
-    row_.setZero();
-    row_(0, i) = 1.0;
-    if (options_.regularization_weight > 0.0) {
-      b1_(0) = 0.0;
-      qp::AddLeastSquaresTask(problem_, row_, b1_, options_.regularization_weight, scratch_);
-    }
-    if (options_.velocity_change_weight > 0.0) {
-      b1_(0) = qd_ik_(i);
-      qp::AddLeastSquaresTask(problem_, row_, b1_, options_.velocity_change_weight, scratch_);
-    }
-  }
-
   // Feng IV-B: q^- <= q_ik + q_dot dt <= q^+ as bounds on q_dot, met with the model's
   // velocity limit. A q_ik already past a limit may only move back.
   for (int j = 0; j < kNj; ++j) {
@@ -460,6 +475,7 @@ IkStatus VelocityIk<Model>::Tick() {
   const qp::Status status = workspace_.Solve(problem_, qp_options_, solution_);
   last_qp_status_ = status;
   last_iterations_ = solution_.iterations;
+last_proximal_iterations_ = solution_.proximal_iterations;
   if (status != qp::Status::kOptimal || !solution_.x.allFinite()) {
     // Safe output: hold q_ik, zero velocity; the next solve starts cold.
     ++counters_.solve_failures;
