@@ -1,4 +1,42 @@
 # ODE simulation of the robot and its joint boards, co-simulated with the real
-# firmware over the virtual CAN bus on a simulated clock (wbc-sim). Host only.
-# Empty until the host-simulator issue lands.
+# firmware over the virtual CAN bus on a simulated clock (wbc-sim). The plant
+# model builds everywhere; the simulator is host only (ODE, yaml-cpp).
 add_subdirectory(plant)
+if(NOT WBC_HOST_TOOLS)
+  return()
+endif()
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
+find_package(nlohmann_json REQUIRED)
+
+# The world alone (ODE + the codegen front end): the model checks use it without firmware.
+add_library(wbc_sim_world STATIC world/ode_world.cpp)
+add_library(wbc::sim_world ALIAS wbc_sim_world)
+target_link_libraries(wbc_sim_world PUBLIC wbc::codegen_model wbc::eigen PkgConfig::ODE PRIVATE wbc::warnings)
+# ODE's headers define dDOUBLE themselves (Debian builds double precision); ode_world.cpp asserts it.
+
+add_library(wbc_sim STATIC actuators.cpp scenario.cpp simulation.cpp output.cpp)
+add_library(wbc::sim ALIAS wbc_sim)
+target_link_libraries(wbc_sim PUBLIC wbc::sim_world wbc::sim_plant wbc::central wbc::central_posture_hold
+                      wbc::joint_firmware wbc::virtual_can wbc::can_config
+                      PRIVATE yaml-cpp nlohmann_json::nlohmann_json wbc::warnings)
+
+add_executable(wbc-sim wbc_sim_main.cpp)
+target_link_libraries(wbc-sim PRIVATE wbc::sim wbc::can_config_yaml wbc::warnings)
+target_compile_definitions(wbc-sim PRIVATE WBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+set(WBC_SIM_TEST_DEFS WBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+wbc_add_gtest(sim_world_test SOURCES test/world_test.cpp LIBS wbc::sim_world wbc::default_robot_model)
+#TODO wbc_add_gtest(sim_run_test SOURCES test/simulation_test.cpp LIBS wbc::sim wbc::can_config_yaml)
+#TODO wbc_add_gtest(sim_faults_test SOURCES test/faults_test.cpp LIBS wbc::sim wbc::can_config_yaml)
+foreach(t sim_world_test sim_run_test sim_faults_test)
+  if(TARGET ${t})
+    target_compile_definitions(${t} PRIVATE ${WBC_SIM_TEST_DEFS})
+  endif()
+endforeach()
+
+#TODO wbc_add_benchmark(sim_bench SOURCES bench/sim_bench.cpp LIBS wbc::sim wbc::can_config_yaml)
+if(TARGET sim_bench)
+  target_compile_definitions(sim_bench PRIVATE ${WBC_SIM_TEST_DEFS})
+endif()

@@ -165,3 +165,61 @@ can:
         - {name: r_wrist_yaw, command_id: 0x105, state_id: 0x185}
         - {name: r_wrist_pitch, command_id: 0x106, state_id: 0x186}
         - {name: r_wrist_roll, command_id: 0x107, state_id: 0x187}
+
+# Loop rates of the firmware and the simulator (read by host_sim, skipped by
+# wbc-codegen). The joint boards' rate is can.board_period_us above. Every
+# rate must divide the board rate: one simulated clock in board periods.
+rates:
+  central_hz: 1000          # central cycle (CentralCycle::RunCycle)
+  physics_hz: 1000          # ODE step 1 ms (see sim.solver)
+  central_compute_s: 0.0002 # modelled compute time per central cycle (deadline check)
+  stale_periods: 3
+
+# The simulator's view of the robot (host_sim/, docs/simulator.md; skipped by
+# wbc-codegen): contact model, actuator and sensor details the URDF does not
+# carry, and the interim controller's standing posture and gains.
+sim:
+  contact:
+    stiffness: 2.0e5        # N/m per contact point: 0.4 mm under 75 N (61 kg on 8 corners)
+    damping: 2.0e3          # N s/m: about 0.6 of critical for a 15 kg share
+    friction: 0.8           # Coulomb coefficient (dContactApprox1: a coefficient, not a force)
+    max_contacts_per_pair: 8
+  # quick = dWorldQuickStep (projected Gauss-Seidel, 40 iterations): 6x real time
+  # at 1 kHz here; exact = dWorldStep (Dantzig LCP): 2.6x slower, the model
+  # checks (host_sim/test/world_test.cpp) use it.
+  solver: quick
+  motor_friction: 2.0       # N m s/rad viscous, at the gearbox output
+  spring_damping: 2.0       # N m s/rad in parallel with each series-elastic spring
+  # The joint boards' SEA force loop for these actuators (reflected inertia
+  # 1.2 to 5.1 kg m^2, 17x the firmware default's test actuator): kp 8, kd
+  # from a 0.8 damping ratio with the output held, and NO disturbance
+  # observer: its nominal model assumes a held output, and with the body's
+  # mass on the joint it drove a 7 Hz limit cycle (per-foot load swinging
+  # 110..460 N); without it the load stays within 1 N.
+  sea_force_loop: {kp: 8, ki: 30, damping_ratio: 0.8, dob_bandwidth: 0}
+  joint_encoder_bits: 19
+  noise:                    # standard deviations
+    joint_position: 2.0e-5  # rad (about 1.7 LSB of the 19-bit encoder)
+    joint_velocity: 2.0e-3  # rad/s
+    gyro: 2.0e-3            # rad/s
+    accelerometer: 2.0e-2   # m/s^2
+    force: 0.5              # N
+    torque: 0.05            # N m
+  standing_posture:         # rad; unnamed joints stand at 0
+    l_hip_pitch: -0.25
+    l_knee_pitch: 0.5
+    l_ankle_pitch: -0.25
+    r_hip_pitch: -0.25
+    r_knee_pitch: 0.5
+    r_ankle_pitch: -0.25
+    l_shoulder_roll: 0.15
+    r_shoulder_roll: -0.15
+    l_elbow_pitch: -0.4
+    r_elbow_pitch: -0.4
+  posture_gains:            # [stiffness N m/rad, damping N m s/rad] per joint group
+    left_leg: [800, 20]
+    right_leg: [800, 20]
+    waist: [400, 10]
+    left_arm: [60, 2]
+    right_arm: [60, 2]
+    neck: [10, 0.5]

@@ -1,12 +1,19 @@
 # Central firmware (Linux: host and aarch64): the real-time loop, the cycle
 # (read states, controller, send commands), and the virtual robot it runs
 # against without hardware.
-add_library(wbc_central STATIC central_cycle.cpp rt_loop.cpp virtual_robot.cpp)
+add_library(wbc_central STATIC central_cycle.cpp fault_monitor.cpp rt_loop.cpp virtual_robot.cpp)
 add_library(wbc::central ALIAS wbc_central)
 target_link_libraries(wbc_central PUBLIC wbc::can_config wbc::joint_firmware wbc::virtual_can wbc::sim_plant
                       PRIVATE wbc::warnings)
 find_package(Threads REQUIRED)
 target_link_libraries(wbc_central PUBLIC Threads::Threads)
+
+# The interim posture-hold controller for the default robot (its own library:
+# the generated model's templates are instantiated in this one file).
+add_library(wbc_central_posture_hold STATIC posture_hold_controller.cpp)
+add_library(wbc::central_posture_hold ALIAS wbc_central_posture_hold)
+target_link_libraries(wbc_central_posture_hold PUBLIC wbc::central wbc::default_robot_model wbc::model_fixed
+                      PRIVATE wbc::warnings)
 
 add_executable(wbc-central central_main.cpp)
 target_link_libraries(wbc-central PRIVATE wbc::central wbc::warnings)
@@ -16,6 +23,9 @@ if(WBC_HOST_TOOLS)
 endif()
 
 wbc_add_gtest(central_cycle_test SOURCES test/central_cycle_test.cpp LIBS wbc::central wbc::allocation_counter)
+#TODO wbc_add_gtest(central_fault_monitor_test SOURCES test/fault_monitor_test.cpp LIBS wbc::central)
+#TODO wbc_add_gtest(central_posture_hold_test SOURCES test/posture_hold_controller_test.cpp
+#TODO               LIBS wbc::central_posture_hold wbc::allocation_counter)
 wbc_add_gtest(central_rt_loop_test SOURCES test/rt_loop_test.cpp LIBS wbc::central)
 if(WBC_BUILD_TESTS)
   # The executable itself, briefly, on the virtual robot (any target with an emulator).

@@ -30,7 +30,24 @@ void PlaceholderHoldController::Compute(const std::vector<JointSnapshot>& joints
 
 CentralCycle::CentralCycle(const protocol::CanConfig& config, std::vector<hal::CanBus*> buses,
                            JointController& controller, double cycle_rate_hz, uint32_t stale_periods)
-    : config_(config), buses_(std::move(buses)), controller_(controller), stale_periods_(stale_periods) {
+    : config_(config), buses_(std::move(buses)), joint_controller_(&controller), stale_periods_(stale_periods) {
+  Initialise(cycle_rate_hz);
+}
+
+CentralCycle::CentralCycle(const protocol::CanConfig& config, std::vector<hal::CanBus*> buses,
+                           RobotController& controller, const CentralSensors& sensors,
+                           const hal::MonotonicClock* clock, double cycle_rate_hz, uint32_t stale_periods)
+    : config_(config),
+      buses_(std::move(buses)),
+      robot_controller_(&controller),
+      sensors_(sensors),
+      clock_(clock),
+      stale_periods_(stale_periods) {
+  Initialise(cycle_rate_hz);
+}
+
+void CentralCycle::Initialise(double cycle_rate_hz) {
+  period_ns_ = static_cast<uint64_t>(1e9 / cycle_rate_hz + 0.5);
   for (size_t b = 0; b < config_.buses.size(); ++b) {
     const double ratio = cycle_rate_hz / config_.buses[b].rate_hz;
     bus_divider_.push_back(ratio < 1.5 ? 1u : static_cast<uint32_t>(ratio + 0.5));
@@ -41,10 +58,22 @@ CentralCycle::CentralCycle(const protocol::CanConfig& config, std::vector<hal::C
       slot.state_id = joint.state_id;
       slot.mit_ranges = joint.mit_ranges;
       slots_.push_back(slot);
+      joint_bus_.push_back(b);
     }
   }
   joints_.assign(slots_.size(), JointSnapshot{});
   commands_.assign(slots_.size(), hal::JointCommand{});
+  monitor_.Configure(slots_.size(), config_.buses.size());
+  input_.joints = &joints_;
+}
+
+void CentralCycle::GatherSensors() {
+  input_.cycle = stats_.cycles;
+  input_.time_ns = clock_ != nullptr ? clock_->NowNs() : stats_.cycles * period_ns_;
+  input_.imu = sensors_.imu != nullptr ? sensors_.imu->Latest() : hal::ImuSample{};
+  for (int k = 0; k < kSoleCount; ++k) {
+    input_.sole_wrench[k] = sensors_.sole_ft[k] != nullptr ? sensors_.sole_ft[k]->Latest() : hal::WrenchSample{};
+  }
 }
 
 int CentralCycle::JointIndex(const std::string& name) const {
@@ -155,7 +184,17 @@ void CentralCycle::SendCommands() {
 
 void CentralCycle::RunCycle() {
   ReadStates();
-  controller_.Compute(joints_, commands_);
+  GatherSensors();
+  monitor_.Update(stats_.cycles, joints_, joint_bus_, bus_divider_, buses_, stats_.states_rejected.Rejected(), input_);
+  if (robot_controller_ != nullptr) {
+    // The estimator sees the monitored input (invalid samples flagged) and
+    // fills the base state the controller reads.
+    input_.base = BaseState{};
+    if (sensors_.base_source != nullptr) (void)sensors_.base_source->Update(input_, input_.base);
+    robot_controller_->Compute(input_, commands_);
+  } else {
+    joint_controller_->Compute(joints_, commands_);
+  }
   SendCommands();
   ++stats_.cycles;
 }

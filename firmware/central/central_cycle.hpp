@@ -7,10 +7,15 @@
 //                    and motor id) and either updates that joint's state or
 //                    is counted as rejected; joints whose last valid state is
 //                    older than `stale_periods` bus periods are flagged stale.
-//   2. Compute       the controller maps the joint states to joint commands
-//                    (until the whole-body controller lands, the
-//                    PlaceholderHoldController below).
-//   3. SendCommands  every command of a bus whose period has come (a bus at
+//   2. Monitor       the fault monitor (fault_monitor.hpp) turns what was
+//                    read (and the IMU / sole F/T samples, the buses' error
+//                    states) into per-joint health bits and detection events.
+//   3. Compute       the controller maps the joint states to joint commands:
+//                    a JointController (joint states only; the
+//                    PlaceholderHoldController below), or a RobotController
+//                    (robot_controller.hpp: joints, IMU, sole F/T, time,
+//                    health, base state) such as PostureHoldController.
+//   4. SendCommands  every command of a bus whose period has come (a bus at
 //                    rate_hz below the cycle rate is served every
 //                    cycle_rate / rate_hz cycles) is encoded with its joint's
 //                    counter and queued without blocking; a full queue or a
@@ -21,10 +26,13 @@
 #include <string>
 #include <vector>
 
+#include "firmware/central/fault_monitor.hpp"
+#include "firmware/central/robot_controller.hpp"
 #include "firmware/protocol/can_config.hpp"
 #include "firmware/protocol/joint_codec.hpp"
 #include "firmware/protocol/mit_codec.hpp"
 #include "hal/can_bus.hpp"
+#include "hal/clock.hpp"
 #include "hal/joint_types.hpp"
 
 namespace wbc::central {
@@ -82,7 +90,16 @@ class CentralCycle {
   /// last valid state.
   CentralCycle(const protocol::CanConfig& config, std::vector<hal::CanBus*> buses, JointController& controller,
                double cycle_rate_hz = 1000.0, uint32_t stale_periods = 3);
+  /// The same cycle driving a RobotController with the central's other
+  /// sensors; `clock` (may be null: time = cycles x period) stamps the input.
+  CentralCycle(const protocol::CanConfig& config, std::vector<hal::CanBus*> buses, RobotController& controller,
+               const CentralSensors& sensors, const hal::MonotonicClock* clock, double cycle_rate_hz = 1000.0,
+               uint32_t stale_periods = 3);
   void RunCycle();
+  const FaultMonitor& Monitor() const { return monitor_; }
+  /// What the RobotController was given in the last cycle.
+  const RobotInput& LastInput() const { return input_; }
+  const std::vector<uint32_t>& BusDividers() const { return bus_divider_; }
   const std::vector<JointSnapshot>& Joints() const { return joints_; }
   const std::vector<hal::JointCommand>& Commands() const { return commands_; }
   const CentralStatistics& Statistics() const { return stats_; }
@@ -101,9 +118,19 @@ class CentralCycle {
     protocol::SequenceChecker state_sequence{3};
     protocol::MitRanges mit_ranges;
   };
+  void Initialise(double cycle_rate_hz);
+  void GatherSensors();
+
   protocol::CanConfig config_;
   std::vector<hal::CanBus*> buses_;
-  JointController& controller_;
+  JointController* joint_controller_ = nullptr;
+  RobotController* robot_controller_ = nullptr;
+  CentralSensors sensors_;
+  const hal::MonotonicClock* clock_ = nullptr;
+  uint64_t period_ns_ = 1000000;
+  FaultMonitor monitor_;
+  RobotInput input_;
+  std::vector<size_t> joint_bus_;
   uint32_t stale_periods_;
   std::vector<uint32_t> bus_divider_;  ///< cycles per command period, per bus
   std::vector<JointSlot> slots_;

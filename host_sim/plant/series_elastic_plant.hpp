@@ -4,11 +4,15 @@
 // load. The model the joint-firmware tests close their loop on and the
 // simulator's virtual joint boards share.
 //
-//   J_m thetaddot = tau_m - b_m thetadot - k_s (theta - q)
-//   J_l qddot     = k_s (theta - q) - b_l qdot + tau_ext
+//   J_m thetaddot = tau_m - b_m thetadot - tau_s
+//   J_l qddot     = tau_s - b_l qdot + tau_ext
+//   tau_s         = k_s (theta - q) + b_s (thetadot - qdot)
 //
 // theta: motor angle at the gearbox output; q: joint angle; the spring
-// torque k_s (theta - q) is what the joint receives. With the output locked
+// torque tau_s is what the joint receives (b_s, the spring's own damping, is
+// zero unless configured). The simulator (host_sim/) locks the output and
+// sets q, qdot from the rigid-body simulation before each step, so the plant
+// integrates the motor side only and TransmittedTorqueNm() drives the joint. With the output locked
 // (torque-bandwidth tests, as on a test stand) q stays where it is.
 // Integrated with classical RK4 on a sub-step, in the Scalar the caller picks.
 namespace wbc::sim {
@@ -22,6 +26,7 @@ struct SeriesElasticParameters {
   Scalar load_friction_Nms = Scalar(0.5);
   Scalar motor_torque_limit_Nm = Scalar(200.0);  ///< the drive saturates here
   bool output_locked = false;
+  Scalar spring_damping_Nms_per_rad = Scalar(0);  ///< b_s: damping in parallel with the spring
 };
 
 template <typename Scalar>
@@ -54,6 +59,11 @@ class SeriesElasticPlant {
   }
 
   Scalar SpringTorqueNm() const { return p_.spring_stiffness_Nm_per_rad * SpringDeflectionRad(); }
+  /// tau_s = k_s (theta - q) + b_s (thetadot - qdot): the torque the joint receives.
+  Scalar TransmittedTorqueNm() const {
+    return p_.spring_stiffness_Nm_per_rad * SpringDeflectionRad() +
+           p_.spring_damping_Nms_per_rad * (x_.motor_velocity_rad_per_s - x_.joint_velocity_rad_per_s);
+  }
   Scalar SpringDeflectionRad() const { return x_.motor_angle_rad - x_.joint_angle_rad; }
   const SeriesElasticState<Scalar>& State() const { return x_; }
   void SetState(const SeriesElasticState<Scalar>& state) { x_ = state; }
@@ -64,7 +74,8 @@ class SeriesElasticPlant {
     Scalar d[4] = {Scalar(0), Scalar(0), Scalar(0), Scalar(0)};
   };
   Derivative Evaluate(const SeriesElasticState<Scalar>& x, Scalar tau_m, Scalar tau_ext) const {
-    const Scalar spring = p_.spring_stiffness_Nm_per_rad * (x.motor_angle_rad - x.joint_angle_rad);
+    const Scalar spring = p_.spring_stiffness_Nm_per_rad * (x.motor_angle_rad - x.joint_angle_rad) +
+                          p_.spring_damping_Nms_per_rad * (x.motor_velocity_rad_per_s - x.joint_velocity_rad_per_s);
     Derivative out;
     out.d[0] = x.motor_velocity_rad_per_s;
     out.d[1] = (tau_m - p_.motor_friction_Nms * x.motor_velocity_rad_per_s - spring) / p_.motor_inertia_kgm2;

@@ -1,0 +1,72 @@
+#pragma once
+// What sits between a joint board's output stage and an ODE joint, and
+// between the joint and the board's sensors:
+//  - series-elastic joints (legs: spring_stiffness > 0 in robot.yaml): the
+//    motor and gearbox with the reflected rotor inertia J_r N^2 and the spring
+//    of the SeriesElasticPlant (host_sim/plant, the plant the joint-firmware
+//    tests use), its output locked to the joint angle ODE reports, so the plant
+//    integrates the motor side and the spring torque drives the ODE hinge;
+//  - rigid ("stiff") joints (arms, waist, neck): the board's motor torque at
+//    the gearbox output is the joint torque (ODE carries the reflected rotor
+//    inertia lumped into the child body, ode_world.hpp), and a joint torque
+//    sensor reports it to the board as the deflection of a virtual spring of
+//    kRigidSensorStiffness;
+//  - torque saturation at the actuator's limit, encoder quantisation, seeded
+//    Gaussian sensor noise, and the sensor faults a scenario injects.
+#include <cstdint>
+
+#include "hal/joint_io.hpp"
+#include "host_sim/plant/series_elastic_plant.hpp"
+#include "host_sim/sensors.hpp"
+
+namespace wbc::sim {
+
+/// Stiffness the joint board's force loop is told for a rigid joint: its
+/// measured "deflection" is tau / k, so state frames carry the joint torque.
+inline constexpr double kRigidSensorStiffness = 10000.0;
+
+struct ActuatorParameters {
+  bool series_elastic = false;
+  double gear_ratio = 100.0;
+  double rotor_inertia_kgm2 = 1e-4;       ///< at the motor
+  double motor_friction_Nms = 2.0;        ///< viscous, at the gearbox output
+  double spring_stiffness_Nm_per_rad = 0; ///< 0 = rigid
+  double spring_damping_Nms_per_rad = 0;
+  double torque_limit_Nm = 100.0;
+  double joint_encoder_bits = 19;         ///< absolute encoder counts per turn = 2^bits
+  double motor_encoder_bits = 14;         ///< per motor turn (divided by the gear ratio)
+  double position_noise_rad = 2e-5;       ///< standard deviations
+  double velocity_noise_rad_per_s = 2e-3;
+  double deflection_noise_rad = 2e-6;
+  double ReflectedInertia() const { return rotor_inertia_kgm2 * gear_ratio * gear_ratio; }
+};
+
+enum class SensorFault : uint8_t { kNone, kStuckEncoder, kNaN };
+
+class JointActuator {
+ public:
+  JointActuator() = default;
+  JointActuator(const ActuatorParameters& parameters, double q0);
+
+  /// One board period: the motor side under the board's (saturated) torque,
+  /// the joint side held at what ODE reports.
+  void Step(double dt_s, double motor_torque_Nm, bool enabled, double q, double qd);
+  /// Torque on the ODE joint now.
+  double JointTorqueNm() const { return joint_torque_Nm_; }
+  /// What the board's sensors read (noise, quantisation, faults applied).
+  hal::JointSensorSample Sample(double q, double qd, GaussianNoise& noise);
+  void InjectFault(SensorFault fault) { fault_ = fault; }
+  SensorFault Fault() const { return fault_; }
+  const ActuatorParameters& Parameters() const { return p_; }
+  const SeriesElasticPlant<double>& Plant() const { return plant_; }
+
+ private:
+  ActuatorParameters p_;
+  SeriesElasticPlant<double> plant_;
+  double joint_torque_Nm_ = 0.0;
+  SensorFault fault_ = SensorFault::kNone;
+  bool stuck_captured_ = false;
+  hal::JointSensorSample stuck_{};
+};
+
+}  // namespace wbc::sim

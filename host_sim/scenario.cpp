@@ -1,0 +1,199 @@
+#include "host_sim/scenario.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <stdexcept>
+
+namespace wbc::sim {
+
+namespace {
+
+std::string Where(const std::string& file, const YAML::Node& node) {
+  return file + ":" + std::to_string(node.Mark().line + 1) + ": ";
+}
+
+template <typename T>
+void Read(const YAML::Node& node, const char* key, T& out) {
+  if (node && node[key]) out = node[key].as<T>();
+}
+
+Eigen::Vector3d Vec3(const std::string& file, const YAML::Node& node) {
+  if (!node.IsSequence() || node.size() != 3) throw std::runtime_error(Where(file, node) + "expected [x, y, z]");
+  return {node[0].as<double>(), node[1].as<double>(), node[2].as<double>()};
+}
+
+}  // namespace
+
+const char* FaultTypeName(FaultType type) {
+  switch (type) {
+    case FaultType::kBoardSilent: return "board_silent";
+    case FaultType::kDropFrames: return "drop_frames";
+    case FaultType::kCorruptFrames: return "corrupt_frames";
+    case FaultType::kSensorNaN: return "sensor_nan";
+    case FaultType::kStuckEncoder: return "stuck_encoder";
+    case FaultType::kBusOff: return "bus_off";
+  }
+  return "unknown";
+}
+
+SimSettings LoadSimSettings(const std::string& path) {
+  SimSettings s;
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+  try {
+    if (root["can"] && root["can"]["board_period_us"]) {
+      s.board_rate_hz = 1e6 / root["can"]["board_period_us"].as<double>();
+    }
+    const YAML::Node rates = root["rates"];
+    Read(rates, "central_hz", s.central_rate_hz);
+    Read(rates, "physics_hz", s.physics_rate_hz);
+    Read(rates, "board_hz", s.board_rate_hz);
+    Read(rates, "central_compute_s", s.central_compute_s);
+    Read(rates, "stale_periods", s.stale_periods);
+    const YAML::Node sim = root["sim"];
+    if (sim) {
+      const YAML::Node c = sim["contact"];
+      Read(c, "stiffness", s.contact.stiffness_N_per_m);
+      Read(c, "damping", s.contact.damping_Ns_per_m);
+      Read(c, "friction", s.contact.friction_coefficient);
+      Read(c, "max_contacts_per_pair", s.contact.max_contacts_per_pair);
+      if (sim["solver"]) s.exact_solver = sim["solver"].as<std::string>() != "quick";
+      Read(sim, "motor_friction", s.motor_friction_Nms);
+      Read(sim, "spring_damping", s.spring_damping_Nms_per_rad);
+      Read(sim, "joint_encoder_bits", s.joint_encoder_bits);
+      const YAML::Node f = sim["sea_force_loop"];
+      Read(f, "kp", s.sea_force_kp);
+      Read(f, "ki", s.sea_force_ki);
+      Read(f, "damping_ratio", s.sea_force_damping_ratio);
+      Read(f, "dob_bandwidth", s.sea_dob_bandwidth_rad_per_s);
+      const YAML::Node n = sim["noise"];
+      Read(n, "joint_position", s.position_noise_rad);
+      Read(n, "joint_velocity", s.velocity_noise_rad_per_s);
+      Read(n, "gyro", s.gyro_noise_rad_per_s);
+      Read(n, "accelerometer", s.accel_noise_m_per_s2);
+      Read(n, "force", s.force_noise_N);
+      Read(n, "torque", s.torque_noise_Nm);
+      if (sim["standing_posture"]) {
+        for (const auto& kv : sim["standing_posture"]) s.standing_posture[kv.first.as<std::string>()] = kv.second.as<double>();
+      }
+      auto gains = [&](const YAML::Node& node, std::map<std::string, GainPair>& out) {
+        if (!node) return;
+        for (const auto& kv : node) {
+          if (!kv.second.IsSequence() || kv.second.size() != 2) {
+            throw std::runtime_error(Where(path, kv.second) + "gains are [stiffness, damping]");
+          }
+          out[kv.first.as<std::string>()] = {kv.second[0].as<double>(), kv.second[1].as<double>()};
+        }
+      };
+      gains(sim["posture_gains"], s.group_gains);
+      gains(sim["joint_gains"], s.joint_gains);
+    }
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error(path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
+  return s;
+}
+
+Scenario LoadScenario(const std::string& path) {
+  Scenario sc;
+  sc.file = path;
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+  try {
+    Read(root, "name", sc.name);
+    Read(root, "description", sc.description);
+    Read(root, "duration", sc.duration_s);
+    Read(root, "seed", sc.seed);
+    Read(root, "cheater", sc.cheater);
+    Read(root, "placeholder", sc.placeholder_reason);
+    sc.placeholder = !sc.placeholder_reason.empty();
+    if (const YAML::Node t = root["terrain"]) {
+      const std::string kind = t["type"] ? t["type"].as<std::string>() : "flat";
+      if (kind == "flat") sc.terrain.kind = TerrainKind::kFlat;
+      else if (kind == "slope") sc.terrain.kind = TerrainKind::kSlope;
+      else if (kind == "steps") sc.terrain.kind = TerrainKind::kSteps;
+      else if (kind == "debris") sc.terrain.kind = TerrainKind::kDebris;
+      else if (kind == "balance_board") sc.terrain.kind = TerrainKind::kBalanceBoard;
+      else throw std::runtime_error(Where(path, t) + "unknown terrain '" + kind + "' (flat, slope, steps, debris, balance_board)");
+      Read(t, "slope_deg", sc.terrain.slope_deg);
+      Read(t, "start_x", sc.terrain.step_start_x_m);
+      Read(t, "step_height", sc.terrain.step_height_m);
+      Read(t, "step_depth", sc.terrain.step_depth_m);
+      Read(t, "step_count", sc.terrain.step_count);
+      Read(t, "debris_count", sc.terrain.debris_count);
+      Read(t, "debris_size", sc.terrain.debris_size_m);
+      Read(t, "board_length", sc.terrain.board_length_m);
+      Read(t, "board_width", sc.terrain.board_width_m);
+      Read(t, "pivot_height", sc.terrain.pivot_height_m);
+      Read(t, "pivot_damping", sc.terrain.board_pivot_damping_Nms);
+      if (t["pivot_axis"]) sc.terrain.board_pivot_about_x = t["pivot_axis"].as<std::string>() == "x";
+    }
+    if (const YAML::Node pushes = root["pushes"]) {
+      for (const auto& p : pushes) {
+        Push push;
+        Read(p, "body", push.body);
+        Read(p, "time", push.time_s);
+        Read(p, "duration", push.duration_s);
+        if (p["force"]) push.force_N = Vec3(path, p["force"]);
+        sc.pushes.push_back(push);
+      }
+    }
+    if (const YAML::Node keys = root["keyframes"]) {
+      for (const auto& k : keys) {
+        PostureKeyframe key;
+        Read(k, "time", key.time_s);
+        Read(k, "support_left", key.support_fraction_left);
+        if (k["joints"]) {
+          for (const auto& kv : k["joints"]) key.joints[kv.first.as<std::string>()] = kv.second.as<double>();
+        }
+        sc.keyframes.push_back(key);
+      }
+    }
+    if (const YAML::Node faults = root["faults"]) {
+      for (const auto& f : faults) {
+        FaultSpec spec;
+        const std::string type = f["type"] ? f["type"].as<std::string>() : "";
+        if (type == "board_silent") spec.type = FaultType::kBoardSilent;
+        else if (type == "drop_frames") spec.type = FaultType::kDropFrames;
+        else if (type == "corrupt_frames") spec.type = FaultType::kCorruptFrames;
+        else if (type == "sensor_nan") spec.type = FaultType::kSensorNaN;
+        else if (type == "stuck_encoder") spec.type = FaultType::kStuckEncoder;
+        else if (type == "bus_off") spec.type = FaultType::kBusOff;
+        else throw std::runtime_error(Where(path, f) + "unknown fault type '" + type + "'");
+        Read(f, "time", spec.time_s);
+        Read(f, "duration", spec.duration_s);
+        Read(f, "joint", spec.joint);
+        Read(f, "sensor", spec.sensor);
+        Read(f, "bus", spec.bus);
+        Read(f, "probability", spec.probability);
+        sc.faults.push_back(spec);
+      }
+    }
+    if (const YAML::Node w = root["walk"]) {
+      Read(w, "step_length", sc.step_length_m);
+      Read(w, "step_duration", sc.step_duration_s);
+      Read(w, "steps", sc.steps);
+    }
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error(path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
+  return sc;
+}
+
+std::string ResolveScenarioPath(const std::string& name_or_path, const std::string& scenario_dir) {
+  if (std::filesystem::exists(name_or_path) && !std::filesystem::is_directory(name_or_path)) return name_or_path;
+  const std::string candidate = scenario_dir + "/" + name_or_path + ".yaml";
+  if (std::filesystem::exists(candidate)) return candidate;
+  throw std::runtime_error("no scenario '" + name_or_path + "' (neither a file nor " + candidate + ")");
+}
+
+}  // namespace wbc::sim

@@ -1,0 +1,102 @@
+#pragma once
+// What a simulation run is made of, as data:
+//  - SimSettings: the `rates:` and `sim:` sections of robot.yaml (loop rates,
+//    contact model, actuator and sensor details, the standing posture and its
+//    gains); codegen ignores both sections.
+//  - Scenario: host_sim/scenarios/<name>.yaml (duration, terrain, pushes,
+//    posture keyframes, faults), every value overridable from the command line.
+// Schema: docs/simulator.md. Host only (yaml-cpp, exceptions on bad input).
+#include <Eigen/Core>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "host_sim/world/ode_world.hpp"
+
+namespace wbc::sim {
+
+struct GainPair {
+  double stiffness = 0.0;
+  double damping = 0.0;
+};
+
+struct SimSettings {
+  // rates:
+  double central_rate_hz = 1000.0;
+  double physics_rate_hz = 2000.0;
+  double board_rate_hz = 10000.0;  ///< from can.board_period_us unless rates.board_hz is given
+  double central_compute_s = 2e-4; ///< modelled compute time of a central cycle (deadline check)
+  uint32_t stale_periods = 3;
+  // sim:
+  ContactParameters contact;
+  bool exact_solver = true;
+  double motor_friction_Nms = 2.0;
+  double spring_damping_Nms_per_rad = 2.0;
+  double sea_force_kp = 3.0;              ///< joint boards' SEA force loop (firmware default 3)
+  double sea_force_ki = 30.0;
+  double sea_force_damping_ratio = 0.8;   ///< sets the loop's kd per actuator
+  double sea_dob_bandwidth_rad_per_s = 300.0;  ///< 0 = observer off
+  double joint_encoder_bits = 19;
+  double position_noise_rad = 2e-5;
+  double velocity_noise_rad_per_s = 2e-3;
+  double gyro_noise_rad_per_s = 2e-3;
+  double accel_noise_m_per_s2 = 2e-2;
+  double force_noise_N = 0.5;
+  double torque_noise_Nm = 0.05;
+  std::map<std::string, double> standing_posture;  ///< joint name -> rad (others 0)
+  std::map<std::string, GainPair> group_gains;     ///< joint group -> PD gains
+  std::map<std::string, GainPair> joint_gains;     ///< per-joint overrides
+};
+
+struct Push {
+  std::string body = "pelvis";
+  double time_s = 0.0;
+  double duration_s = 0.1;
+  Eigen::Vector3d force_N = Eigen::Vector3d::Zero();  ///< world frame, at the body's CoM
+};
+
+struct PostureKeyframe {
+  double time_s = 0.0;
+  std::map<std::string, double> joints;  ///< absolute targets; unnamed joints keep the standing posture
+  double support_fraction_left = 0.5;
+};
+
+enum class FaultType { kBoardSilent, kDropFrames, kCorruptFrames, kSensorNaN, kStuckEncoder, kBusOff };
+
+struct FaultSpec {
+  FaultType type = FaultType::kBoardSilent;
+  double time_s = 0.0;
+  double duration_s = 0.0;  ///< 0 = until the end
+  std::string joint;        ///< board_silent, drop/corrupt (the joint's board), sensor_nan joint:, stuck_encoder
+  std::string sensor;       ///< sensor_nan: "imu", "left_ft", "right_ft" or "joint"
+  std::string bus;          ///< bus_off: the bus name (the central's controller goes bus-off)
+  double probability = 1.0; ///< drop / corrupt
+};
+const char* FaultTypeName(FaultType type);
+
+struct Scenario {
+  std::string name = "stand";
+  std::string description;
+  std::string file;
+  double duration_s = 10.0;
+  uint64_t seed = 1;
+  bool cheater = false;      ///< ground-truth base state to the controller (debugging only)
+  bool placeholder = false;  ///< the interim controller cannot do what this scenario asks
+  std::string placeholder_reason;
+  TerrainSpec terrain;
+  std::vector<Push> pushes;
+  std::vector<PostureKeyframe> keyframes;
+  std::vector<FaultSpec> faults;
+  double step_length_m = 0.0;    ///< walk (placeholder): footstep plan
+  double step_duration_s = 0.0;
+  int steps = 0;
+};
+
+/// Reads the `rates:` and `sim:` sections (and can.board_period_us) of robot.yaml.
+SimSettings LoadSimSettings(const std::string& robot_yaml_path);
+Scenario LoadScenario(const std::string& path);
+/// A name (host_sim/scenarios/<name>.yaml under `scenario_dir`) or a path.
+std::string ResolveScenarioPath(const std::string& name_or_path, const std::string& scenario_dir);
+
+}  // namespace wbc::sim

@@ -1,0 +1,620 @@
+#include "host_sim/simulation.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <stdexcept>
+
+#include "codegen/model/robot_config.hpp"
+#include "codegen/model/urdf.hpp"
+
+namespace wbc::sim {
+
+class Simulation::Clock final : public hal::MonotonicClock {
+ public:
+  explicit Clock(const Simulation& sim) : sim_(sim) {}
+  uint64_t NowNs() const override { return static_cast<uint64_t>(std::llround(sim_.TimeS() * 1e9)); }
+
+ private:
+  const Simulation& sim_;
+};
+
+/// Cheater mode: the ODE base state handed to the controller as if estimated.
+class Simulation::GroundTruth final : public central::BaseStateSource {
+ public:
+  explicit GroundTruth(const OdeWorld& world) : world_(world) {}
+  bool Update(const central::RobotInput&, central::BaseState& base) override {
+    world_.GetState(q_, v_);
+    for (int k = 0; k < 3; ++k) {
+      base.p_WB[k] = q_[k];
+      base.v_B[k] = v_[k];
+      base.w_B[k] = v_[3 + k];
+    }
+    for (int k = 0; k < 4; ++k) base.quaternion_WB_xyzw[k] = q_[3 + k];
+    base.valid = true;
+    return true;
+  }
+
+ private:
+  const OdeWorld& world_;
+  Eigen::VectorXd q_, v_;
+};
+
+codegen::RobotModel LoadRobotModel(const std::string& urdf_path, const std::string& config_path) {
+  const codegen::UrdfRobot urdf = codegen::ParseUrdfFile(urdf_path);
+  const codegen::RobotConfig config = codegen::ParseRobotConfigFile(config_path);
+  return codegen::BuildRobotModel(urdf, &config);
+}
+
+namespace {
+
+uint32_t Divider(double fast_hz, double slow_hz, const char* what) {
+  const double ratio = fast_hz / slow_hz;
+  const auto n = static_cast<uint32_t>(std::llround(ratio));
+  if (n < 1 || std::fabs(ratio - n) > 1e-9 * ratio) {
+    throw std::runtime_error(std::string(what) + " must divide the board rate (" + std::to_string(fast_hz) + " Hz)");
+  }
+  return n;
+}
+
+}  // namespace
+
+Simulation::Simulation(const codegen::RobotModel& model, const protocol::CanConfig& can, const SimSettings& settings,
+                       const Scenario& scenario, const SimulationOptions& options)
+    : model_(model), can_(can), settings_(settings), scenario_(scenario), options_(options), noise_(scenario.seed) {
+  if (model.num_joints() != DefaultModel::kNumJoints) {
+    throw std::runtime_error("the simulator's controller is built for the default robot (" +
+                             std::to_string(DefaultModel::kNumJoints) + " joints); this model has " +
+                             std::to_string(model.num_joints()));
+  }
+  board_period_s_ = 1.0 / settings.board_rate_hz;
+  central_divider_ = Divider(settings.board_rate_hz, settings.central_rate_hz, "rates.central_hz");
+  physics_divider_ = Divider(settings.board_rate_hz, settings.physics_rate_hz, "rates.physics_hz");
+  log_divider_ = Divider(settings.board_rate_hz, options.log_rate_hz, "the log rate");
+  end_tick_ = static_cast<uint64_t>(std::llround(scenario.duration_s * settings.board_rate_hz));
+
+  // Standing posture, model order.
+  const int nj = model.num_joints();
+  Eigen::VectorXd q0 = Eigen::VectorXd::Zero(nj);
+  for (int k = 0; k < nj; ++k) {
+    const std::string& name = model.bodies[static_cast<size_t>(model.joint_bodies[static_cast<size_t>(k)])].joint_name;
+    const auto it = settings.standing_posture.find(name);
+    if (it != settings.standing_posture.end()) q0[k] = it->second;
+    standing_posture_[static_cast<size_t>(k)] = q0[k];
+  }
+  for (size_t f = 0; f < model.frames.size(); ++f) {
+    if (model.frames[f].name == "l_sole") sole_frames_[0] = static_cast<int>(f);
+    if (model.frames[f].name == "r_sole") sole_frames_[1] = static_cast<int>(f);
+    if (model.frames[f].role == "imu") imu_frame_ = static_cast<int>(f);
+  }
+  if (sole_frames_[0] < 0 || sole_frames_[1] < 0 || imu_frame_ < 0) {
+    throw std::runtime_error("the robot configuration needs frames l_sole, r_sole and one of role imu");
+  }
+
+  // The world, the robot standing on the terrain.
+  WorldOptions wo;
+  wo.time_step_s = 1.0 / settings.physics_rate_hz;
+  wo.contact = settings.contact;
+  wo.terrain = scenario.terrain;
+  wo.exact_solver = settings.exact_solver;
+  wo.seed = static_cast<uint32_t>(scenario.seed);
+  double ground_z = 0.0;
+  if (scenario.terrain.kind == TerrainKind::kBalanceBoard) {
+    ground_z = scenario.terrain.pivot_height_m + scenario.terrain.board_thickness_m;
+  }
+  const double base_z = BaseHeightForSoles(model, q0, ground_z);
+  world_ = std::make_unique<OdeWorld>(model, wo, q0, Eigen::Matrix3d::Identity(), Eigen::Vector3d(0, 0, base_z));
+  initial_base_z_ = base_z;
+  q_.assign(static_cast<size_t>(nj), 0.0);
+  qd_.assign(static_cast<size_t>(nj), 0.0);
+  torque_sum_.assign(static_cast<size_t>(nj), 0.0);
+  for (int k = 0; k < nj; ++k) q_[static_cast<size_t>(k)] = world_->JointPosition(k);
+
+  // Actuators.
+  for (int k = 0; k < nj; ++k) {
+    const codegen::Actuator& a = model.actuators[static_cast<size_t>(k)];
+    ActuatorParameters p;
+    p.series_elastic = a.spring_stiffness > 0.0;
+    p.gear_ratio = a.gear_ratio;
+    p.rotor_inertia_kgm2 = a.rotor_inertia;
+    p.spring_stiffness_Nm_per_rad = a.spring_stiffness;
+    p.spring_damping_Nms_per_rad = p.series_elastic ? settings.spring_damping_Nms_per_rad : 0.0;
+    p.motor_friction_Nms = settings.motor_friction_Nms;
+    p.torque_limit_Nm = a.torque_limit;
+    p.joint_encoder_bits = settings.joint_encoder_bits;
+    p.position_noise_rad = settings.position_noise_rad;
+    p.velocity_noise_rad_per_s = settings.velocity_noise_rad_per_s;
+    actuators_.emplace_back(p, q0[k]);
+  }
+
+  // Buses, boards (the real joint firmware), captures.
+  if (!options.out_dir.empty()) std::filesystem::create_directories(options.out_dir + "/can");
+  for (size_t b = 0; b < can.buses.size(); ++b) {
+    buses_.push_back(std::make_unique<hal::VirtualCanBus>(can.buses[b].timing, scenario.seed * 1000u + b));
+    central_nodes_.push_back(&buses_.back()->AddNode("central"));
+    if (!options.out_dir.empty() && options.capture) {
+      const std::string base = options.out_dir + "/can/" + can.buses[b].name;
+      captures_.push_back(std::make_unique<hal::PcapWriter>(base + ".pcap"));
+      buses_.back()->AddCaptureSink(captures_.back().get());
+      captures_.push_back(std::make_unique<hal::CandumpLogWriter>(base + ".log", can.buses[b].name));
+      buses_.back()->AddCaptureSink(captures_.back().get());
+    }
+    for (const protocol::JointCanEntry& joint : can.buses[b].joints) {
+      int mj = -1;
+      for (int k = 0; k < nj; ++k) {
+        if (model.bodies[static_cast<size_t>(model.joint_bodies[static_cast<size_t>(k)])].joint_name == joint.name) mj = k;
+      }
+      if (mj < 0) throw std::runtime_error("CAN joint '" + joint.name + "' is not a joint of the robot model");
+      VirtualBoard board{b, mj, &buses_.back()->AddNode(joint.name), {}, false};
+      const codegen::Body& body = model.bodies[static_cast<size_t>(model.joint_bodies[static_cast<size_t>(mj)])];
+      const ActuatorParameters& ap = actuators_[static_cast<size_t>(mj)].Parameters();
+      firmware::JointBoardConfig c;
+      c.command_id = joint.command_id;
+      c.state_id = joint.state_id;
+      c.loop_rate_hz = static_cast<float>(settings.board_rate_hz);
+      // Limits a little beyond the URDF's (ODE's stops hold the joint there):
+      // the supervisor catches what the stops cannot, a runaway.
+      c.position_min_rad = static_cast<float>(std::max(body.lower - 0.15, -3.19));
+      c.position_max_rad = static_cast<float>(std::min(body.upper + 0.15, 3.19));
+      c.velocity_limit_rad_per_s = static_cast<float>(std::min(2.0 * body.velocity_limit, 29.0));
+      c.torque_limit_Nm = static_cast<float>(ap.torque_limit_Nm);
+      if (ap.series_elastic) {
+        c.nominal = {static_cast<float>(ap.ReflectedInertia()), static_cast<float>(ap.motor_friction_Nms),
+                     static_cast<float>(ap.spring_stiffness_Nm_per_rad)};
+        c.sea_gains.output_limit = static_cast<float>(ap.torque_limit_Nm);
+        // The board's default force-loop gains suit a 0.3 kg m^2 test actuator;
+        // this one's reflected inertia is up to 17x that. With the output held,
+        // J/k F'' + (b/k + kd) F' + (1 + kp) F = (1 + kp) F_d: keep kp and
+        // place the damping ratio at 0.8 with kd = 2 zeta (1 + kp) / w_n,
+        // w_n = sqrt(k (1 + kp) / J).
+        c.sea_gains.kp = static_cast<float>(settings.sea_force_kp);
+        c.sea_gains.ki = static_cast<float>(settings.sea_force_ki);
+        c.sea_gains.dob_bandwidth_rad_per_s = static_cast<float>(settings.sea_dob_bandwidth_rad_per_s);
+        const double kp = c.sea_gains.kp;
+        const double wn = std::sqrt(ap.spring_stiffness_Nm_per_rad * (1.0 + kp) / ap.ReflectedInertia());
+        c.sea_gains.kd = static_cast<float>(std::max(0.0, 2.0 * settings.sea_force_damping_ratio * (1.0 + kp) / wn -
+                                                          ap.motor_friction_Nms / ap.spring_stiffness_Nm_per_rad));
+      } else {
+        // Rigid joint: the force loop passes the desired torque through
+        // (no feedback, no observer); the "spring" is the torque sensor.
+        c.nominal = {1.0f, 0.0f, static_cast<float>(kRigidSensorStiffness)};
+        c.sea_gains = {0.0f, 0.0f, 0.0f, 3000.0f, 0.0f, static_cast<float>(ap.torque_limit_Nm), 0.0f, 0.8f};
+      }
+      const firmware::ConfigError error = board.board.Configure(c);
+      if (error != firmware::ConfigError::kNone) {
+        throw std::runtime_error("joint board " + joint.name + ": " + firmware::ConfigErrorText(error));
+      }
+      (void)board.node->AddReceiveFilter(joint.command_id, hal::kCanStandardIdMask);
+      boards_.push_back(std::move(board));
+    }
+  }
+
+  // The central: the real cycle, the interim controller.
+  clock_ = std::make_unique<Clock>(*this);
+  central::CentralSensors sensors;
+  sensors.imu = &imu_;
+  sensors.sole_ft[0] = &sole_ft_[0];
+  sensors.sole_ft[1] = &sole_ft_[1];
+  if (scenario.cheater) {
+    ground_truth_ = std::make_unique<GroundTruth>(*world_);
+    sensors.base_source = ground_truth_.get();
+  }
+  std::array<int, DefaultModel::kNumJoints> can_index{};
+  can_index.fill(-1);
+  central::PostureHoldConfig<DefaultModel> pc;
+  pc.posture_rad = standing_posture_;
+  for (int k = 0; k < nj; ++k) {
+    const std::string& name = model.bodies[static_cast<size_t>(model.joint_bodies[static_cast<size_t>(k)])].joint_name;
+    GainPair g{50.0, 2.0};
+    for (const codegen::JointGroup& group : model.joint_groups) {
+      for (const std::string& j : group.joints) {
+        const auto it = settings.group_gains.find(group.name);
+        if (j == name && it != settings.group_gains.end()) g = it->second;
+      }
+    }
+    const auto jt = settings.joint_gains.find(name);
+    if (jt != settings.joint_gains.end()) g = jt->second;
+    pc.stiffness_Nm_per_rad[static_cast<size_t>(k)] = static_cast<float>(g.stiffness);
+    pc.damping_Nms_per_rad[static_cast<size_t>(k)] = static_cast<float>(g.damping);
+  }
+  controller_ = std::make_unique<central::PostureHoldController<DefaultModel>>(pc, can_index);
+  std::vector<hal::CanBus*> central_buses(central_nodes_.begin(), central_nodes_.end());
+  cycle_ = std::make_unique<central::CentralCycle>(can_, central_buses, *controller_, sensors, clock_.get(),
+                                                   settings.central_rate_hz, settings.stale_periods);
+  for (int k = 0; k < nj; ++k) {
+    const std::string& name = model.bodies[static_cast<size_t>(model.joint_bodies[static_cast<size_t>(k)])].joint_name;
+    can_index[static_cast<size_t>(k)] = cycle_->JointIndex(name);
+  }
+  // The controller needs the mapping; build it again now the cycle knows it.
+  controller_ = std::make_unique<central::PostureHoldController<DefaultModel>>(pc, can_index);
+  cycle_ = std::make_unique<central::CentralCycle>(can_, central_buses, *controller_, sensors, clock_.get(),
+                                                   settings.central_rate_hz, settings.stale_periods);
+
+  for (const FaultSpec& f : scenario.faults) faults_.push_back({f, false, false});
+
+  if (!options.out_dir.empty()) {
+    csv_ = std::fopen((options.out_dir + "/log.csv").c_str(), "w");
+    if (csv_ == nullptr) throw std::runtime_error("cannot write " + options.out_dir + "/log.csv");
+    std::fprintf(csv_,
+                 "t_s,com_x,com_y,com_z,cop_x,cop_y,base_z,base_roll,base_pitch,l_fz,r_fz,l_foot_x,l_foot_y,"
+                 "r_foot_x,r_foot_y,l_knee_q,l_knee_tau,r_knee_q,r_knee_tau,l_ankle_pitch_tau,states_rejected\n");
+  }
+  summary_.scenario = scenario.name;
+  summary_.placeholder = scenario.placeholder;
+  summary_.placeholder_reason = scenario.placeholder_reason;
+  summary_.duration_s = scenario.duration_s;
+  summary_.base_height_min_m = base_z;
+  for (const auto& bus : can.buses) summary_.bus_names.push_back(bus.name);
+  const Eigen::Vector3d v_imu = world_->PointVelocity(0, Eigen::Vector3d::Zero());
+  last_imu_velocity_W_ = v_imu;
+  PublishSensors();
+}
+
+Simulation::~Simulation() {
+  if (csv_ != nullptr) std::fclose(csv_);
+}
+
+size_t Simulation::FlatIndex(const std::string& joint) const {
+  const int i = cycle_->JointIndex(joint);
+  if (i < 0) throw std::runtime_error("no joint '" + joint + "' on the CAN buses");
+  return static_cast<size_t>(i);
+}
+
+void Simulation::PublishSensors() {
+  const uint64_t now_ns = clock_->NowNs();
+  // IMU: orientation of its frame, angular velocity and specific force in it.
+  const codegen::Frame& fi = model_.frames[static_cast<size_t>(imu_frame_)];
+  Eigen::Matrix3d R_WB;
+  Eigen::Vector3d p_WB;
+  world_->BodyPose(fi.body, R_WB, p_WB);
+  const Eigen::Matrix3d R_WI = R_WB * fi.X_BF.R;
+  const Eigen::Vector3d w_I = R_WI.transpose() * world_->AngularVelocity(fi.body);
+  const Eigen::Vector3d f_I = R_WI.transpose() * (imu_acceleration_W_ + Eigen::Vector3d(0, 0, 9.81));
+  const Eigen::Quaterniond quat(R_WI);
+  hal::ImuSample imu;
+  for (int k = 0; k < 3; ++k) {
+    imu.angular_velocity_I_rad_per_s[k] = static_cast<float>(w_I[k] + noise_.Normal(settings_.gyro_noise_rad_per_s));
+    imu.specific_force_I_m_per_s2[k] = static_cast<float>(f_I[k] + noise_.Normal(settings_.accel_noise_m_per_s2));
+  }
+  imu.orientation_WI_xyzw[0] = static_cast<float>(quat.x());
+  imu.orientation_WI_xyzw[1] = static_cast<float>(quat.y());
+  imu.orientation_WI_xyzw[2] = static_cast<float>(quat.z());
+  imu.orientation_WI_xyzw[3] = static_cast<float>(quat.w());
+  imu.timestamp_ns = now_ns;
+  imu.valid = true;
+  // Sole F/T: the contact wrench on each foot, in the sole frame.
+  hal::WrenchSample ft[2];
+  for (int s = 0; s < 2; ++s) {
+    const FootContact c = world_->FootWrench(sole_frames_[s]);
+    const codegen::Frame& f = model_.frames[static_cast<size_t>(sole_frames_[s])];
+    Eigen::Matrix3d R;
+    Eigen::Vector3d p;
+    world_->BodyPose(f.body, R, p);
+    const Eigen::Matrix3d R_WS = R * f.X_BF.R;
+    const Eigen::Vector3d force_S = R_WS.transpose() * c.force_W, torque_S = R_WS.transpose() * c.torque_W;
+    for (int k = 0; k < 3; ++k) {
+      ft[s].force_S_N[k] = static_cast<float>(force_S[k] + noise_.Normal(settings_.force_noise_N));
+      ft[s].torque_S_Nm[k] = static_cast<float>(torque_S[k] + noise_.Normal(settings_.torque_noise_Nm));
+    }
+    ft[s].timestamp_ns = now_ns;
+    ft[s].valid = true;
+  }
+  // Sensor faults of the scenario.
+  const double t = TimeS();
+  for (const ActiveFault& af : faults_) {
+    if (af.spec.type != FaultType::kSensorNaN || !af.started || af.ended) continue;
+    (void)t;
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    if (af.spec.sensor == "imu") imu.angular_velocity_I_rad_per_s[0] = nan;
+    if (af.spec.sensor == "left_ft") ft[0].force_S_N[2] = nan;
+    if (af.spec.sensor == "right_ft") ft[1].force_S_N[2] = nan;
+  }
+  imu_.Publish(imu);
+  sole_ft_[0].Publish(ft[0]);
+  sole_ft_[1].Publish(ft[1]);
+}
+
+void Simulation::ApplyFaults(double t) {
+  for (ActiveFault& af : faults_) {
+    const FaultSpec& f = af.spec;
+    const bool should_start = !af.started && t >= f.time_s;
+    const bool should_end = af.started && !af.ended && f.duration_s > 0.0 && t >= f.time_s + f.duration_s;
+    if (!should_start && !should_end) continue;
+    std::string subject = f.joint;
+    switch (f.type) {
+      case FaultType::kBoardSilent: boards_[FlatIndex(f.joint)].silent = should_start; break;
+      case FaultType::kDropFrames:
+      case FaultType::kCorruptFrames: {
+        VirtualBoard& b = boards_[FlatIndex(f.joint)];
+        hal::VirtualCanFaults vf;
+        if (should_start) {
+          (f.type == FaultType::kDropFrames ? vf.drop_probability : vf.corrupt_probability) = f.probability;
+        }
+        buses_[b.bus]->SetFaults(*b.node, vf);
+        break;
+      }
+      case FaultType::kSensorNaN:
+        subject = f.sensor == "joint" ? f.joint : f.sensor;
+        if (f.sensor == "joint") {
+          actuators_[static_cast<size_t>(boards_[FlatIndex(f.joint)].model_joint)].InjectFault(
+              should_start ? SensorFault::kNaN : SensorFault::kNone);
+        }
+        break;
+      case FaultType::kStuckEncoder:
+        actuators_[static_cast<size_t>(boards_[FlatIndex(f.joint)].model_joint)].InjectFault(
+            should_start ? SensorFault::kStuckEncoder : SensorFault::kNone);
+        break;
+      case FaultType::kBusOff: {
+        subject = f.bus;
+        size_t b = 0;
+        while (b < can_.buses.size() && can_.buses[b].name != f.bus) ++b;
+        if (b == can_.buses.size()) throw std::runtime_error("bus_off: no bus '" + f.bus + "'");
+        if (should_start) buses_[b]->ForceBusOff(*central_nodes_[b], /*auto_recover=*/true);
+        break;
+      }
+    }
+    if (should_start) {
+      af.started = true;
+      summary_.injected.push_back({FaultTypeName(f.type), subject, t});
+    } else {
+      af.ended = true;
+      summary_.injected.push_back({std::string(FaultTypeName(f.type)) + "_end", subject, t});
+    }
+  }
+}
+
+void Simulation::ApplyKeyframes(double t) {
+  while (next_keyframe_ < scenario_.keyframes.size() && t >= scenario_.keyframes[next_keyframe_].time_s) {
+    const PostureKeyframe& key = scenario_.keyframes[next_keyframe_];
+    std::array<double, DefaultModel::kNumJoints> posture = standing_posture_;
+    for (const auto& [name, value] : key.joints) {
+      bool found = false;
+      for (int k = 0; k < model_.num_joints(); ++k) {
+        if (model_.bodies[static_cast<size_t>(model_.joint_bodies[static_cast<size_t>(k)])].joint_name == name) {
+          posture[static_cast<size_t>(k)] = value;
+          found = true;
+        }
+      }
+      if (!found) throw std::runtime_error("keyframe: no joint '" + name + "'");
+    }
+    // Keyframes are reached by interpolation: a ramp over the gap to the next one.
+    ramp_from_ = controller_->Config().posture_rad;
+    ramp_to_ = posture;
+    ramp_start_s_ = key.time_s;
+    ramp_end_s_ = next_keyframe_ + 1 < scenario_.keyframes.size() ? scenario_.keyframes[next_keyframe_ + 1].time_s
+                                                                   : key.time_s + 1.0;
+    ramp_end_s_ = std::min(ramp_end_s_, key.time_s + 2.0);
+    support_from_ = support_left_;
+    support_to_ = key.support_fraction_left;
+    ramping_ = true;
+    ++next_keyframe_;
+  }
+  if (ramping_) {
+    const double s = std::clamp((t - ramp_start_s_) / std::max(ramp_end_s_ - ramp_start_s_, 1e-6), 0.0, 1.0);
+    // Smooth (C1) blend so the PD targets do not jump.
+    const double blend = s * s * (3.0 - 2.0 * s);
+    std::array<double, DefaultModel::kNumJoints> posture{};
+    for (size_t k = 0; k < posture.size(); ++k) posture[k] = ramp_from_[k] + blend * (ramp_to_[k] - ramp_from_[k]);
+    controller_->SetPosture(posture);
+    support_left_ = support_from_ + blend * (support_to_ - support_from_);
+    controller_->SetSupportFractionLeft(support_left_);
+    if (s >= 1.0) ramping_ = false;
+  }
+}
+
+void Simulation::CentralCycleDue() {
+  const uint64_t now_ns = clock_->NowNs();
+  for (auto& bus : buses_) bus->AdvanceTo(now_ns);
+  PublishSensors();
+  ApplyKeyframes(TimeS());
+  cycle_->RunCycle();
+  if (settings_.central_compute_s > 1.0 / settings_.central_rate_hz) ++summary_.central_deadline_misses;
+  // New detections of the central's fault monitor, stamped with this time.
+  const auto& events = cycle_->Monitor().Events();
+  for (; monitor_events_seen_ < events.size(); ++monitor_events_seen_) {
+    const central::FaultEvent& e = events[monitor_events_seen_];
+    summary_.detected.push_back({central::FaultKindName(e.kind), SubjectOf(e), TimeS()});
+  }
+}
+
+std::string Simulation::SubjectOf(const central::FaultEvent& e) const {
+  switch (e.kind) {
+    case central::FaultKind::kBusOff: return can_.buses[static_cast<size_t>(e.subject)].name;
+    case central::FaultKind::kImuInvalid: return "imu";
+    case central::FaultKind::kSoleFtInvalid: return e.subject == 0 ? "left_ft" : "right_ft";
+    case central::FaultKind::kFramesRejected: return "any";
+    default: break;
+  }
+  size_t flat = 0;
+  for (const auto& bus : can_.buses) {
+    for (const auto& joint : bus.joints) {
+      if (static_cast<int>(flat) == e.subject) return joint.name;
+      ++flat;
+    }
+  }
+  return "?";
+}
+
+void Simulation::BoardsTick() {
+  const uint64_t now_ns = clock_->NowNs();
+  for (auto& bus : buses_) bus->AdvanceTo(now_ns);
+  for (VirtualBoard& b : boards_) {
+    const size_t k = static_cast<size_t>(b.model_joint);
+    JointActuator& act = actuators_[k];
+    if (b.silent) {
+      // A board that stops answering: its processor is gone, the bridge is off.
+      hal::CanFrame drop;
+      while (b.node->Receive(drop)) {
+      }
+      act.Step(board_period_s_, 0.0, false, q_[k], qd_[k]);
+    } else {
+      hal::CanFrame frame;
+      while (b.node->Receive(frame)) b.board.OnCommandFrame(frame);
+      const hal::JointSensorSample sample = act.Sample(q_[k], qd_[k], noise_);
+      hal::CanFrame state;
+      bool due = false;
+      const hal::ActuatorCommand out = b.board.Tick(sample, state, due);
+      if (due) (void)b.node->Send(state);
+      act.Step(board_period_s_, out.motor_torque_Nm, out.enabled, q_[k], qd_[k]);
+    }
+    torque_sum_[k] += act.JointTorqueNm();
+  }
+}
+
+void Simulation::PhysicsStep() {
+  const double t = TimeS();
+  for (size_t k = 0; k < torque_sum_.size(); ++k) {
+    world_->SetJointTorque(static_cast<int>(k), torque_sum_[k] / physics_divider_);
+    torque_sum_[k] = 0.0;
+  }
+  for (const Push& p : scenario_.pushes) {
+    if (t >= p.time_s && t < p.time_s + p.duration_s) {
+      const int body = model_.FindBody(p.body);
+      if (body < 0) throw std::runtime_error("push: no body '" + p.body + "'");
+      Eigen::Matrix3d R;
+      Eigen::Vector3d pos;
+      world_->BodyPose(body, R, pos);
+      world_->AddExternalForce(body, p.force_N, pos + R * model_.bodies[static_cast<size_t>(body)].p_BCm);
+    }
+  }
+  world_->Step();
+  for (size_t k = 0; k < q_.size(); ++k) {
+    q_[k] = world_->JointPosition(static_cast<int>(k));
+    qd_[k] = world_->JointVelocity(static_cast<int>(k));
+  }
+  // IMU acceleration by differencing the IMU point's velocity over the step.
+  const codegen::Frame& fi = model_.frames[static_cast<size_t>(imu_frame_)];
+  Eigen::Matrix3d R;
+  Eigen::Vector3d p;
+  world_->BodyPose(fi.body, R, p);
+  const Eigen::Vector3d v = world_->PointVelocity(fi.body, p + R * fi.X_BF.p);
+  const double h = 1.0 / settings_.physics_rate_hz;
+  imu_acceleration_W_ = (v - last_imu_velocity_W_) / h;
+  last_imu_velocity_W_ = v;
+}
+
+void Simulation::Observe() {
+  const double t = TimeS();
+  const Eigen::Vector3d com = world_->CenterOfMass();
+  Eigen::Matrix3d R;
+  Eigen::Vector3d p_base;
+  world_->BodyPose(0, R, p_base);
+  summary_.base_height_min_m = std::min(summary_.base_height_min_m, p_base.z());
+  const double tilt = std::acos(std::clamp(R(2, 2), -1.0, 1.0));
+  if (!summary_.fell && (p_base.z() < initial_base_z_ - 0.3 || tilt > 45.0 * M_PI / 180.0)) {
+    summary_.fell = true;
+    summary_.fall_time_s = t;
+    summary_.fall_reason = p_base.z() < initial_base_z_ - 0.3 ? "pelvis dropped more than 0.3 m" : "pelvis tilted beyond 45 deg";
+  }
+  // CoP of both feet together on the plane of the soles.
+  Eigen::Vector3d force = Eigen::Vector3d::Zero(), torque = Eigen::Vector3d::Zero();
+  Eigen::Vector3d feet[2];
+  for (int s = 0; s < 2; ++s) {
+    const codegen::Frame& f = model_.frames[static_cast<size_t>(sole_frames_[s])];
+    Eigen::Matrix3d Rf;
+    Eigen::Vector3d pf;
+    world_->BodyPose(f.body, Rf, pf);
+    feet[s] = pf + Rf * f.X_BF.p;
+    const FootContact c = world_->FootWrench(sole_frames_[s]);
+    force += c.force_W;
+    torque += c.torque_W + feet[s].cross(c.force_W);
+  }
+  const double z0 = 0.5 * (feet[0].z() + feet[1].z());
+  Eigen::Vector2d cop = Eigen::Vector2d::Zero();
+  const bool cop_valid = force.z() > 20.0;
+  if (cop_valid) {
+    // Torque about (0, 0, z0): tau_O - z0 e_z x F; then p_x = -tau_y / F_z, p_y = tau_x / F_z.
+    const Eigen::Vector3d tau = torque - Eigen::Vector3d(0, 0, z0).cross(force);
+    cop = {-tau.y() / force.z(), tau.x() / force.z()};
+  }
+  if (!com_ref_set_ && t >= 0.5) {
+    com_ref_ = com.head<2>();
+    com_ref_set_ = true;
+  }
+  if (com_ref_set_ && !summary_.fell) {
+    const double e = (com.head<2>() - com_ref_).norm();
+    summary_.com_error_max_m = std::max(summary_.com_error_max_m, e);
+    com_err_sq_ += e * e;
+    ++com_samples_;
+    if (cop_valid) {
+      const double ec = (cop - com.head<2>()).norm();
+      summary_.cop_error_max_m = std::max(summary_.cop_error_max_m, ec);
+      cop_err_sq_ += ec * ec;
+      ++cop_samples_;
+    }
+  }
+  trace_.push_back({t, com, cop, cop_valid, feet[0], feet[1]});
+  if (csv_ != nullptr) {
+    const FootContact l = world_->FootWrench(sole_frames_[0]), r = world_->FootWrench(sole_frames_[1]);
+    const double roll = std::atan2(R(2, 1), R(2, 2)), pitch = -std::asin(std::clamp(R(2, 0), -1.0, 1.0));
+    auto joint = [&](const char* name) {
+      for (int k = 0; k < model_.num_joints(); ++k) {
+        if (model_.bodies[static_cast<size_t>(model_.joint_bodies[static_cast<size_t>(k)])].joint_name == name) return k;
+      }
+      return 0;
+    };
+    const auto lk = static_cast<size_t>(joint("l_knee_pitch")), rk = static_cast<size_t>(joint("r_knee_pitch"));
+    const auto la = static_cast<size_t>(joint("l_ankle_pitch"));
+    std::fprintf(csv_, "%.4f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.3f,%.3f,%.6f,%.6f,%.6f,%.6f,%.6f,%.3f,%.6f,%.3f,%.3f,%u\n",
+                 t, com.x(), com.y(), com.z(), cop.x(), cop.y(), p_base.z(), roll, pitch, l.force_W.z(), r.force_W.z(),
+                 feet[0].x(), feet[0].y(), feet[1].x(), feet[1].y(), q_[lk], actuators_[lk].JointTorqueNm(), q_[rk],
+                 actuators_[rk].JointTorqueNm(), actuators_[la].JointTorqueNm(),
+                 cycle_->Statistics().states_rejected.Rejected());
+  }
+}
+
+bool Simulation::Step() {
+  if (tick_ >= end_tick_) return false;
+  ApplyFaults(TimeS());
+  if (tick_ % central_divider_ == 0) CentralCycleDue();
+  BoardsTick();
+  ++tick_;
+  if (tick_ % physics_divider_ == 0) PhysicsStep();
+  if (tick_ % log_divider_ == 0) Observe();
+  return tick_ < end_tick_;
+}
+
+void Simulation::Run(void (*progress)(double)) {
+  uint64_t next_report = 0;
+  const uint64_t report_every = std::max<uint64_t>(end_tick_ / 100, 1);
+  while (Step()) {
+    if (progress != nullptr && tick_ >= next_report) {
+      progress(static_cast<double>(tick_) / static_cast<double>(end_tick_));
+      next_report += report_every;
+    }
+  }
+  if (progress != nullptr) progress(1.0);
+}
+
+const SimulationSummary& Simulation::Finish() {
+  if (finished_) return summary_;
+  finished_ = true;
+  summary_.simulated_s = TimeS();
+  summary_.com_error_rms_m = com_samples_ > 0 ? std::sqrt(com_err_sq_ / static_cast<double>(com_samples_)) : 0.0;
+  summary_.cop_error_rms_m = cop_samples_ > 0 ? std::sqrt(cop_err_sq_ / static_cast<double>(cop_samples_)) : 0.0;
+  for (auto& bus : buses_) {
+    summary_.bus_load.push_back(bus->Load().Load());
+    summary_.frames_on_bus += bus->Load().frames;
+  }
+  const central::CentralStatistics& cs = cycle_->Statistics();
+  summary_.central_cycles = cs.cycles;
+  summary_.states_rejected_central = cs.states_rejected.Rejected();
+  summary_.send_failures = cs.send_failures;
+  summary_.reply_deadline_misses = cycle_->Monitor().MissedReplies();
+  for (const VirtualBoard& b : boards_) {
+    summary_.commands_rejected_boards += b.board.Counters().rejected.Rejected();
+    summary_.board_timeouts += b.board.Counters().timeouts;
+  }
+  if (csv_ != nullptr) {
+    std::fclose(csv_);
+    csv_ = nullptr;
+  }
+  captures_.clear();  // flush and close the capture files
+  if (!options_.out_dir.empty()) {
+    WriteSummaryJson(options_.out_dir + "/summary.json", summary_);
+    WritePlots(options_.out_dir, trace_, 0.24, 0.12);
+  }
+  return summary_;
+}
+
+}  // namespace wbc::sim

@@ -1,0 +1,189 @@
+#pragma once
+// The co-simulation: ONE simulated clock in board periods. Per board period
+// (default 100 us, from can.board_period_us):
+//   1. central cycle due (every board_rate / central_rate periods): the buses
+//      run to now, the IMU and sole F/T samples are published, scenario
+//      keyframes move the posture, and the REAL central code
+//      (central::CentralCycle: read states, fault monitor, controller, send)
+//      runs against the central's nodes on the virtual buses;
+//   2. the buses run to now (arbitration, frame timing, faults: hal/virtual_can);
+//   3. every joint board (the REAL joint firmware, firmware::JointBoard)
+//      takes its command frames, reads its simulated sensors, ticks, answers;
+//      its actuator (actuators.hpp) advances one board period;
+//   4. physics step due (every board_rate / physics_rate periods): the joint
+//      torques, averaged over the step's board periods, and any pushes act
+//      on the ODE world for one step.
+// Nothing reads the wall clock; a run is a pure function of its inputs and seed.
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "boards/default_robot/generated/default_robot_model.hpp"
+#include "firmware/central/central_cycle.hpp"
+#include "firmware/central/posture_hold_controller.hpp"
+#include "firmware/joint/joint_board.hpp"
+#include "firmware/protocol/can_config.hpp"
+#include "hal/virtual_can/capture.hpp"
+#include "hal/virtual_can/virtual_bus.hpp"
+#include "host_sim/actuators.hpp"
+#include "host_sim/scenario.hpp"
+#include "host_sim/sensors.hpp"
+#include "host_sim/world/ode_world.hpp"
+
+namespace wbc::sim {
+
+using DefaultModel = robots::default_robot::Model;
+
+struct SimulationOptions {
+  std::string out_dir;        ///< empty: write nothing
+  bool capture = true;        ///< pcap + candump logs (out_dir/can/)
+  double log_rate_hz = 100.0; ///< CSV rows per simulated second
+  bool quiet = false;
+};
+
+struct FaultRecord {
+  std::string what;     ///< injected: fault type; detected: FaultKindName
+  std::string subject;  ///< joint, bus or sensor name
+  double time_s = 0.0;
+};
+
+/// One logged sample for the plots (world frame).
+struct TracePoint {
+  double t;
+  Eigen::Vector3d com;
+  Eigen::Vector2d cop;
+  bool cop_valid;
+  Eigen::Vector3d l_foot, r_foot;
+};
+
+struct SimulationSummary {
+  std::string scenario;
+  bool placeholder = false;
+  std::string placeholder_reason;
+  double duration_s = 0.0;
+  double simulated_s = 0.0;
+  bool fell = false;
+  double fall_time_s = -1.0;
+  std::string fall_reason;
+  double com_error_max_m = 0.0, com_error_rms_m = 0.0;  ///< |CoM_xy - CoM_xy at t = 0.5 s|
+  double cop_error_max_m = 0.0, cop_error_rms_m = 0.0;  ///< |CoP - CoM_xy| while in contact
+  double base_height_min_m = 0.0;
+  std::vector<std::string> bus_names;
+  std::vector<double> bus_load;
+  uint64_t central_cycles = 0;
+  uint64_t central_deadline_misses = 0;  ///< modelled compute time beyond the period
+  uint64_t reply_deadline_misses = 0;    ///< a joint's state missing in its command period
+  uint64_t states_rejected_central = 0;
+  uint64_t commands_rejected_boards = 0;
+  uint64_t send_failures = 0;
+  uint64_t board_timeouts = 0;
+  uint64_t frames_on_bus = 0;
+  std::vector<FaultRecord> injected, detected;
+};
+
+class Simulation {
+ public:
+  Simulation(const codegen::RobotModel& model, const protocol::CanConfig& can, const SimSettings& settings,
+             const Scenario& scenario, const SimulationOptions& options);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  /// One board period; false once the scenario's duration is over.
+  bool Step();
+  /// To the end; progress(fraction) every 1 % when given.
+  void Run(void (*progress)(double fraction) = nullptr);
+  /// Closes the files and fills the summary (also writes summary.json, plots).
+  const SimulationSummary& Finish();
+
+  double TimeS() const { return static_cast<double>(tick_) * board_period_s_; }
+  OdeWorld& World() { return *world_; }
+  central::CentralCycle& Cycle() { return *cycle_; }
+  firmware::JointBoard& JointBoardAt(size_t flat) { return boards_[flat].board; }
+  size_t FlatIndex(const std::string& joint) const;
+  const SimulationSummary& Summary() const { return summary_; }
+
+ private:
+  struct VirtualBoard {
+    size_t bus;
+    int model_joint;
+    hal::VirtualCanBus::Node* node;
+    firmware::JointBoard board;
+    bool silent = false;
+  };
+  struct ActiveFault {
+    FaultSpec spec;
+    bool started = false, ended = false;
+  };
+  void CentralCycleDue();
+  void BoardsTick();
+  void PhysicsStep();
+  void PublishSensors();
+  void ApplyFaults(double t);
+  void ApplyKeyframes(double t);
+  void Observe();
+  std::string SubjectOf(const central::FaultEvent& e) const;
+
+  const codegen::RobotModel& model_;
+  protocol::CanConfig can_;
+  SimSettings settings_;
+  Scenario scenario_;
+  SimulationOptions options_;
+  std::unique_ptr<OdeWorld> world_;
+  std::vector<JointActuator> actuators_;  // model joint order
+  std::vector<double> q_, qd_;            // ODE joint state after the last physics step
+  std::vector<double> torque_sum_;
+  std::vector<std::unique_ptr<hal::VirtualCanBus>> buses_;
+  std::vector<hal::VirtualCanBus::Node*> central_nodes_;
+  std::vector<VirtualBoard> boards_;
+  std::vector<std::unique_ptr<hal::CanCaptureSink>> captures_;
+  SimImu imu_;
+  SimForceTorque sole_ft_[2];
+  class Clock;
+  class GroundTruth;
+  std::unique_ptr<Clock> clock_;
+  std::unique_ptr<GroundTruth> ground_truth_;
+  std::unique_ptr<central::PostureHoldController<DefaultModel>> controller_;
+  std::unique_ptr<central::CentralCycle> cycle_;
+  std::array<double, DefaultModel::kNumJoints> standing_posture_{};
+  GaussianNoise noise_;
+  std::vector<ActiveFault> faults_;
+  size_t next_keyframe_ = 0;
+  std::array<double, DefaultModel::kNumJoints> ramp_from_{}, ramp_to_{};
+  double ramp_start_s_ = 0.0, ramp_end_s_ = 0.0;
+  double support_from_ = 0.5, support_to_ = 0.5, support_left_ = 0.5;
+  bool ramping_ = false;
+  size_t monitor_events_seen_ = 0;
+  int sole_frames_[2] = {-1, -1};
+  int imu_frame_ = -1;
+  Eigen::Vector3d last_imu_velocity_W_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d imu_acceleration_W_ = Eigen::Vector3d::Zero();
+  double board_period_s_ = 1e-4;
+  uint64_t tick_ = 0, end_tick_ = 0;
+  uint32_t central_divider_ = 10, physics_divider_ = 5, log_divider_ = 100;
+  double initial_base_z_ = 0.0;
+  Eigen::Vector2d com_ref_ = Eigen::Vector2d::Zero();
+  bool com_ref_set_ = false;
+  double com_err_sq_ = 0.0, cop_err_sq_ = 0.0;
+  uint64_t com_samples_ = 0, cop_samples_ = 0;
+  std::FILE* csv_ = nullptr;
+  std::vector<TracePoint> trace_;
+  SimulationSummary summary_;
+  bool finished_ = false;
+};
+
+void WriteSummaryJson(const std::string& path, const SimulationSummary& summary);
+/// com_cop.svg (CoM and CoP against time, x and y) and footprint.svg (top
+/// view: feet, CoM and CoP paths), in the style of the papers' figures.
+void WritePlots(const std::string& dir, const std::vector<TracePoint>& trace, double foot_length_m,
+                double foot_width_m);
+void PrintSummary(std::FILE* out, const SimulationSummary& summary);
+
+/// Builds the robot model from the URDF and robot.yaml (codegen front end).
+codegen::RobotModel LoadRobotModel(const std::string& urdf_path, const std::string& config_path);
+
+}  // namespace wbc::sim

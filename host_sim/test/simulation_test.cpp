@@ -1,0 +1,129 @@
+// The co-simulation end to end: the default robot with every joint board
+// (real joint firmware) and the central firmware (real CentralCycle, the
+// interim PostureHoldController) on one simulated clock.
+//  - stands 10 s on flat ground without falling, the feet carry its weight;
+//  - two runs of the same scenario write byte-identical logs and captures;
+//  - the sole F/T and IMU samples the central receives are physically right.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "firmware/protocol/can_config_yaml.hpp"
+#include "host_sim/simulation.hpp"
+
+namespace wbc::sim {
+namespace {
+
+const std::string kSource = WBC_SOURCE_DIR;
+
+struct Inputs {
+  Inputs() {
+    const std::string dir = kSource + "/boards/default_robot/";
+    model = LoadRobotModel(dir + "default_robot.urdf", dir + "robot.yaml");
+    std::string error;
+    EXPECT_TRUE(protocol::LoadCanConfig(dir + "robot.yaml", can, error)) << error;
+    settings = LoadSimSettings(dir + "robot.yaml");
+  }
+  codegen::RobotModel model;
+  protocol::CanConfig can;
+  SimSettings settings;
+};
+
+const Inputs& Shared() {
+  static const Inputs inputs;
+  return inputs;
+}
+
+Scenario Stand(double duration) {
+  Scenario s = LoadScenario(kSource + "/host_sim/scenarios/stand.yaml");
+  s.duration_s = duration;
+  return s;
+}
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+TEST(SimRun, DefaultRobotStandsTenSeconds) {
+  const Inputs& in = Shared();
+  SimulationOptions options;
+  Simulation sim(in.model, in.can, in.settings, Stand(10.0), options);
+  sim.Run();
+  const SimulationSummary& s = sim.Finish();
+  EXPECT_FALSE(s.fell) << "fell at " << s.fall_time_s << " s: " << s.fall_reason;
+  EXPECT_NEAR(s.simulated_s, 10.0, 1e-9);
+  EXPECT_EQ(s.central_cycles, 10000u);
+  // Standing still: the CoM stays within a couple of centimetres.
+  EXPECT_LT(s.com_error_max_m, 0.03);
+  // Every frame valid, every reply in time, nothing injected or detected.
+  EXPECT_EQ(s.states_rejected_central, 0u);
+  EXPECT_EQ(s.commands_rejected_boards, 0u);
+  EXPECT_EQ(s.reply_deadline_misses, 0u);
+  EXPECT_EQ(s.send_failures, 0u);
+  EXPECT_TRUE(s.detected.empty()) << s.detected.front().what << " " << s.detected.front().subject;
+  // The feet carry the weight (F/T as the central receives it, sole frame).
+  const central::RobotInput& input = sim.Cycle().LastInput();
+  ASSERT_TRUE(input.sole_wrench[0].valid && input.sole_wrench[1].valid);
+  const double fz = input.sole_wrench[0].force_S_N[2] + input.sole_wrench[1].force_S_N[2];
+  EXPECT_NEAR(fz, 61.1 * 9.81, 0.05 * 61.1 * 9.81);
+  EXPECT_GT(input.sole_wrench[0].force_S_N[2], 0.3 * fz);  // both feet loaded
+  EXPECT_GT(input.sole_wrench[1].force_S_N[2], 0.3 * fz);
+  // The IMU at rest reads +g up and an upright orientation.
+  ASSERT_TRUE(input.imu.valid);
+  EXPECT_NEAR(input.imu.specific_force_I_m_per_s2[2], 9.81, 0.3);
+  EXPECT_NEAR(input.imu.orientation_WI_xyzw[3], 1.0, 0.01);
+  // Bus load as the virtual bus measured it: well under the schedule's limit.
+  for (double load : s.bus_load) {
+    EXPECT_GT(load, 0.05);
+    EXPECT_LT(load, 0.75);
+  }
+}
+
+TEST(SimRun, TwoRunsAreByteIdentical) {
+  const Inputs& in = Shared();
+  const std::string root = ::testing::TempDir() + "/sim_determinism";
+  std::filesystem::remove_all(root);
+  for (const char* run : {"a", "b"}) {
+    SimulationOptions options;
+    options.out_dir = root + "/" + run;
+    Scenario s = Stand(0.6);
+    s.pushes.push_back({"torso", 0.3, 0.1, Eigen::Vector3d(40, 10, 0)});
+    Simulation sim(in.model, in.can, in.settings, s, options);
+    sim.Run();
+    sim.Finish();
+  }
+  for (const char* file : {"log.csv", "summary.json", "can/can0.pcap", "can/can0.log", "can/can5.log", "com_cop.svg"}) {
+    const std::string a = ReadFile(root + "/a/" + file), b = ReadFile(root + "/b/" + file);
+    EXPECT_GT(a.size(), 100u) << file;
+    EXPECT_TRUE(a == b) << file << " differs between two runs";
+  }
+  // A different seed changes the noise, hence the log.
+  SimulationOptions options;
+  options.out_dir = root + "/c";
+  Scenario s = Stand(0.6);
+  s.pushes.push_back({"torso", 0.3, 0.1, Eigen::Vector3d(40, 10, 0)});
+  s.seed = 2;
+  Simulation sim(in.model, in.can, in.settings, s, options);
+  sim.Run();
+  sim.Finish();
+  EXPECT_FALSE(ReadFile(root + "/a/log.csv") == ReadFile(root + "/c/log.csv"));
+}
+
+TEST(SimRun, PushIsFeltAndSurvived) {
+  const Inputs& in = Shared();
+  Scenario s = LoadScenario(kSource + "/host_sim/scenarios/push.yaml");
+  s.duration_s = 3.0;
+  Simulation sim(in.model, in.can, in.settings, s, SimulationOptions{});
+  sim.Run();
+  const SimulationSummary& summary = sim.Finish();
+  EXPECT_FALSE(summary.fell) << summary.fall_reason;
+  EXPECT_GT(summary.com_error_max_m, 0.002);  // the push moved the CoM
+}
+
+}  // namespace
+}  // namespace wbc::sim

@@ -1,0 +1,141 @@
+// wbc-sim: the robot, its joint boards and the central firmware on one
+// simulated clock (docs/simulator.md).
+//   wbc-sim --robot default --scenario stand --duration 10 --out DIR
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+
+#include "firmware/protocol/can_config_yaml.hpp"
+#include "host_sim/simulation.hpp"
+
+#ifndef WBC_SOURCE_DIR
+#define WBC_SOURCE_DIR "."
+#endif
+
+namespace {
+
+void Usage() {
+  std::printf(
+      "usage: wbc-sim [--robot default] [--config robot.yaml] [--urdf robot.urdf]\n"
+      "               [--scenario NAME|PATH] [--duration S] [--out DIR] [--seed N]\n"
+      "               [--push-force N] [--push-direction X,Y,Z] [--push-time S] [--push-duration S]\n"
+      "               [--push-body LINK] [--step-length M] [--step-duration S] [--cheater] [--no-capture]\n"
+      "Scenarios: host_sim/scenarios/*.yaml. Options override the scenario's values.\n");
+}
+
+void Progress(double fraction) {
+  const int width = 40, filled = static_cast<int>(fraction * width + 0.5);
+  std::printf("\r[");
+  for (int i = 0; i < width; ++i) std::putchar(i < filled ? '#' : '.');
+  std::printf("] %3.0f%%", 100.0 * fraction);
+  if (fraction >= 1.0) std::printf("\n");
+  std::fflush(stdout);
+}
+
+Eigen::Vector3d ParseVector(const std::string& text) {
+  Eigen::Vector3d v;
+  if (std::sscanf(text.c_str(), "%lf,%lf,%lf", &v.x(), &v.y(), &v.z()) != 3) {
+    throw std::runtime_error("expected X,Y,Z, got '" + text + "'");
+  }
+  return v;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace wbc;
+  std::string robot = "default", config, urdf, scenario_name = "stand", out_dir;
+  double duration = -1, push_force = -1, push_time = -1, push_duration = -1, step_length = -1, step_duration = -1;
+  long long seed = -1;
+  std::string push_direction, push_body;
+  bool cheater = false, capture = true;
+  try {
+    for (int i = 1; i < argc; ++i) {
+      const std::string a = argv[i];
+      auto next = [&]() -> std::string {
+        if (i + 1 >= argc) throw std::runtime_error(a + " needs a value");
+        return argv[++i];
+      };
+      if (a == "--robot") robot = next();
+      else if (a == "--config") config = next();
+      else if (a == "--urdf") urdf = next();
+      else if (a == "--scenario") scenario_name = next();
+      else if (a == "--duration") duration = std::stod(next());
+      else if (a == "--out") out_dir = next();
+      else if (a == "--seed") seed = std::stoll(next());
+      else if (a == "--push-force") push_force = std::stod(next());
+      else if (a == "--push-direction") push_direction = next();
+      else if (a == "--push-time") push_time = std::stod(next());
+      else if (a == "--push-duration") push_duration = std::stod(next());
+      else if (a == "--push-body") push_body = next();
+      else if (a == "--step-length") step_length = std::stod(next());
+      else if (a == "--step-duration") step_duration = std::stod(next());
+      else if (a == "--cheater") cheater = true;
+      else if (a == "--no-capture") capture = false;
+      else if (a == "--help" || a == "-h") {
+        Usage();
+        return 0;
+      } else {
+        throw std::runtime_error("unknown option " + a);
+      }
+    }
+    const std::string source = WBC_SOURCE_DIR;
+    if (config.empty()) {
+      if (robot != "default" && robot != "default_robot") {
+        throw std::runtime_error("--robot: only 'default' is known; give --config and --urdf for another robot");
+      }
+      config = source + "/boards/default_robot/robot.yaml";
+    }
+    if (urdf.empty()) {
+      const std::filesystem::path dir = std::filesystem::path(config).parent_path();
+      const std::string name = dir.filename().string();
+      urdf = (dir / (name + ".urdf")).string();
+    }
+    const codegen::RobotModel model = sim::LoadRobotModel(urdf, config);
+    protocol::CanConfig can;
+    std::string error;
+    if (!protocol::LoadCanConfig(config, can, error)) throw std::runtime_error(error);
+    const sim::SimSettings settings = sim::LoadSimSettings(config);
+    sim::Scenario scenario = sim::LoadScenario(sim::ResolveScenarioPath(scenario_name, source + "/host_sim/scenarios"));
+    if (duration > 0) scenario.duration_s = duration;
+    if (seed >= 0) scenario.seed = static_cast<uint64_t>(seed);
+    if (cheater) scenario.cheater = true;
+    if (step_length >= 0) scenario.step_length_m = step_length;
+    if (step_duration >= 0) scenario.step_duration_s = step_duration;
+    if (push_force >= 0 || !push_direction.empty() || push_time >= 0 || push_duration >= 0 || !push_body.empty()) {
+      if (scenario.pushes.empty()) scenario.pushes.push_back(sim::Push{"pelvis", 2.0, 0.1, Eigen::Vector3d(1, 0, 0)});
+      sim::Push& p = scenario.pushes.front();
+      const double magnitude = push_force >= 0 ? push_force : p.force_N.norm();
+      Eigen::Vector3d dir = push_direction.empty() ? p.force_N : ParseVector(push_direction);
+      if (dir.norm() == 0) dir = Eigen::Vector3d::UnitX();
+      p.force_N = dir.normalized() * magnitude;
+      if (push_time >= 0) p.time_s = push_time;
+      if (push_duration >= 0) p.duration_s = push_duration;
+      if (!push_body.empty()) p.body = push_body;
+    }
+    if (out_dir.empty()) out_dir = "wbc-sim-" + scenario.name;
+    sim::SimulationOptions options;
+    options.out_dir = out_dir;
+    options.capture = capture;
+    sim::Simulation simulation(model, can, settings, scenario, options);
+    const bool tty = isatty(STDOUT_FILENO) != 0;
+    const auto wall_start = std::chrono::steady_clock::now();
+    simulation.Run(tty ? &Progress : nullptr);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    const sim::SimulationSummary& summary = simulation.Finish();
+    sim::PrintSummary(stdout, summary);
+    std::printf("  speed: %.2f simulated s per wall s (this run, this machine; not in summary.json)\n",
+                summary.simulated_s / wall);
+    std::printf("  wrote %s/{summary.json, log.csv, com_cop.svg, footprint.svg%s}\n", out_dir.c_str(),
+                capture ? ", can/*.pcap, can/*.log" : "");
+    return summary.fell && !scenario.placeholder ? 2 : 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "wbc-sim: %s\n", e.what());
+    return 1;
+  }
+}
