@@ -28,15 +28,15 @@ target_compile_definitions(wbc-sim PRIVATE WBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}
 
 set(WBC_SIM_TEST_DEFS WBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 wbc_add_gtest(sim_world_test SOURCES test/world_test.cpp LIBS wbc::sim_world wbc::default_robot_model)
-#TODO wbc_add_gtest(sim_run_test SOURCES test/simulation_test.cpp LIBS wbc::sim wbc::can_config_yaml)
-#TODO wbc_add_gtest(sim_faults_test SOURCES test/faults_test.cpp LIBS wbc::sim wbc::can_config_yaml)
+wbc_add_gtest(sim_run_test SOURCES test/simulation_test.cpp LIBS wbc::sim wbc::can_config_yaml)
+wbc_add_gtest(sim_faults_test SOURCES test/faults_test.cpp LIBS wbc::sim wbc::can_config_yaml)
 foreach(t sim_world_test sim_run_test sim_faults_test)
   if(TARGET ${t})
     target_compile_definitions(${t} PRIVATE ${WBC_SIM_TEST_DEFS})
   endif()
 endforeach()
 
-#TODO wbc_add_benchmark(sim_bench SOURCES bench/sim_bench.cpp LIBS wbc::sim wbc::can_config_yaml)
+wbc_add_benchmark(sim_bench SOURCES bench/sim_bench.cpp LIBS wbc::sim wbc::can_config_yaml)
 if(TARGET sim_bench)
   target_compile_definitions(sim_bench PRIVATE ${WBC_SIM_TEST_DEFS})
 endif()
