@@ -23,9 +23,9 @@ if(WBC_HOST_TOOLS)
 endif()
 
 wbc_add_gtest(central_cycle_test SOURCES test/central_cycle_test.cpp LIBS wbc::central wbc::allocation_counter)
-#TODO wbc_add_gtest(central_fault_monitor_test SOURCES test/fault_monitor_test.cpp LIBS wbc::central)
-#TODO wbc_add_gtest(central_posture_hold_test SOURCES test/posture_hold_controller_test.cpp
-#TODO               LIBS wbc::central_posture_hold wbc::allocation_counter)
+wbc_add_gtest(central_fault_monitor_test SOURCES test/fault_monitor_test.cpp LIBS wbc::central)
+wbc_add_gtest(central_posture_hold_test SOURCES test/posture_hold_controller_test.cpp
+              LIBS wbc::central_posture_hold wbc::allocation_counter)
 wbc_add_gtest(central_rt_loop_test SOURCES test/rt_loop_test.cpp LIBS wbc::central)
 if(WBC_BUILD_TESTS)
   # The executable itself, briefly, on the virtual robot (any target with an emulator).
