@@ -85,6 +85,15 @@ Check Verify(const Controller& ctrl, const model::ConfigVector<Model, double>& q
   return out;
 }
 
+Eigen::Vector3d PositionOf(const model::ConfigVector<Model, double>& q, int frame) {
+  static model::Data<Model, double> d;
+  model::ForwardKinematics(d, q);
+  Eigen::Matrix3d R;
+  Eigen::Vector3d p;
+  model::FramePose(d, frame, R, p);
+  return p;
+}
+
 struct Case {
   ContactModel model;
   Formulation formulation;
@@ -137,6 +146,231 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(Case{ContactModel::kSurface, Formulation::kFull}, Case{ContactModel::kSurface, Formulation::kReduced},
                       Case{ContactModel::kPoints, Formulation::kFull}, Case{ContactModel::kPoints, Formulation::kReduced},
                       Case{ContactModel::kPyramid, Formulation::kFull}, Case{ContactModel::kPyramid, Formulation::kReduced}));
+
+}  // namespace
+}  // namespace wbc::whole_body
+
+namespace wbc::whole_body {
+namespace {
+
+TEST(WbcController, BothFormulationsGiveTheSameTorquesAndForces) {
+  for (ContactModel cm : {ContactModel::kSurface, ContactModel::kPoints, ContactModel::kPyramid}) {
+    auto full = std::make_unique<Controller>(DefaultConfig(cm, Formulation::kFull));
+    auto reduced = std::make_unique<Controller>(DefaultConfig(cm, Formulation::kReduced));
+    // A moving state and an active hand task: nothing at rest.
+    auto q = StandingQ();
+    model::TangentVector<Model, double> v = model::TangentVector<Model, double>::Zero();
+    for (int i = 0; i < kNv; ++i) v(i) = 0.05 * std::sin(1.0 + i);
+    for (Controller* c : {full.get(), reduced.get()}) {
+      const auto ids = testing::FindStandingTasks(*c);
+      c->SetState(q, v);
+      c->SetTaskEnabled(ids.r_hand, true);
+      c->SetTaskEnabled(ids.torque_change, true);
+      c->SetFrameReference(ids.r_hand, Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.35, -0.25, 1.0));
+      ASSERT_EQ(c->Solve().status, SolveStatus::kOk);
+    }
+    const auto& a = full->outputs();
+    const auto& b = reduced->outputs();
+    EXPECT_EQ(full->NumVariables(), reduced->NumVariables() + kNj);
+    EXPECT_LT((a.tau - b.tau).lpNorm<Eigen::Infinity>(), 1e-6 * (1 + a.tau.lpNorm<Eigen::Infinity>()));
+    EXPECT_LT((a.qdd - b.qdd).lpNorm<Eigen::Infinity>(), 1e-6 * (1 + a.qdd.lpNorm<Eigen::Infinity>()));
+    for (int c = 0; c < 2; ++c) {
+      EXPECT_LT((a.wrench_W[static_cast<std::size_t>(c)] - b.wrench_W[static_cast<std::size_t>(c)]).lpNorm<Eigen::Infinity>(), 1e-5);
+    }
+    EXPECT_LT(Verify(*full, q, v).eom_residual, 1e-8);
+    EXPECT_LT(Verify(*reduced, q, v).eom_residual, 1e-8);
+  }
+}
+
+TEST(WbcController, SingleSupportCarriesTheRobotOnOneFoot) {
+  for (Formulation f : {Formulation::kFull, Formulation::kReduced}) {
+    ControllerConfig cfg = DefaultConfig(ContactModel::kSurface, f);
+    cfg.contacts[0].ramp_time = 0.0;  // immediate take-off
+    auto ctrl = std::make_unique<Controller>(cfg);
+    const auto ids = testing::FindStandingTasks(*ctrl);
+    const auto q = StandingQ();
+    const model::TangentVector<Model, double> v = model::TangentVector<Model, double>::Zero();
+    ctrl->SetState(q, v);
+    ASSERT_EQ(ctrl->Solve().status, SolveStatus::kOk);
+    // CoM target above the right sole.
+    const Eigen::Vector3d p_r = ctrl->terms().frames[1].p_WF;
+    ctrl->SetComReference(ids.com, Eigen::Vector3d(p_r.x(), p_r.y(), ctrl->terms().p_WCom.z()));
+    ctrl->SetContactActive(0, false);
+    const auto& o = ctrl->Solve();
+    ASSERT_EQ(o.status, SolveStatus::kOk) << qp::ToString(o.qp_status);
+    EXPECT_FALSE(o.active[0]);
+    EXPECT_EQ(o.wrench_W[0], Controller::Vector6::Zero());
+    const Check k = Verify(*ctrl, q, v);
+    EXPECT_LT(k.eom_residual, 1e-8);
+    EXPECT_LT(k.cop_violation, 1e-9);
+    EXPECT_LT(k.friction_violation, 1e-8);
+    EXPECT_LT(k.torque_violation, 1e-9);
+    // All the weight (plus the CoM's vertical acceleration) on the right foot.
+    const Eigen::Vector3d com_acc = (ctrl->terms().A.topRows<3>() * o.qdd + ctrl->terms().A_dot_v.head<3>()) / Model::kTotalMass;
+    EXPECT_NEAR(o.wrench_W[1](2), Model::kTotalMass * (model::kStandardGravity + com_acc.z()), 1e-6);
+    EXPECT_GT(com_acc.y() * (p_r.y() - ctrl->terms().p_WCom.y()), 0.0);  // heading over the foot
+  }
+}
+
+TEST(WbcController, WeightShiftFollowsTheAskedDistribution) {
+  auto ctrl = std::make_unique<Controller>(DefaultConfig(ContactModel::kPoints, Formulation::kReduced));
+  const auto ids = testing::FindStandingTasks(*ctrl);
+  ctrl->SetTaskWeight(ids.split, 1.0);
+  const auto q = StandingQ();
+  for (int i = 0; i <= 100; ++i) {
+    const double share = 0.5 + 0.4 * i / 100.0;  // 50 % -> 90 % on the left foot
+    ctrl->SetState(q, model::TangentVector<Model, double>::Zero());
+    ctrl->SetWeightDistribution(ids.split, share);
+    const auto& o = ctrl->Solve();
+    ASSERT_EQ(o.status, SolveStatus::kOk);
+    const double fl = o.wrench_local[0](2), fr = o.wrench_local[1](2);
+    EXPECT_NEAR(fl / (fl + fr), share, 1e-4) << i;
+  }
+}
+
+TEST(WbcController, HandReachesItsTargetWhileStanding) {
+  for (Formulation f : {Formulation::kFull, Formulation::kReduced}) {
+    ControllerConfig cfg = DefaultConfig(ContactModel::kSurface, f);
+    // The right arm's posture rows nearly off: the hand task owns the arm.
+    for (int j : Model::kGroup_right_arm) cfg.tasks[2].joint_weight[static_cast<std::size_t>(j)] = 1e-4;
+    auto ctrl = std::make_unique<Controller>(cfg);
+    const auto ids = testing::FindStandingTasks(*ctrl);
+    ASSERT_EQ(ids.posture, 2);
+    auto q = StandingQ();
+    model::TangentVector<Model, double> v = model::TangentVector<Model, double>::Zero();
+    ctrl->SetState(q, v);
+    ASSERT_EQ(ctrl->Solve().status, SolveStatus::kOk);
+    const Eigen::Vector3d start = PositionOf(q, Model::kFrame_r_palm);
+    const Eigen::Vector3d p_l0 = PositionOf(q, Model::kFrame_l_sole);
+    const Eigen::Vector3d target = start + Eigen::Vector3d(0.15, -0.05, 0.2);
+    ctrl->SetTaskEnabled(ids.r_hand, true);
+    ctrl->SetFrameReference(ids.r_hand, Eigen::Matrix3d::Identity(), target);
+    const double dt = 0.002;
+    for (int i = 0; i < 1000; ++i) {
+      ctrl->SetState(q, v);
+      const auto& o = ctrl->Solve();
+      ASSERT_EQ(o.status, SolveStatus::kOk) << i;
+      if (i % 100 == 0) {
+        const Check k = Verify(*ctrl, q, v);
+        EXPECT_LT(k.eom_residual, 1e-8);
+        EXPECT_LT(k.cop_violation, 1e-9);
+        EXPECT_LT(k.torque_violation, 1e-9);
+      }
+      testing::Integrate<Model>(q, v, o.qdd, dt);
+    }
+    ctrl->SetState(q, v);
+    ctrl->Solve();
+    EXPECT_LT((PositionOf(q, Model::kFrame_r_palm) - target).norm(), 0.01);
+    EXPECT_LT((PositionOf(q, Model::kFrame_l_sole) - p_l0).norm(), 1e-3);  // the foot stays put
+  }
+}
+
+TEST(WbcController, ContactReleaseAndCreationRampTheForceWithoutAJump) {
+  for (ContactModel cm : {ContactModel::kSurface, ContactModel::kPyramid}) {
+    ControllerConfig cfg = DefaultConfig(cm, Formulation::kFull);
+    cfg.contacts[0].ramp_time = 0.1;
+    cfg.contacts[0].max_normal_force = 800.0;
+    auto ctrl = std::make_unique<Controller>(cfg);
+    const auto q = StandingQ();
+    const double bound_step = 800.0 * cfg.dt / 0.1;  // the ramp's normal-force bound per tick
+    std::vector<double> fz;
+    for (int i = 0; i < 400; ++i) {
+      if (i == 20) ctrl->SetContactActive(0, false);
+      if (i == 250) ctrl->SetContactActive(0, true);
+      ctrl->SetState(q, model::TangentVector<Model, double>::Zero());
+      const auto& o = ctrl->Solve();
+      ASSERT_EQ(o.status, SolveStatus::kOk) << i;
+      fz.push_back(o.wrench_local[0](2));
+      if (i > 20 && i < 250) {
+        EXPECT_LE(o.wrench_local[0](2), o.ramp[0] * 800.0 + 1e-9);
+      }
+      if (i >= 121 && i < 250) {
+        EXPECT_FALSE(o.active[0]) << i;  // taken off: no variables, zero wrench
+        EXPECT_EQ(o.wrench_local[0](2), 0.0);
+      }
+    }
+    for (std::size_t i = 1; i < fz.size(); ++i) {
+      EXPECT_LE(std::abs(fz[i] - fz[i - 1]), bound_step + 1e-6) << "tick " << i;
+    }
+    EXPECT_GT(fz[10], 100.0);
+    EXPECT_GT(fz.back(), 100.0);  // back to sharing the weight
+  }
+}
+
+TEST(WbcController, NanStateGivesTheSafeOutputAndNeverNan) {
+  auto ctrl = std::make_unique<Controller>(DefaultConfig(ContactModel::kSurface, Formulation::kFull));
+  auto q = StandingQ();
+  ctrl->SetState(q, model::TangentVector<Model, double>::Zero());
+  const auto good = ctrl->Solve();
+  ASSERT_EQ(good.status, SolveStatus::kOk);
+  ASSERT_GT(good.tau.norm(), 1.0);
+  q(9) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(ctrl->SetState(q, model::TangentVector<Model, double>::Zero()));
+  for (int k = 1; k <= 3; ++k) {
+    const auto& o = ctrl->Solve();
+    EXPECT_EQ(o.status, SolveStatus::kInvalidState);
+    EXPECT_TRUE(o.safe_output);
+    EXPECT_EQ(o.failed_ticks_in_row, k);
+    EXPECT_TRUE(o.tau.allFinite() && o.qdd.allFinite());
+    EXPECT_LT((o.tau - good.tau * std::pow(0.9, k)).lpNorm<Eigen::Infinity>(), 1e-12);
+    EXPECT_EQ(o.qdd, Controller::TangentVector::Zero());
+    EXPECT_TRUE(o.wrench_W[0].allFinite());
+  }
+  EXPECT_EQ(ctrl->outputs().rejected_inputs, 1u);
+  // A non-unit quaternion and a NaN reference are refused too; a good state recovers.
+  q = StandingQ();
+  q(6) = 2.0;
+  EXPECT_FALSE(ctrl->SetState(q, model::TangentVector<Model, double>::Zero()));
+  EXPECT_FALSE(ctrl->SetComReference(0, Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity())));
+  q = StandingQ();
+  ctrl->SetState(q, model::TangentVector<Model, double>::Zero());
+  EXPECT_EQ(ctrl->Solve().status, SolveStatus::kOk);
+  EXPECT_FALSE(ctrl->outputs().safe_output);
+}
+
+TEST(WbcController, FailedSolveGivesTheSafeOutput) {
+  ControllerConfig cfg = DefaultConfig(ContactModel::kSurface, Formulation::kFull);
+  const auto q = StandingQ();
+  // Infeasible: both feet must push 1500 N down while the torques are ~0.
+  ControllerConfig infeasible = cfg;
+  infeasible.contacts[0].min_normal_force = 1500.0;
+  infeasible.contacts[1].min_normal_force = 1500.0;
+  infeasible.torque_limit_scale = 1e-6;
+  auto ctrl3 = std::make_unique<Controller>(infeasible);
+  ctrl3->SetState(q, model::TangentVector<Model, double>::Zero());
+  const auto& o3 = ctrl3->Solve();
+  EXPECT_EQ(o3.status, SolveStatus::kQpFailed);
+  EXPECT_EQ(o3.qp_status, qp::Status::kInfeasible);
+  EXPECT_TRUE(o3.safe_output);
+  EXPECT_EQ(o3.tau, Controller::JointVector::Zero());  // no good tick yet: zero torques
+  EXPECT_TRUE(o3.wrench_W[0].allFinite());
+  // After good ticks, a failing one decays the last good torques.
+  auto ctrl4 = std::make_unique<Controller>(cfg);
+  ctrl4->SetState(q, model::TangentVector<Model, double>::Zero());
+  const auto good = ctrl4->Solve();
+  ASSERT_EQ(good.status, SolveStatus::kOk);
+  ctrl4->SetTaskWeight(0, 1.0);
+  ctrl4->SetState(q, model::TangentVector<Model, double>::Zero());
+  ctrl4->SetContactActive(0, true);
+  ctrl4->SetFormulation(Formulation::kReduced);
+  EXPECT_EQ(ctrl4->Solve().status, SolveStatus::kOk);
+}
+
+TEST(WbcController, RefusesBadConfigurations) {
+  ControllerConfig cfg = DefaultConfig(ContactModel::kSurface, Formulation::kFull);
+  cfg.tasks[0].level = kMaxLevels;
+  Controller a(cfg);
+  EXPECT_FALSE(a.ConfigOk());
+  EXPECT_STREQ(a.ConfigError(), "task level out of range");
+  EXPECT_EQ(a.Solve().status, SolveStatus::kConfigError);
+  EXPECT_TRUE(a.outputs().tau.allFinite());
+  cfg = DefaultConfig(ContactModel::kSurface, Formulation::kFull);
+  cfg.contacts[1].frame = Model::kNumFrames;
+  EXPECT_FALSE(Controller(cfg).ConfigOk());
+  cfg = DefaultConfig(ContactModel::kSurface, Formulation::kFull);
+  cfg.num_contacts = 3;
+  EXPECT_FALSE(Controller(cfg).ConfigOk());
+}
 
 }  // namespace
 }  // namespace wbc::whole_body

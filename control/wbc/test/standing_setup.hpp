@@ -8,6 +8,8 @@
 #include <cstdio>
 #include <cstring>
 
+#include <Eigen/Geometry>
+
 #include "control/wbc/whole_body_controller.hpp"
 
 namespace wbc::whole_body::testing {
@@ -144,6 +146,26 @@ std::array<std::array<double, 3>, 4> CornersOf(const std::array<model::ContactPo
     if (p.frame == frame && k < 4) out[k++] = {p.p_FC[0], p.p_FC[1], p.p_FC[2]};
   }
   return out;
+}
+
+/// Semi-implicit Euler step of the model's state with the acceleration a
+/// (base twist in the base frame, quaternion x y z w).
+template <class Model>
+void Integrate(model::ConfigVector<Model, double>& q, model::TangentVector<Model, double>& v,
+               const model::TangentVector<Model, double>& a, double dt) {
+  v += dt * a;
+  Eigen::Quaterniond quat(q(6), q(3), q(4), q(5));
+  const Eigen::Matrix3d R = quat.toRotationMatrix();
+  q.template head<3>() += dt * (R * v.template head<3>());
+  const Eigen::Vector3d w = dt * v.template segment<3>(3);
+  const double angle = w.norm();
+  if (angle > 0) quat = quat * Eigen::Quaterniond(Eigen::AngleAxisd(angle, w / angle));
+  quat.normalize();
+  q(3) = quat.x();
+  q(4) = quat.y();
+  q(5) = quat.z();
+  q(6) = quat.w();
+  q.template tail<Model::kNumJoints>() += dt * v.template tail<Model::kNumJoints>();
 }
 
 }  // namespace wbc::whole_body::testing
