@@ -63,6 +63,7 @@ SimSettings LoadSimSettings(const std::string& path) {
       Read(c, "friction", s.contact.friction_coefficient);
       Read(c, "max_contacts_per_pair", s.contact.max_contacts_per_pair);
       if (sim["solver"]) s.exact_solver = sim["solver"].as<std::string>() != "quick";
+      Read(sim, "quickstep_iterations", s.quickstep_iterations);
       Read(sim, "motor_friction", s.motor_friction_Nms);
       Read(sim, "spring_damping", s.spring_damping_Nms_per_rad);
       Read(sim, "joint_encoder_bits", s.joint_encoder_bits);

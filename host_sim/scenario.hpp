@@ -31,6 +31,7 @@ struct SimSettings {
   // sim:
   ContactParameters contact;
   bool exact_solver = true;
+  int quickstep_iterations = 40;
   double motor_friction_Nms = 2.0;
   double spring_damping_Nms_per_rad = 2.0;
   double sea_force_kp = 3.0;              ///< joint boards' SEA force loop (firmware default 3)

@@ -97,6 +97,7 @@ Simulation::Simulation(const codegen::RobotModel& model, const protocol::CanConf
   wo.contact = settings.contact;
   wo.terrain = scenario.terrain;
   wo.exact_solver = settings.exact_solver;
+  wo.quickstep_iterations = settings.quickstep_iterations;
   wo.seed = static_cast<uint32_t>(scenario.seed);
   double ground_z = 0.0;
   if (scenario.terrain.kind == TerrainKind::kBalanceBoard) {

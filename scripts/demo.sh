@@ -1,14 +1,20 @@
 #!/usr/bin/env bash
-# The main job: a host simulation of the default robot. Until the simulator
-# (wbc-sim) exists, this runs the most complete thing the project has and
-# says plainly what that is.
+# The main job: a host simulation of the default robot (wbc-sim): it stands,
+# takes a push at the torso, and keeps standing, with every joint board and the
+# central firmware in the loop on the virtual CAN buses. Until wbc-sim is
+# built, this runs the most complete thing the project has and says so.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bin=build/host/bin
 robot=boards/default_robot
 
 if [[ -x "$bin/wbc-sim" ]]; then
-  exec "$bin/wbc-sim" --config "$robot/robot.yaml"
+  out=build/host/demo
+  echo "make demo: the default robot stands and takes a 60 N x 0.1 s push at the torso (scenario push),"
+  echo "           interim posture-hold controller (the whole-body QP controller is not plugged in yet)"
+  "$bin/wbc-sim" --config "$robot/robot.yaml" --scenario push --out "$out"
+  echo "plots: $out/com_cop.svg $out/footprint.svg; log: $out/log.csv; CAN captures: $out/can/"
+  exit 0
 fi
 
 cat <<TXT

@@ -184,10 +184,11 @@ sim:
     damping: 2.0e3          # N s/m: about 0.6 of critical for a 15 kg share
     friction: 0.8           # Coulomb coefficient (dContactApprox1: a coefficient, not a force)
     max_contacts_per_pair: 8
-  # quick = dWorldQuickStep (projected Gauss-Seidel, 40 iterations): 6x real time
+  # quick = dWorldQuickStep (projected Gauss-Seidel): about 7x real time on one core
   # at 1 kHz here; exact = dWorldStep (Dantzig LCP): 2.6x slower, the model
   # checks (host_sim/test/world_test.cpp) use it.
   solver: quick
+  quickstep_iterations: 20  # 40 changes the stand metrics by about 1 mm and costs 1.4x
   motor_friction: 2.0       # N m s/rad viscous, at the gearbox output
   spring_damping: 2.0       # N m s/rad in parallel with each series-elastic spring
   # The joint boards' SEA force loop for these actuators (reflected inertia

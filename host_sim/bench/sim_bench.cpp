@@ -7,6 +7,7 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <map>
 #include <string>
@@ -33,8 +34,8 @@ struct Inputs {
   sim::Scenario scenario;
 };
 
-std::map<std::string, double>& Measured() {
-  static std::map<std::string, double> m;
+std::map<std::string, std::pair<double, double>>& Measured() {
+  static std::map<std::string, std::pair<double, double>> m;
   return m;
 }
 
@@ -44,20 +45,25 @@ void Stand(benchmark::State& state, bool exact) {
   settings.exact_solver = exact;
   sim::Scenario scenario = in.scenario;
   scenario.duration_s = 2.0;
-  double simulated = 0.0, wall = 0.0;
+  double simulated = 0.0, wall = 0.0, cpu = 0.0;
   for (auto _ : state) {
     state.PauseTiming();
     sim::Simulation simulation(in.model, in.can, settings, scenario, sim::SimulationOptions{});
     state.ResumeTiming();
     const auto t0 = std::chrono::steady_clock::now();
+    const std::clock_t c0 = std::clock();
     simulation.Run();
+    cpu += static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
     wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     simulated += simulation.TimeS();
     benchmark::DoNotOptimize(simulation.World().CenterOfMass());
   }
   const double ratio = simulated / wall;
   state.counters["sim_s_per_wall_s"] = ratio;
-  Measured()[exact ? "dWorldStep (exact)" : "dWorldQuickStep (configured default)"] = ratio;
+  state.counters["sim_s_per_cpu_s"] = simulated / cpu;
+  // On a shared machine wall time includes waiting for a core; CPU time of
+  // this (single-threaded) process is what one free core would take.
+  Measured()[exact ? "dWorldStep (exact)" : "dWorldQuickStep (configured default)"] = {ratio, simulated / cpu};
 }
 
 void BM_StandQuick(benchmark::State& state) { Stand(state, false); }
@@ -71,9 +77,10 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   std::printf("\nstanding, all firmware in the loop, one thread (physics at rates.physics_hz of robot.yaml):\n");
-  std::printf("  %-38s %10s %12s %12s\n", "solver", "measured", "real time", "aim (issue)");
-  for (const auto& [name, ratio] : Measured()) {
-    std::printf("  %-38s %9.2fx %11.1fx %11.1fx %s\n", name.c_str(), ratio, 1.0, 5.0, ratio >= 5.0 ? "met" : "NOT met");
+  std::printf("  %-38s %12s %12s %10s %12s\n", "solver", "sim/wall s", "sim/CPU s", "real time", "aim (issue)");
+  for (const auto& [name, r] : Measured()) {
+    std::printf("  %-38s %11.2fx %11.2fx %9.1fx %11.1fx %s\n", name.c_str(), r.first, r.second, 1.0, 5.0,
+                r.first >= 5.0 ? "met (wall)" : (r.second >= 5.0 ? "met on CPU time only" : "NOT met"));
   }
   benchmark::Shutdown();
   return 0;
