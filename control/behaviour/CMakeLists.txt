@@ -12,6 +12,9 @@ target_include_directories(wbc_control_behaviour PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(wbc_control_behaviour PUBLIC wbc::eigen wbc::control_math wbc::control_dcm PRIVATE wbc::warnings)
 
 wbc_add_gtest(behaviour_trajectories_test SOURCES test/trajectories_test.cpp LIBS wbc::control_behaviour)
+wbc_add_gtest(behaviour_step_machine_test SOURCES test/step_machine_test.cpp LIBS wbc::control_behaviour)
+wbc_add_gtest(behaviour_walk_lipm_test SOURCES test/walk_lipm_test.cpp
+              LIBS wbc::control_behaviour wbc::allocation_counter)
 
 if(WBC_HOST_TOOLS)
   find_package(yaml-cpp REQUIRED)

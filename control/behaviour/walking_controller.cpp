@@ -43,7 +43,15 @@ bool WalkingController::MeasurementFinite(const WalkingMeasurement& m) const {
 WalkingStatus WalkingController::Start(const FootstepPlan& plan, const WalkingMeasurement& measured,
                                        const WalkingConfig& config) {
   if (!MeasurementFinite(measured)) return status_ = WalkingStatus::kBadMeasurement;
-  if (!machine_.Start(plan, config.machine)) return status_ = WalkingStatus::kBadPlan;
+  // From standing, the first transfer must set the DCM moving towards the
+  // first stance foot; a short one would need a CoP excursion beyond the
+  // feet (the initial condition below), so it is stretched to at least
+  // min_first_transfer_s.
+  FootstepPlan stretched = plan;
+  if (plan.num_steps > 0 && std::isfinite(config.min_first_transfer_s)) {
+    stretched.steps[0].transfer_duration_s = std::max(plan.steps[0].transfer_duration_s, config.min_first_transfer_s);
+  }
+  if (!machine_.Start(stretched, config.machine)) return status_ = WalkingStatus::kBadPlan;
   config_ = config;
   config_.horizon_steps = std::clamp(config_.horizon_steps, 1, (dcm::kMaxDcmSegments - 2) / 2);
   tracker_.SetGains(config_.tracker);
@@ -99,11 +107,49 @@ WalkingStatus WalkingController::Replan(const WalkingMeasurement& measured, int 
   push(Segment(std::max(config_.final_hold_s, 0.1), mid.p_W, mid.p_W, mid.p_W.z() + h));
   req.p_WComStart = replans_ == 0 ? measured.p_WCom : last_.p_WCom;
 
-  const dcm::DcmPlanStatus status = planner_.Plan(req);
+  dcm::DcmPlanStatus status = planner_.Plan(req);
   if (status != dcm::DcmPlanStatus::kOk) return WalkingStatus::kPlannerFailed;
+  // Initial boundary condition. A plan integrated backwards from its end
+  // starts wherever its future VRPs put it, not at the present DCM (at the
+  // first step the CoP must first move away from the stance foot to set the
+  // DCM moving). The DCM at t = 0 is linear in the horizontal start point p0
+  // of the first CoP segment, xi(0) = xi_A + alpha (p0 - p0_A), so one more
+  // plan with p0 shifted by 1 cm gives alpha and a third one meets
+  // xi(0) = target: the measured DCM at the first step, the running
+  // reference at the later ones (a continuous reference). The shift is
+  // bounded by max_initial_cop_shift_m; what it cannot absorb is blended.
+  // (Hopkins IV-B.1 meets the initial condition with MPC over a preview
+  // window instead.)
+  // The running reference, advanced to this tick.
+  Eigen::Vector3d xi_target = last_dcm_.xi + last_dt_s_ * last_dcm_.xi_dot;
   dcm::DcmReference first;
   planner_.Evaluate(0.0, first);
-  blend_offset_ = replans_ > 0 && config_.replan_blend_s > 0.0 ? Eigen::Vector3d(last_dcm_.xi - first.xi)
+  if (replans_ == 0) {
+    // The measured DCM with the plan's own omega (Hopkins (1)).
+    xi_target = measured.p_WCom + measured.v_WCom / first.omega;
+  }
+  if (config_.max_initial_cop_shift_m > 0.0) {
+    const Eigen::Vector3d p0 = req.segments[0].p_WCopStart;
+    req.segments[0].p_WCopStart.x() += 0.01;
+    dcm::DcmReference shifted;
+    status = planner_.Plan(req);
+    planner_.Evaluate(0.0, shifted);
+    const double alpha = (shifted.xi.x() - first.xi.x()) / 0.01;
+    if (status == dcm::DcmPlanStatus::kOk && alpha > 1e-6) {
+      Eigen::Vector2d cop_shift = (xi_target - first.xi).head<2>() / alpha;
+      const double norm = cop_shift.norm();
+      if (norm > config_.max_initial_cop_shift_m) cop_shift *= config_.max_initial_cop_shift_m / norm;
+      req.segments[0].p_WCopStart = p0;
+      req.segments[0].p_WCopStart.head<2>() += cop_shift;
+      initial_cop_shift_ = cop_shift;
+    } else {
+      req.segments[0].p_WCopStart = p0;
+    }
+    status = planner_.Plan(req);  // the same validity as the first plan: only the CoP moved horizontally
+    if (status != dcm::DcmPlanStatus::kOk) return WalkingStatus::kPlannerFailed;
+    planner_.Evaluate(0.0, first);
+  }
+  blend_offset_ = replans_ > 0 && config_.replan_blend_s > 0.0 ? Eigen::Vector3d(xi_target - first.xi)
                                                                 : Eigen::Vector3d::Zero();
   plan_time_s_ = 0.0;
   ++replans_;
@@ -126,6 +172,7 @@ bool WalkingController::Tick(const WalkingMeasurement& measured, double dt_s, Wa
   StepMachineOutput mo;
   machine_.Tick(min, mo);
   plan_time_s_ += dt_s;
+  last_dt_s_ = dt_s;
 
   if ((mo.events & kStepStart) != 0u) {
     const WalkingStatus s = Replan(measured, mo.step);

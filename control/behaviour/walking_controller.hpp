@@ -14,11 +14,13 @@
 // the heading between the feet), the contact states with their ramps.
 //
 // Where Hopkins uses MPC over a short preview window to meet the initial
-// boundary condition of a new plan, this controller starts the new CoM
-// reference from the old one and blends the DCM reference from its old
-// value into the new plan with exp(-t/replan_blend_s) (the blended
-// reference's VRP follows from (4)); the tracker absorbs what remains.
-// That substitution is this implementation's, not the paper's.
+// boundary condition of a new plan, this controller shifts the first CoP
+// point of the plan (the DCM at t = 0 is linear in it) so that the plan
+// starts at the measured DCM (first step) or at the running reference
+// (later steps), within max_initial_cop_shift_m; whatever is left is blended
+// from the old reference into the new plan with exp(-t/replan_blend_s) (the
+// blended reference's VRP follows from (4)), and the tracker absorbs the
+// rest. That substitution is this implementation's, not the paper's.
 //
 // Fixed capacity, no heap after construction (the object holds the ~230 KiB
 // DCM plan: keep it static or allocate it once at start-up).
@@ -44,6 +46,8 @@ struct WalkingConfig {
   double final_hold_s = 2.0;        // rest segment closing the plan
   double cop_heel_to_toe_m = 0.0;   // single support CoP moves from -this to +this along the sole's x
   double replan_blend_s = 0.2;      // 0: no blend
+  double max_initial_cop_shift_m = 0.1;  // initial-condition shift of the first CoP point; 0: off
+  double min_first_transfer_s = 1.0;     // the first double support from standing lasts at least this
   double touchdown_speed_mps = 0.05;
   double max_extension_m = 0.05;
   bool swing_integrator = true;
@@ -94,6 +98,8 @@ class WalkingController {
   const dcm::TimeVaryingDcmPlanner& Planner() const { return planner_; }
   WalkingStatus LastStatus() const { return status_; }
   std::uint32_t Replans() const { return replans_; }
+  /// The horizontal shift of the first CoP point that met the initial condition at the last replan.
+  Eigen::Vector2d InitialCopShift() const { return initial_cop_shift_; }
 
  private:
   WalkingStatus Replan(const WalkingMeasurement& measured, int step);
@@ -109,11 +115,13 @@ class WalkingController {
   MinJerkOrientation pelvis_{};
   bool started_ = false;
   double plan_time_s_ = 0.0;
+  double last_dt_s_ = 0.0;
   Eigen::Vector3d blend_offset_ = Eigen::Vector3d::Zero();
   dcm::DcmReference last_dcm_{};
   WalkingReferences last_{};
   WalkingStatus status_ = WalkingStatus::kNotStarted;
   std::uint32_t replans_ = 0;
+  Eigen::Vector2d initial_cop_shift_ = Eigen::Vector2d::Zero();
 };
 
 }  // namespace wbc::behaviour

@@ -1,0 +1,203 @@
+// The step behaviour end to end on the point-mass test plant (lipm_plant.hpp):
+// footstep plan -> time-varying DCM plan (replanned at every step onset) ->
+// state machine (heel strikes from the plant's sole forces) -> DCM tracker
+// -> plant with the CoP clamped to the support polygon. Every gait must
+// finish on time with every foothold reached, the CoM at rest between the
+// final feet and the DCM tracking its reference; the figures are printed.
+// The tick (replans included) allocates nothing.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <numbers>
+
+#include "control/behaviour/test/lipm_plant.hpp"
+#include "control/behaviour/walking_controller.hpp"
+#include "tests/harness/allocation_counter.hpp"
+
+namespace wbc::behaviour {
+namespace {
+
+constexpr double kDt = 0.002;  // 500 Hz
+
+struct WalkResult {
+  bool finished = false;
+  double finish_time_s = 0.0;
+  double nominal_time_s = 0.0;
+  double dcm_error_max_m = 0.0;
+  double dcm_error_rms_m = 0.0;
+  double min_command_margin_m = 1e9;  // commanded CoP vs support boundary (negative: clamped)
+  double min_cop_margin_m = 1e9;      // realised CoP vs the boundary
+  double worst_foothold_error_m = 0.0;
+  double final_com_error_m = 0.0;
+  int heel_strikes = 0;
+  int off_time_strikes = 0;
+  std::size_t allocations = 0;
+  double worst_time_s = 0.0, worst_margin_time_s = 0.0, max_initial_shift_m = 0.0;
+};
+
+StanceFeet Standing(double width = 0.2) {
+  StanceFeet s;
+  s.sole[0].p_W = Eigen::Vector3d(0, 0.5 * width, 0);
+  s.sole[1].p_W = Eigen::Vector3d(0, -0.5 * width, 0);
+  return s;
+}
+
+WalkResult Walk(const FootstepPlan& plan, const StanceFeet& start, const char* name, bool count_allocations = false) {
+  WalkingConfig config;
+  config.com_height_m = 0.85;
+  auto controller = std::make_unique<WalkingController>();
+  test_plant::LipmPlant plant;
+  plant.sole = start.sole;
+  plant.p = Eigen::Vector3d(MidFeet(start.sole[0], start.sole[1]).p_W.x(), MidFeet(start.sole[0], start.sole[1]).p_W.y(),
+                            config.com_height_m);
+  WalkingMeasurement m;
+  auto measure = [&]() {
+    m.p_WCom = plant.p;
+    m.v_WCom = plant.v;
+    m.sole = plant.sole;
+    m.sole_force_z_N = plant.force_z;
+    m.knee_pitch_rad = {0.6, 0.6};  // inside the soft limits: no toe-off on the point mass
+    m.ankle_pitch_rad = {0.0, 0.0};
+  };
+  plant.force_z = {0.5 * plant.mass_kg * plant.gravity, 0.5 * plant.mass_kg * plant.gravity};
+  measure();
+  EXPECT_EQ(controller->Start(plan, m, config), WalkingStatus::kOk);
+  const double first_shift = controller->InitialCopShift().norm();
+  WalkResult r;
+  for (int i = 0; i < plan.num_steps; ++i) r.nominal_time_s += plan[i].transfer_duration_s + plan[i].swing_duration_s;
+  r.nominal_time_s += plan.final_transfer_duration_s;
+  r.nominal_time_s += std::max(0.0, config.min_first_transfer_s - plan[0].transfer_duration_s);  // stretched first transfer
+  double sum_sq = 0.0;
+  int samples = 0;
+  WalkingReferences ref;
+  std::unique_ptr<wbc::testing::AllocationCounter> counter;
+  if (count_allocations) counter = std::make_unique<wbc::testing::AllocationCounter>();
+  const int max_ticks = static_cast<int>((r.nominal_time_s + 5.0) / kDt);
+  for (int k = 0; k < max_ticks; ++k) {
+    measure();
+    if (!controller->Tick(m, kDt, ref)) {
+      ADD_FAILURE() << name << ": tick " << k << " invalid";
+      break;
+    }
+    plant.Step(ref.momentum.p_WCmp, ref.momentum.f_W.z(), Eigen::Vector3d::Zero(), ref.contacts, kDt);
+    if (ref.swing_active) plant.MoveFoot(ref.swing_foot, ref.swing.p_W, ref.swing.R_W);
+    if ((ref.events & (kHeelStrikeEarly | kHeelStrikeOnTime | kHeelStrikeLate)) != 0u) {
+      ++r.heel_strikes;
+      if ((ref.events & kHeelStrikeOnTime) == 0u) ++r.off_time_strikes;
+      // The foot that just landed is at its foothold.
+      const Footstep& s = plan[ref.step - 1];
+      r.worst_foothold_error_m = std::max(r.worst_foothold_error_m,
+                                          (plant.sole[static_cast<std::size_t>(Index(s.swing_foot))].p_W - s.target.p_W).norm());
+    }
+    const double e = (plant.Dcm(ref.dcm.omega) - ref.dcm.xi).head<2>().norm();
+    if (e > r.dcm_error_max_m) r.worst_time_s = (k + 1) * kDt;
+    r.dcm_error_max_m = std::max(r.dcm_error_max_m, e);
+    if (plant.command_margin < r.min_command_margin_m) r.worst_margin_time_s = (k + 1) * kDt;
+    if ((ref.events & kStepStart) != 0u) {
+      const Eigen::Vector2d sh = controller->InitialCopShift();
+      r.max_initial_shift_m = std::max(r.max_initial_shift_m, sh.norm());
+    }
+    sum_sq += e * e;
+    ++samples;
+    r.min_command_margin_m = std::min(r.min_command_margin_m, plant.command_margin);
+    Eigen::Vector2d unused;
+    r.min_cop_margin_m = std::min(r.min_cop_margin_m, test_plant::SignedDistance(plant.SupportPolygon(), plant.cop.head<2>(), &unused));
+    if (ref.phase == StepPhase::kDone && !r.finished) {
+      r.finished = true;
+      r.finish_time_s = (k + 1) * kDt;
+      break;
+    }
+  }
+  if (counter) r.allocations = counter->Count();
+  r.dcm_error_rms_m = std::sqrt(sum_sq / std::max(samples, 1));
+  // The CoM comes to rest between the final feet (after the hold segment it
+  // would be exactly there; at "done" the final transfer just ended).
+  const SolePose mid = MidFeet(plant.sole[0], plant.sole[1]);
+  r.final_com_error_m = (plant.p.head<2>() - mid.p_W.head<2>()).norm();
+  std::printf("[walk %-22s] steps %2d  time %.2f s (nominal %.2f)  DCM error max %.2f mm rms %.2f mm  "
+              "min CoP margin: commanded %+.1f mm, realised %+.1f mm  foothold error %.2f mm  CoM-mid %.1f mm\n",
+              name, plan.num_steps, r.finish_time_s, r.nominal_time_s, 1e3 * r.dcm_error_max_m, 1e3 * r.dcm_error_rms_m,
+              1e3 * r.min_command_margin_m, 1e3 * r.min_cop_margin_m, 1e3 * r.worst_foothold_error_m,
+              1e3 * r.final_com_error_m);
+  std::printf("    worst DCM error at %.3f s, worst command margin at %.3f s, largest initial CoP shift %.1f mm (first: %.1f mm)\n",
+              r.worst_time_s, r.worst_margin_time_s, 1e3 * r.max_initial_shift_m, 1e3 * first_shift);
+  return r;
+}
+
+void ExpectWalked(const WalkResult& r, int steps, double dcm_max_m) {
+  EXPECT_TRUE(r.finished);
+  EXPECT_EQ(r.heel_strikes, steps);
+  EXPECT_EQ(r.off_time_strikes, 0);
+  EXPECT_NEAR(r.finish_time_s, r.nominal_time_s, 0.05);
+  EXPECT_LT(r.worst_foothold_error_m, 2e-3);  // Feng (4) sees the one-tick lag of the foot
+  EXPECT_LT(r.dcm_error_max_m, dcm_max_m);
+  EXPECT_GE(r.min_cop_margin_m, -1e-9);  // the plant never leaves its support (by construction) ...
+  EXPECT_GT(r.min_command_margin_m, 0.0);  // ... and the controller never asked it to
+  EXPECT_LT(r.final_com_error_m, 0.03);
+}
+
+TEST(BehaviourWalkLipm, ThorGaitTenSteps) {
+  // Hopkins V-B: 0.175 m stride, 3.5 s steps, 0.09 m apex.
+  GaitTiming timing;
+  timing.transfer_duration_s = 0.7;
+  timing.swing_duration_s = 2.8;
+  timing.swing_apex_m = 0.09;
+  FootstepPlan plan;
+  ASSERT_TRUE(WalkStraight(Standing(), 10, 0.175, timing, plan));
+  const WalkResult r = Walk(plan, Standing(), "THOR 0.175 m / 3.5 s", true);
+  ExpectWalked(r, 10, 0.002);
+  EXPECT_EQ(r.allocations, 0u);
+}
+
+TEST(BehaviourWalkLipm, FastStrides) {
+  // 0.3 m strides at 1.0 s per step.
+  GaitTiming timing;
+  timing.transfer_duration_s = 0.2;
+  timing.swing_duration_s = 0.8;
+  timing.swing_apex_m = 0.06;
+  timing.final_transfer_duration_s = 1.0;
+  FootstepPlan plan;
+  ASSERT_TRUE(WalkStraight(Standing(), 10, 0.3, timing, plan));
+  ExpectWalked(Walk(plan, Standing(), "0.3 m / 1.0 s"), 10, 0.005);
+}
+
+TEST(BehaviourWalkLipm, BackwardsSidewaysAndTurning) {
+  GaitTiming timing;
+  timing.transfer_duration_s = 0.4;
+  timing.swing_duration_s = 1.0;
+  timing.swing_apex_m = 0.05;
+  FootstepPlan plan;
+  ASSERT_TRUE(WalkStraight(Standing(), 6, -0.15, timing, plan));
+  ExpectWalked(Walk(plan, Standing(), "backwards 0.15 m"), 6, 0.005);
+  ASSERT_TRUE(WalkSideways(Standing(), 3, 0.1, timing, plan));
+  ExpectWalked(Walk(plan, Standing(), "sideways 0.1 m"), 6, 0.005);
+  ASSERT_TRUE(TurnInPlace(Standing(), std::numbers::pi / 2, 0.3, timing, plan));
+  ExpectWalked(Walk(plan, Standing(), "turn 90 deg"), 12, 0.005);
+}
+
+TEST(BehaviourWalkLipm, RejectsABadPlanAndBadMeasurements) {
+  auto controller = std::make_unique<WalkingController>();
+  FootstepPlan plan;
+  ASSERT_TRUE(WalkStraight(Standing(), 2, 0.2, GaitTiming{}, plan));
+  WalkingMeasurement m;
+  m.sole = Standing().sole;
+  m.p_WCom = Eigen::Vector3d(0, 0, 0.85);
+  WalkingReferences ref;
+  EXPECT_FALSE(controller->Tick(m, kDt, ref));  // not started
+  FootstepPlan bad = plan;
+  bad.steps[1].target.p_W.x() = std::nan("");
+  EXPECT_EQ(controller->Start(bad, m, WalkingConfig{}), WalkingStatus::kBadPlan);
+  ASSERT_EQ(controller->Start(plan, m, WalkingConfig{}), WalkingStatus::kOk);
+  ASSERT_TRUE(controller->Tick(m, kDt, ref));
+  const WalkingReferences good = ref;
+  m.v_WCom.y() = std::numeric_limits<double>::infinity();
+  EXPECT_FALSE(controller->Tick(m, kDt, ref));
+  EXPECT_FALSE(ref.valid);
+  EXPECT_EQ(ref.momentum.f_W, good.momentum.f_W);  // the last valid output held
+  EXPECT_TRUE(ref.momentum.f_W.allFinite());
+}
+
+}  // namespace
+}  // namespace wbc::behaviour
