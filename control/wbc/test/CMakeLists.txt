@@ -7,3 +7,5 @@ if(TARGET wbc::control_wbc_yaml)
     target_compile_definitions(wbc_config_yaml_test PRIVATE WBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   endif()
 endif()
+wbc_add_gtest(wbc_hierarchy_test SOURCES hierarchy_test.cpp
+              LIBS wbc::control_wbc wbc::default_robot_model)
