@@ -504,9 +504,11 @@ class WholeBodyController {
     rows_x_.block(0, kNv, r, nrho) = rows_z_.block(0, kNv + kNj, r, nrho);
     b_x_.head(r) = b_z_.head(r);
     if (!touches_tau) return;
+    // Coefficient-wise products (lazyProduct): a blocked GEMM here would put
+    // its ~50 KiB packing buffers on the stack.
     const auto a_tau = rows_z_.block(0, kNv, r, kNj);
-    rows_x_.topLeftCorner(r, kNv).noalias() += a_tau * terms_.M.template bottomRows<kNj>();
-    rows_x_.block(0, kNv, r, nrho).noalias() -= a_tau * G_.block(kB, 0, kNj, nrho);
+    rows_x_.topLeftCorner(r, kNv) += a_tau.lazyProduct(terms_.M.template bottomRows<kNj>());
+    rows_x_.block(0, kNv, r, nrho) -= a_tau.lazyProduct(G_.block(kB, 0, kNj, nrho));
     b_x_.head(r).noalias() -= a_tau * terms_.h.template tail<kNj>();
   }
 

@@ -9,3 +9,7 @@ if(TARGET wbc::control_wbc_yaml)
 endif()
 wbc_add_gtest(wbc_hierarchy_test SOURCES hierarchy_test.cpp
               LIBS wbc::control_wbc wbc::default_robot_model)
+if(NOT WBC_BAREMETAL)
+  wbc_add_gtest(wbc_realtime_test SOURCES allocation_test.cpp
+                LIBS wbc::control_wbc wbc::default_robot_model wbc::allocation_counter)
+endif()
