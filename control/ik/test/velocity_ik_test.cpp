@@ -179,6 +179,63 @@ TEST(ik_velocity, LeakPullsContactAnchorWithTimeConstantOfEq3) {
   EXPECT_NEAR(ik.q_d()(0) - StandingPose()(0), drift.x(), 1e-3);
 }
 
+TEST(ik_velocity, OrientationAnchorLeaksAlongTheGeodesic) {
+  const double tau = 0.05;
+  Rig rig = MakeRig(tau);
+  Ik& ik = *rig.ik;
+  Eigen::Matrix3d R_l;
+  Eigen::Vector3d p_l;
+  ik.FramePoseOf(Model::kFrame_l_sole, R_l, p_l);
+  const Eigen::Matrix3d R_meas = Eigen::AngleAxisd(0.04, Eigen::Vector3d::UnitZ()).toRotationMatrix() * R_l;
+  for (int k = 1; k <= 100; ++k) {
+    ASSERT_TRUE(ik.SetMeasuredContact(rig.left, p_l, R_meas));
+    ASSERT_EQ(ik.Tick(), IkStatus::kOk);
+    const double angle = math::Log<double>(R_meas * ik.ContactAnchorRotation(rig.left).transpose()).norm();
+    ASSERT_NEAR(angle, 0.04 * std::exp(-k * kDt / tau), 1e-12) << "tick " << k;
+  }
+}
+
+TEST(ik_velocity, OrientationTaskConverges) {
+  Rig rig = MakeRig();
+  Ik& ik = *rig.ik;
+  const int torso = ik.AddFrameTask(Model::kFrame_torso, FrameTaskKind::kOrientation, 1.0, 5.0);
+  Eigen::Matrix3d R0;
+  Eigen::Vector3d p0;
+  ik.FramePoseOf(Model::kFrame_torso, R0, p0);
+  const Eigen::Matrix3d R_target =
+      Eigen::AngleAxisd(0.2, Eigen::Vector3d(0.3, 1.0, 0.2).normalized()).toRotationMatrix() * R0;
+  ASSERT_TRUE(ik.SetFrameTarget(torso, p0, R_target));
+  for (int k = 0; k < 2000; ++k) ASSERT_EQ(ik.Tick(), IkStatus::kOk);
+  Eigen::Matrix3d R;
+  Eigen::Vector3d p;
+  ik.FramePoseOf(Model::kFrame_torso, R, p);
+  EXPECT_LT(math::Log<double>(R_target * R.transpose()).norm(), 1e-3);
+}
+
+TEST(ik_velocity, ReestablishedContactAnchorsAtTheIkPose) {
+  Rig rig = MakeRig(0.0);
+  Ik& ik = *rig.ik;
+  // Lift the right foot 5 cm as a swing task, then put it down there.
+  ASSERT_TRUE(ik.SetContactActive(rig.right, false));
+  const int swing = ik.AddFrameTask(Model::kFrame_r_sole, FrameTaskKind::kPose, 10.0, 10.0);
+  Eigen::Matrix3d R0;
+  Eigen::Vector3d p0;
+  ik.FramePoseOf(Model::kFrame_r_sole, R0, p0);
+  ASSERT_TRUE(ik.SetFrameTarget(swing, p0 + Eigen::Vector3d(0.05, 0.0, 0.05), R0));
+  for (int k = 0; k < 1000; ++k) ASSERT_EQ(ik.Tick(), IkStatus::kOk);
+  ASSERT_TRUE(ik.SetFrameTaskWeight(swing, 0.0));
+  ASSERT_TRUE(ik.SetContactActive(rig.right, true));
+  Eigen::Matrix3d R;
+  Eigen::Vector3d p;
+  ik.FramePoseOf(Model::kFrame_r_sole, R, p);
+  EXPECT_LT((p - (p0 + Eigen::Vector3d(0.05, 0.0, 0.05))).norm(), 1e-3);
+  EXPECT_EQ((ik.ContactAnchorPosition(rig.right) - p).norm(), 0.0);
+  // Held there with both feet as contacts.
+  for (int k = 0; k < 200; ++k) ASSERT_EQ(ik.Tick(), IkStatus::kOk);
+  ik.FramePoseOf(Model::kFrame_r_sole, R, p);
+  EXPECT_LT((ik.ContactAnchorPosition(rig.right) - p).norm(), 1e-4);
+}
+
 TEST(ik_velocity, WithoutLeakTheAnchorStays) {
   Rig rig = MakeRig(0.0);
   Ik& ik = *rig.ik;

@@ -6,5 +6,6 @@ if(WBC_HOST_TOOLS)
   wbc_add_gtest(output_joint_output_yaml_test SOURCES joint_output_yaml_test.cpp
                 LIBS wbc::control_output_yaml wbc::default_robot_model)
   target_compile_definitions(output_joint_output_yaml_test PRIVATE
-                             WBC_OUTPUT_TEST_YAML="${CMAKE_CURRENT_SOURCE_DIR}/joint_output_test.yaml")
+                             WBC_OUTPUT_TEST_YAML="${CMAKE_CURRENT_SOURCE_DIR}/joint_output_test.yaml"
+                             WBC_OUTPUT_DEFAULT_ROBOT_YAML="${CMAKE_CURRENT_SOURCE_DIR}/../default_robot_joint_output.yaml")
 endif()

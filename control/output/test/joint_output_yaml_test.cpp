@@ -29,6 +29,16 @@ TEST(output_yaml, LoadsDefaultsAndPerJointOverridesFromAFile) {
   EXPECT_EQ(knee.torque_limit, Model::kJoints[3].torque_limit);
 }
 
+TEST(output_yaml, TheDefaultRobotTableLoadsAndIsValid) {
+  JointOutputTable<Model::kNumJoints> table{};
+  std::string error;
+  ASSERT_TRUE(LoadJointOutputTable<Model>(WBC_OUTPUT_DEFAULT_ROBOT_YAML, table, error)) << error;
+  for (const JointOutputConfig& c : table) EXPECT_TRUE(IsValid(c));
+  EXPECT_EQ(table[3].leak_rate_per_s, 75.0);   // l_knee_pitch: a leg joint leaks (Hopkins V-C)
+  EXPECT_EQ(table[16].leak_rate_per_s, 0.0);   // l_shoulder_pitch: an arm joint does not
+  EXPECT_EQ(table[16].stiffness_Nm_per_rad, 80.0);
+}
+
 TEST(output_yaml, ErrorsNameTheJointAndKeyAndLeaveTheTable) {
   const char* names[] = {"a", "b"};
   JointOutputConfig tab[2];
