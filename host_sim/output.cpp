@@ -106,7 +106,9 @@ void WriteSummaryJson(const std::string& path, const SimulationSummary& s) {
   j["bus_load"] = buses;
   j["frames_on_bus"] = s.frames_on_bus;
   j["central_cycles"] = s.central_cycles;
-  j["deadline_misses"] = {{"central_compute", s.central_deadline_misses}, {"joint_replies", s.reply_deadline_misses}};
+  j["deadline_misses"] = {{"central_compute", s.central_deadline_misses},
+                           {"bus_commands", s.command_deadline_misses},
+                           {"joint_replies", s.reply_deadline_misses}};
   j["frames_rejected"] = {{"central_states", s.states_rejected_central}, {"board_commands", s.commands_rejected_boards}};
   j["send_failures"] = s.send_failures;
   j["board_command_timeouts"] = s.board_timeouts;
@@ -128,9 +130,10 @@ void PrintSummary(std::FILE* out, const SimulationSummary& s) {
                s.com_error_max_m, s.com_error_rms_m, s.cop_error_max_m, s.cop_error_rms_m);
   std::fprintf(out, "  bus load:");
   for (size_t b = 0; b < s.bus_names.size(); ++b) std::fprintf(out, " %s %.0f%%", s.bus_names[b].c_str(), 100 * s.bus_load[b]);
-  std::fprintf(out, "\n  central cycles %llu, deadline misses: compute %llu, joint replies %llu; frames rejected: "
-               "central %llu, boards %llu; send failures %llu; board timeouts %llu\n",
+  std::fprintf(out, "\n  central cycles %llu, deadline misses: compute %llu, bus commands %llu, joint replies %llu; "
+               "frames rejected: central %llu, boards %llu; send failures %llu; board timeouts %llu\n",
                static_cast<unsigned long long>(s.central_cycles), static_cast<unsigned long long>(s.central_deadline_misses),
+               static_cast<unsigned long long>(s.command_deadline_misses),
                static_cast<unsigned long long>(s.reply_deadline_misses),
                static_cast<unsigned long long>(s.states_rejected_central),
                static_cast<unsigned long long>(s.commands_rejected_boards), static_cast<unsigned long long>(s.send_failures),

@@ -40,6 +40,37 @@ class Simulation::GroundTruth final : public central::BaseStateSource {
   Eigen::VectorXd q_, v_;
 };
 
+/// The central's port on one bus: forwards to the bus node and counts the
+/// frames queued, so the simulator can tell when a period's commands are
+/// still waiting for the bus at the next period (a command deadline miss).
+class Simulation::CountingBus final : public hal::CanBus {
+ public:
+  explicit CountingBus(hal::VirtualCanBus::Node& node) : node_(node) {}
+  hal::CanSendResult Send(const hal::CanFrame& frame) override {
+    const hal::CanSendResult r = node_.Send(frame);
+    if (r == hal::CanSendResult::kQueued) ++queued_;
+    return r;
+  }
+  bool Receive(hal::CanFrame& frame) override { return node_.Receive(frame); }
+  hal::CanErrorState ErrorState() const override { return node_.ErrorState(); }
+  hal::CanBusStatistics Statistics() const override { return node_.Statistics(); }
+  /// Frames queued but not yet on the wire. Bus-off flushes the queue: what
+  /// was queued before it is gone, not pending.
+  uint64_t Pending() {
+    const hal::CanBusStatistics s = node_.Statistics();
+    if (s.bus_off_events != bus_off_events_ || node_.ErrorState() == hal::CanErrorState::kBusOff) {
+      bus_off_events_ = s.bus_off_events;
+      queued_ = s.frames_sent;
+    }
+    return queued_ - s.frames_sent;
+  }
+
+ private:
+  hal::VirtualCanBus::Node& node_;
+  uint64_t queued_ = 0;
+  uint64_t bus_off_events_ = 0;
+};
+
 codegen::RobotModel LoadRobotModel(const std::string& urdf_path, const std::string& config_path) {
   const codegen::UrdfRobot urdf = codegen::ParseUrdfFile(urdf_path);
   const codegen::RobotConfig config = codegen::ParseRobotConfigFile(config_path);
@@ -219,7 +250,11 @@ Simulation::Simulation(const codegen::RobotModel& model, const protocol::CanConf
     pc.damping_Nms_per_rad[static_cast<size_t>(k)] = static_cast<float>(g.damping);
   }
   controller_ = std::make_unique<central::PostureHoldController<DefaultModel>>(pc, can_index);
-  std::vector<hal::CanBus*> central_buses(central_nodes_.begin(), central_nodes_.end());
+  std::vector<hal::CanBus*> central_buses;
+  for (hal::VirtualCanBus::Node* node : central_nodes_) {
+    central_ports_.push_back(std::make_unique<CountingBus>(*node));
+    central_buses.push_back(central_ports_.back().get());
+  }
   cycle_ = std::make_unique<central::CentralCycle>(can_, central_buses, *controller_, sensors, clock_.get(),
                                                    settings.central_rate_hz, settings.stale_periods);
   for (int k = 0; k < nj; ++k) {
@@ -408,6 +443,15 @@ void Simulation::CentralCycleDue() {
   for (auto& bus : buses_) bus->AdvanceTo(now_ns);
   PublishSensors();
   ApplyKeyframes(TimeS());
+  // A bus whose command period starts now must have put the last period's
+  // commands on the wire (a bus-off node's flushed queue counts as sent).
+  const uint64_t cycle = cycle_->Statistics().cycles;
+  for (size_t b = 0; b < central_ports_.size(); ++b) {
+    const uint32_t divider = cycle_->BusDividers()[b];
+    if (cycle > 0 && cycle % divider == 0 && central_ports_[b]->Pending() > 0) {
+      ++summary_.command_deadline_misses;
+    }
+  }
   cycle_->RunCycle();
   if (settings_.central_compute_s > 1.0 / settings_.central_rate_hz) ++summary_.central_deadline_misses;
   // New detections of the central's fault monitor, stamped with this time.
@@ -490,7 +534,11 @@ void Simulation::PhysicsStep() {
   world_->BodyPose(fi.body, R, p);
   const Eigen::Vector3d v = world_->PointVelocity(fi.body, p + R * fi.X_BF.p);
   const double h = 1.0 / settings_.physics_rate_hz;
-  imu_acceleration_W_ = (v - last_imu_velocity_W_) / h;
+  // The accelerometer's own anti-aliasing low-pass (first order, 50 Hz, as
+  // MEMS parts' digital filters): raw differenced velocity carries the
+  // solver's step-to-step jitter.
+  const double alpha = h / (h + 1.0 / (2.0 * M_PI * 50.0));
+  imu_acceleration_W_ += alpha * ((v - last_imu_velocity_W_) / h - imu_acceleration_W_);
   last_imu_velocity_W_ = v;
 }
 

@@ -77,6 +77,7 @@ struct SimulationSummary {
   uint64_t central_cycles = 0;
   uint64_t central_deadline_misses = 0;  ///< modelled compute time beyond the period
   uint64_t reply_deadline_misses = 0;    ///< a joint's state missing in its command period
+  uint64_t command_deadline_misses = 0;  ///< a bus's commands of the last period still queued at the next
   uint64_t states_rejected_central = 0;
   uint64_t commands_rejected_boards = 0;
   uint64_t send_failures = 0;
@@ -145,6 +146,8 @@ class Simulation {
   SimForceTorque sole_ft_[2];
   class Clock;
   class GroundTruth;
+  class CountingBus;
+  std::vector<std::unique_ptr<CountingBus>> central_ports_;
   std::unique_ptr<Clock> clock_;
   std::unique_ptr<GroundTruth> ground_truth_;
   std::unique_ptr<central::PostureHoldController<DefaultModel>> controller_;

@@ -64,6 +64,7 @@ TEST(SimRun, DefaultRobotStandsTenSeconds) {
   EXPECT_EQ(s.states_rejected_central, 0u);
   EXPECT_EQ(s.commands_rejected_boards, 0u);
   EXPECT_EQ(s.reply_deadline_misses, 0u);
+  EXPECT_EQ(s.command_deadline_misses, 0u);
   EXPECT_EQ(s.send_failures, 0u);
   EXPECT_TRUE(s.detected.empty()) << s.detected.front().what << " " << s.detected.front().subject;
   // The feet carry the weight (F/T as the central receives it, sole frame).
@@ -123,6 +124,54 @@ TEST(SimRun, PushIsFeltAndSurvived) {
   const SimulationSummary& summary = sim.Finish();
   EXPECT_FALSE(summary.fell) << summary.fall_reason;
   EXPECT_GT(summary.com_error_max_m, 0.002);  // the push moved the CoM
+}
+
+TEST(SimRun, AHardShoveIsAFallAndIsReportedAsOne) {
+  // The fall detector must be able to say yes: 400 N for 0.3 s (120 N s,
+  // about 2 m/s of CoM velocity) is far beyond what stiff joints absorb.
+  const Inputs& in = Shared();
+  Scenario s = Stand(2.5);
+  s.pushes.push_back({"torso", 0.5, 0.3, Eigen::Vector3d(400, 0, 0)});
+  Simulation sim(in.model, in.can, in.settings, s, SimulationOptions{});
+  sim.Run();
+  const SimulationSummary& summary = sim.Finish();
+  ASSERT_TRUE(summary.fell);
+  EXPECT_GT(summary.fall_time_s, 0.5);
+  EXPECT_LT(summary.fall_time_s, 2.5);
+}
+
+TEST(SimRun, EveryTerrainBuildsAndTheRobotStandsOnIt) {
+  const Inputs& in = Shared();
+  for (TerrainKind kind : {TerrainKind::kSlope, TerrainKind::kSteps, TerrainKind::kDebris, TerrainKind::kBalanceBoard}) {
+    Scenario s = Stand(0.5);
+    s.terrain.kind = kind;
+    s.terrain.board_pivot_damping_Nms = 200.0;  // a stiff pivot: 0.5 s on the board is a build check
+    Simulation sim(in.model, in.can, in.settings, s, SimulationOptions{});
+    sim.Run();
+    const SimulationSummary& summary = sim.Finish();
+    EXPECT_FALSE(summary.fell) << static_cast<int>(kind);
+    const Eigen::Vector3d com = sim.World().CenterOfMass();
+    EXPECT_TRUE(com.allFinite());
+    // On the board the robot stands higher by the board's top.
+    const double expected_z = kind == TerrainKind::kBalanceBoard ? 1.01 + 0.11 : 1.01;
+    EXPECT_NEAR(com.z(), expected_z, 0.03) << static_cast<int>(kind);
+  }
+}
+
+TEST(SimRun, ASlowBusMissesItsCommandDeadlines) {
+  // The arm bus (7 joints, 500 Hz) at classic-CAN speed, no bit-rate switch
+  // gain: 14 frames of about 200 us do not fit in its 2 ms period, so the
+  // commands of one period are still queued when the next begins.
+  const Inputs& in = Shared();
+  protocol::CanConfig slow = in.can;
+  for (auto& bus : slow.buses) {
+    if (bus.name == "can5") bus.timing = hal::CanBitTiming{125000, 125000};
+  }
+  Simulation sim(in.model, slow, in.settings, Stand(0.3), SimulationOptions{});
+  sim.Run();
+  const SimulationSummary& s = sim.Finish();
+  EXPECT_GT(s.command_deadline_misses, 0u);
+  EXPECT_GT(s.bus_load[5], 0.95);
 }
 
 }  // namespace
