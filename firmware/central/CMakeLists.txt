@@ -33,3 +33,4 @@ if(WBC_BUILD_TESTS)
   set_tests_properties(central_runs_on_virtual_robot PROPERTIES LABELS "unit" TIMEOUT 120
                        PASS_REGULAR_EXPRESSION "joints fresh 6 of 6")
 endif()
+add_subdirectory(whole_body)

@@ -1,0 +1,219 @@
+// The whole-body pipeline behind the RobotController seam, fed synthetic
+// cycle inputs (identity CAN order): what it commands before the robot is
+// heard from, on a standing state, on a faulted joint and on non-finite
+// input, and that Compute allocates nothing once running.
+#include "firmware/central/whole_body/whole_body_robot_controller.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <string>
+
+#include "boards/default_robot/generated/default_robot_model.hpp"
+#include "codegen/fixed/forward_kinematics.hpp"
+#include "codegen/fixed/rnea.hpp"
+#include "tests/harness/allocation_counter.hpp"
+
+namespace wbc::central {
+namespace {
+
+using Model = robots::default_robot::Model;
+constexpr int kNj = Model::kNumJoints;
+using Controller = WholeBodyRobotController<Model>;
+
+void CopyName(char (&dst)[whole_body::kNameLength], const char* src) {
+  std::snprintf(dst, whole_body::kNameLength, "%s", src);
+}
+
+// The tasks of a standing robot, as controller.yaml has them, in code: this
+// test also runs on aarch64, where the YAML loader is not built.
+WholeBodyRobotSetup<Model> StandSetup() {
+  WholeBodyRobotSetup<Model> setup;
+  whole_body::ControllerConfig& c = setup.controller;
+  const int soles[2] = {Model::kFrame_l_sole, Model::kFrame_r_sole};
+  const char* names[2] = {"l_sole", "r_sole"};
+  c.num_contacts = 2;
+  for (int s = 0; s < 2; ++s) {
+    whole_body::ContactConfig& k = c.contacts[static_cast<size_t>(s)];
+    CopyName(k.name, names[s]);
+    k.frame = soles[s];
+    k.num_corners = 0;
+    for (const auto& p : Model::kContactPoints) {
+      if (p.frame != soles[s] || k.num_corners == whole_body::kMaxCorners) continue;
+      k.corners[static_cast<size_t>(k.num_corners++)] = {p.p_FC[0], p.p_FC[1], p.p_FC[2]};
+    }
+    k.friction = 0.7;
+    k.max_normal_force = 1500;
+  }
+  auto add = [&c](const char* name, whole_body::TaskType type, double weight, double kp, double kd) {
+    whole_body::TaskConfig& t = c.tasks[static_cast<size_t>(c.num_tasks++)];
+    CopyName(t.name, name);
+    t.type = type;
+    t.weight = weight;
+    t.kp.fill(kp);
+    t.kd.fill(kd);
+    return &t;
+  };
+  add("com", whole_body::TaskType::kCenterOfMass, 100, 50, 14);
+  add("posture", whole_body::TaskType::kPosture, 0.1, 20, 9);
+  whole_body::TaskConfig* split = add("split", whole_body::TaskType::kWeightDistribution, 1e-3, 0, 0);
+  split->contact = 0;
+  split->contact_b = 1;
+  add("reg_qdd", whole_body::TaskType::kRegularizeAcceleration, 1e-6, 0, 0);
+  add("reg_tau", whole_body::TaskType::kRegularizeTorque, 1e-9, 0, 0);
+  add("reg_force", whole_body::TaskType::kRegularizeForce, 1e-9, 0, 0);
+  output::JointOutputConfig gains;
+  gains.mode = hal::JointMode::kImpedance;
+  gains.stiffness_Nm_per_rad = 10;
+  gains.damping_Nms_per_rad = 2;
+  gains.safe_damping_Nms_per_rad = 3;
+  setup.joint_output = output::MakeJointOutputTable<Model>(gains);
+  setup.estimator.dt = c.dt;
+  setup.estimator.imu_frame = Model::kFrame_imu;
+  for (int k = 0; k < kNj; ++k) {
+    const std::string name = Model::kJoints[static_cast<size_t>(k)].name;
+    double q = 0.0;
+    if (name.find("hip_pitch") != std::string::npos || name.find("ankle_pitch") != std::string::npos) q = -0.25;
+    if (name.find("knee_pitch") != std::string::npos) q = 0.5;
+    setup.posture_rad[static_cast<size_t>(k)] = q;
+  }
+  return setup;
+}
+
+int JointIndex(const std::string& name) {
+  for (int k = 0; k < kNj; ++k) {
+    if (name == Model::kJoints[static_cast<size_t>(k)].name) return k;
+  }
+  return -1;
+}
+
+std::array<int, kNj> IdentityOrder() {
+  std::array<int, kNj> order{};
+  for (int k = 0; k < kNj; ++k) order[static_cast<size_t>(k)] = k;
+  return order;
+}
+
+// A robot standing still on flat ground in its posture: joints, an upright
+// IMU that reads gravity, feet loaded.
+struct StandingInput {
+  std::vector<JointSnapshot> joints = std::vector<JointSnapshot>(kNj);
+  std::vector<uint8_t> health = std::vector<uint8_t>(kNj, kJointHealthy);
+  RobotInput input;
+  explicit StandingInput(const WholeBodyRobotSetup<Model>& setup) {
+    for (int k = 0; k < kNj; ++k) {
+      JointSnapshot& s = joints[static_cast<size_t>(k)];
+      s.state.mode = hal::JointMode::kImpedance;
+      s.state.position_rad = static_cast<float>(setup.posture_rad[static_cast<size_t>(k)]);
+      s.fresh = true;
+      s.ever_received = true;
+    }
+    input.joints = &joints;
+    input.joint_health = &health;
+    input.imu.valid = true;
+    input.imu.specific_force_I_m_per_s2[2] = 9.81f;
+    for (auto& w : input.sole_wrench) {
+      w.valid = true;
+      w.force_S_N[2] = 300.0f;
+    }
+  }
+};
+
+bool AllFinite(const std::vector<hal::JointCommand>& commands) {
+  for (const auto& c : commands) {
+    if (!std::isfinite(c.position_rad) || !std::isfinite(c.velocity_rad_per_s) ||
+        !std::isfinite(c.feedforward_torque_Nm) || !std::isfinite(c.stiffness_Nm_per_rad) ||
+        !std::isfinite(c.damping_Nms_per_rad)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+TEST(WholeBodyRobotController, AcceptsTheStandingConfiguration) {
+  const Controller controller(StandSetup(), IdentityOrder());
+  EXPECT_TRUE(controller.ConfigOk()) << controller.ConfigError();
+}
+
+TEST(WholeBodyRobotController, DampsEveryJointUntilAllAreHeardFrom) {
+  const auto setup = StandSetup();
+  Controller controller(setup, IdentityOrder());
+  StandingInput in(setup);
+  in.joints[5].ever_received = false;
+  in.joints[5].fresh = false;
+  std::vector<hal::JointCommand> commands(kNj);
+  controller.Compute(in.input, commands);
+  for (const auto& c : commands) EXPECT_EQ(c.mode, hal::JointMode::kDamping);
+  EXPECT_EQ(controller.Statistics().waiting_ticks, 1u);
+}
+
+TEST(WholeBodyRobotController, StandingTorquesHoldTheRobotUp) {
+  const auto setup = StandSetup();
+  Controller controller(setup, IdentityOrder());
+  StandingInput in(setup);
+  std::vector<hal::JointCommand> commands(kNj);
+  for (int i = 0; i < 20; ++i) controller.Compute(in.input, commands);
+  const auto& out = controller.LastOutputs();
+  ASSERT_EQ(out.status, whole_body::SolveStatus::kOk) << whole_body::ToString(out.status);
+  EXPECT_FALSE(out.safe_output);
+  EXPECT_TRUE(AllFinite(commands));
+  // At rest, the torques are the joint rows of gravity compensation with
+  // the feet carrying the weight: g = S'tau + J'F, i.e. the normal forces
+  // add up to the weight and the torques match what the QP's equation of
+  // motion says (the controller's own check), and they reach the commands.
+  const double weight = Model::kTotalMass * 9.81;
+  EXPECT_NEAR(out.wrench_W[0](2) + out.wrench_W[1](2), weight, 1e-3 * weight);
+  for (int k = 0; k < kNj; ++k) {
+    EXPECT_EQ(commands[static_cast<size_t>(k)].mode, hal::JointMode::kImpedance);
+    EXPECT_NEAR(commands[static_cast<size_t>(k)].feedforward_torque_Nm, out.tau(k), 1e-3 + 1e-5 * std::abs(out.tau(k)));
+  }
+  // The knees carry the body: their torque is far from zero and equal on both sides.
+  const double l_knee = out.tau(JointIndex("l_knee_pitch")), r_knee = out.tau(JointIndex("r_knee_pitch"));
+  EXPECT_GT(std::abs(l_knee), 5.0);
+  EXPECT_NEAR(l_knee, r_knee, 0.05 * std::abs(l_knee));
+}
+
+TEST(WholeBodyRobotController, FaultedJointIsDampedTheOthersGoOn) {
+  const auto setup = StandSetup();
+  Controller controller(setup, IdentityOrder());
+  StandingInput in(setup);
+  std::vector<hal::JointCommand> commands(kNj);
+  controller.Compute(in.input, commands);
+  in.health[3] = kJointStale;
+  controller.Compute(in.input, commands);
+  EXPECT_EQ(commands[3].mode, hal::JointMode::kDamping);
+  EXPECT_FLOAT_EQ(commands[3].damping_Nms_per_rad, 3.0f);
+  EXPECT_EQ(commands[4].mode, hal::JointMode::kImpedance);
+  EXPECT_GE(controller.Statistics().faulted_joint_ticks, 1u);
+}
+
+TEST(WholeBodyRobotController, NonFiniteInputNeverReachesACommand) {
+  const auto setup = StandSetup();
+  Controller controller(setup, IdentityOrder());
+  StandingInput in(setup);
+  std::vector<hal::JointCommand> commands(kNj);
+  controller.Compute(in.input, commands);
+  in.input.imu.angular_velocity_I_rad_per_s[0] = std::nanf("");
+  controller.Compute(in.input, commands);
+  EXPECT_TRUE(AllFinite(commands));
+  in.input.imu.angular_velocity_I_rad_per_s[0] = 0.0f;
+  in.joints[7].state.velocity_rad_per_s = std::numeric_limits<float>::infinity();
+  for (int i = 0; i < 3; ++i) controller.Compute(in.input, commands);
+  EXPECT_TRUE(AllFinite(commands));
+  EXPECT_GE(controller.Statistics().estimator_rejections, 1u);
+}
+
+TEST(WholeBodyRobotController, ComputeDoesNotAllocate) {
+  const auto setup = StandSetup();
+  Controller controller(setup, IdentityOrder());
+  StandingInput in(setup);
+  std::vector<hal::JointCommand> commands(kNj);
+  for (int i = 0; i < 3; ++i) controller.Compute(in.input, commands);
+  wbc::testing::AllocationCounter counter;
+  for (int i = 0; i < 10; ++i) controller.Compute(in.input, commands);
+  EXPECT_EQ(counter.Count(), 0u);
+}
+
+}  // namespace
+}  // namespace wbc::central

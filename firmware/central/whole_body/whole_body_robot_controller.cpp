@@ -1,0 +1,237 @@
+// The whole-body robot controller, instantiated for the default robot only
+// here (the fixed-size model templates are slow to compile).
+#include "firmware/central/whole_body/whole_body_robot_controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "boards/default_robot/generated/default_robot_model.hpp"
+#include "codegen/fixed/centroidal.hpp"
+#include "codegen/fixed/forward_kinematics.hpp"
+#include "control/estimation/hal_imu.hpp"
+
+namespace wbc::central {
+namespace {
+
+template <class Model>
+int FrameIndex(const char* name) {
+  for (int f = 0; f < Model::kNumFrames; ++f) {
+    if (std::strcmp(Model::kFrames[static_cast<std::size_t>(f)].name, name) == 0) return f;
+  }
+  return -1;
+}
+
+/// The rotation about world z closest to R (its yaw), so the torso is held upright.
+Eigen::Matrix3d YawOnly(const Eigen::Matrix3d& R) {
+  const double yaw = std::atan2(R(1, 0), R(0, 0));
+  return Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+}
+
+}  // namespace
+
+template <class Model>
+WholeBodyRobotController<Model>::WholeBodyRobotController(const WholeBodyRobotSetup<Model>& setup,
+                                                          const std::array<int, kNj>& can_index)
+    : setup_(setup),
+      can_index_(can_index),
+      wbc_(std::make_unique<Wbc>(setup.controller)),
+      estimator_(std::make_unique<Estimator>(setup.estimator)),
+      output_(std::make_unique<output::JointSetpointStage<Model>>(setup.joint_output, setup.controller.dt)),
+      data_(std::make_unique<model::Data<Model, double>>()) {
+  left_sole_ = FrameIndex<Model>("l_sole");
+  right_sole_ = FrameIndex<Model>("r_sole");
+  task_com_ = wbc_->FindTask("com");
+  task_torso_ = wbc_->FindTask("torso");
+  task_posture_ = wbc_->FindTask("posture");
+  task_split_ = wbc_->FindTask("split");
+  if (!wbc_->ConfigOk()) {
+    config_error_ = wbc_->ConfigError();
+  } else if (!output_->configured()) {
+    config_error_ = "joint output table refused (joint_setpoints.hpp IsValid)";
+  } else if (!setup_.use_input_base && !estimator_->configured()) {
+    config_error_ = "estimator: the IMU frame is not on the base body";
+  } else if (left_sole_ < 0 || right_sole_ < 0) {
+    config_error_ = "the model has no l_sole / r_sole frames";
+  } else if (task_com_ < 0) {
+    config_error_ = "the controller configuration has no task named 'com'";
+  }
+  if (!setup_.use_input_base) {
+    estimator_->AddContactFrame(left_sole_);
+    estimator_->AddContactFrame(right_sole_);
+  }
+}
+
+template <class Model>
+WholeBodyRobotController<Model>::~WholeBodyRobotController() = default;
+
+template <class Model>
+void WholeBodyRobotController<Model>::SetPosture(const std::array<double, kNj>& posture_rad) {
+  setup_.posture_rad = posture_rad;
+}
+
+template <class Model>
+void WholeBodyRobotController<Model>::SetSupportFractionLeft(double fraction) {
+  if (std::isfinite(fraction)) setup_.support_fraction_left = std::clamp(fraction, 0.0, 1.0);
+}
+
+template <class Model>
+void WholeBodyRobotController<Model>::SetComOffset(double dx_m, double dy_m) {
+  if (std::isfinite(dx_m) && std::isfinite(dy_m)) com_offset_ = {dx_m, dy_m};
+}
+
+template <class Model>
+bool WholeBodyRobotController<Model>::ReadJoints(const RobotInput& input) {
+  const std::vector<JointSnapshot>& joints = *input.joints;
+  bool all_heard = true;
+  for (int k = 0; k < kNj; ++k) {
+    const std::size_t ku = static_cast<std::size_t>(k);
+    const int c = can_index_[ku];
+    if (c < 0) {  // not on any bus: it stays at the posture
+      q_j_(k) = setup_.posture_rad[ku];
+      qd_j_(k) = 0.0;
+      faulted_[ku] = false;
+      continue;
+    }
+    const JointSnapshot& s = joints[static_cast<std::size_t>(c)];
+    const uint8_t health = input.joint_health != nullptr ? (*input.joint_health)[static_cast<std::size_t>(c)] : 0;
+    faulted_[ku] = !s.fresh || health != kJointHealthy;
+    if (!s.ever_received) {
+      all_heard = false;
+      continue;
+    }
+    // A faulted joint keeps its last value in the model (its own command is the safe one).
+    if (!faulted_[ku]) {
+      q_j_(k) = static_cast<double>(s.state.position_rad);
+      qd_j_(k) = static_cast<double>(s.state.velocity_rad_per_s);
+    }
+  }
+  return all_heard;
+}
+
+template <class Model>
+bool WholeBodyRobotController<Model>::UpdateBase(const RobotInput& input) {
+  constexpr int kNv = Model::kNv;
+  if (setup_.use_input_base) {
+    if (!input.base.valid) return false;
+    q_.template head<3>() = Eigen::Vector3d(input.base.p_WB[0], input.base.p_WB[1], input.base.p_WB[2]);
+    for (int i = 0; i < 4; ++i) q_(3 + i) = input.base.quaternion_WB_xyzw[i];
+    q_.template tail<kNj>() = q_j_;
+    v_.template head<3>() = Eigen::Vector3d(input.base.v_B[0], input.base.v_B[1], input.base.v_B[2]);
+    v_.template segment<3>(3) = Eigen::Vector3d(input.base.w_B[0], input.base.w_B[1], input.base.w_B[2]);
+    v_.template tail<kNv - 6>() = qd_j_;
+    return true;
+  }
+  const estimation::ImuMeasurement imu = estimation::FromHal(input.imu);
+  if (!started_) {
+    // The world frame: z up through the middle of the soles, which rest at z = 0.
+    if (!estimator_->Initialize(Eigen::Vector3d::Zero(), imu, q_j_)) return false;
+    model::ConfigVector<Model, double> q0 = estimator_->q();
+    model::ForwardKinematics(*data_, q0);
+    Eigen::Matrix3d R;
+    Eigen::Vector3d p_l, p_r;
+    model::FramePose(*data_, left_sole_, R, p_l);
+    model::FramePose(*data_, right_sole_, R, p_r);
+    if (!estimator_->Initialize(-0.5 * (p_l + p_r), imu, q_j_)) return false;
+  }
+  // Standing: both feet are in contact (the step behaviours will say otherwise).
+  typename Estimator::ContactInput contacts{};
+  contacts.in_contact[0] = true;
+  contacts.in_contact[1] = true;
+  const estimation::EstimatorStatus status = estimator_->Update(imu, q_j_, qd_j_, contacts);
+  if (status != estimation::EstimatorStatus::kOk) ++stats_.estimator_rejections;
+  if (status == estimation::EstimatorStatus::kNotInitialized) return false;
+  q_ = estimator_->q();
+  v_ = estimator_->v();
+  return true;
+}
+
+template <class Model>
+void WholeBodyRobotController<Model>::StartReferences() {
+  model::ForwardKinematics(*data_, q_);
+  Eigen::Matrix3d R_l, R_r;
+  Eigen::Vector3d p_l, p_r;
+  model::FramePose(*data_, left_sole_, R_l, p_l);
+  model::FramePose(*data_, right_sole_, R_r, p_r);
+  const Eigen::Vector3d com = model::CenterOfMass(*data_);
+  com_target_ = Eigen::Vector3d(0.5 * (p_l.x() + p_r.x()), 0.5 * (p_l.y() + p_r.y()), com.z());
+  if (task_torso_ >= 0) {
+    const int frame = wbc_->config().tasks[static_cast<std::size_t>(task_torso_)].frame;
+    Eigen::Matrix3d R_WT;
+    Eigen::Vector3d p_WT;
+    model::FramePose(*data_, frame, R_WT, p_WT);
+    R_torso_ = YawOnly(R_WT);
+  }
+}
+
+template <class Model>
+void WholeBodyRobotController<Model>::SetReferences() {
+  const Eigen::Vector3d com_d = com_target_ + Eigen::Vector3d(com_offset_.x(), com_offset_.y(), 0.0);
+  wbc_->SetComReference(task_com_, com_d);
+  if (task_torso_ >= 0) {
+    wbc_->SetFrameReference(task_torso_, R_torso_, Eigen::Vector3d::Zero());
+  }
+  if (task_posture_ >= 0) {
+    JointVector q_d;
+    for (int k = 0; k < kNj; ++k) q_d(k) = setup_.posture_rad[static_cast<std::size_t>(k)];
+    wbc_->SetPostureReference(task_posture_, q_d);
+  }
+  if (task_split_ >= 0) wbc_->SetWeightDistribution(task_split_, setup_.support_fraction_left);
+}
+
+template <class Model>
+void WholeBodyRobotController<Model>::Emit(const RobotInput& input, std::vector<hal::JointCommand>& commands,
+                                           bool safe) {
+  (void)input;
+  if (safe) {
+    output_->SafeCommands(model_commands_);
+  } else {
+    const auto& out = wbc_->outputs();
+    const JointVector qdd = out.qdd.template tail<kNj>();
+    JointVector q_d;
+    for (int k = 0; k < kNj; ++k) q_d(k) = setup_.posture_rad[static_cast<std::size_t>(k)];
+    output_->Update(q_d, qdd, out.tau, qd_j_, model_commands_);
+  }
+  for (int k = 0; k < kNj; ++k) {
+    const std::size_t ku = static_cast<std::size_t>(k);
+    const int c = can_index_[ku];
+    if (c < 0) continue;
+    hal::JointCommand cmd = model_commands_[ku];
+    if (faulted_[ku]) {
+      cmd = hal::JointCommand{};
+      cmd.mode = hal::JointMode::kDamping;
+      cmd.position_rad = static_cast<float>(q_j_(k));
+      cmd.damping_Nms_per_rad = static_cast<float>(setup_.joint_output[ku].safe_damping_Nms_per_rad);
+      ++stats_.faulted_joint_ticks;
+    }
+    commands[static_cast<std::size_t>(c)] = cmd;
+  }
+}
+
+template <class Model>
+void WholeBodyRobotController<Model>::Compute(const RobotInput& input, std::vector<hal::JointCommand>& commands) {
+  ++stats_.ticks;
+  const bool joints_heard = ReadJoints(input);
+  if (config_error_ != nullptr || !joints_heard || !UpdateBase(input)) {
+    ++stats_.waiting_ticks;
+    Emit(input, commands, /*safe=*/true);
+    return;
+  }
+  if (!started_) {
+    StartReferences();
+    output_->Reset(q_j_, qd_j_);
+    started_ = true;
+  }
+  wbc_->SetState(q_, v_);
+  SetReferences();
+  const auto& out = wbc_->Solve();
+  stats_.total_iterations += static_cast<uint64_t>(out.iterations);
+  stats_.max_iterations = std::max(stats_.max_iterations, out.iterations);
+  if (out.safe_output) ++stats_.qp_failures;
+  // The controller's safe output (decayed torques, q̈ = 0) is a defined command too.
+  Emit(input, commands, /*safe=*/false);
+}
+
+template class WholeBodyRobotController<robots::default_robot::Model>;
+
+}  // namespace wbc::central

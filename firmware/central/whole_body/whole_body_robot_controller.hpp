@@ -1,0 +1,120 @@
+#pragma once
+// The central controller's whole-body pipeline behind the RobotController
+// seam (robot_controller.hpp), one call per cycle:
+//
+//   joint states (CAN order -> model order)
+//   -> floating-base estimate (control/estimation: IMU + leg kinematics,
+//      Hopkins et al. 2015 V), or the ground-truth base when asked for
+//   -> behaviour references: balance over the feet, the standing posture
+//   -> whole-body ID QP (control/wbc: tasks, contacts, both formulations)
+//   -> joint setpoints (control/output: tau feed-forward, Hopkins (22)
+//      leaky-integrated velocity setpoints, per-joint gains)
+//   -> joint commands (model order -> CAN order).
+//
+// Safe behaviour, in this order of precedence:
+//   * until every joint has reported once, or while the base estimate is not
+//     available (no valid IMU sample yet): every joint gets the output
+//     stage's safe command (damping, documented in joint_setpoints.hpp);
+//   * a joint the fault monitor marks (stale, sensor fault, stuck encoder)
+//     or whose state is not fresh gets the safe command; the others go on;
+//   * a failed QP tick: the whole-body controller's own safe output
+//     (the last good torques decayed, q̈ = 0) goes through the output stage,
+//     and the tick is counted.
+// Nothing non-finite reaches a command: the output stage guards every value.
+//
+// Real-time: all workspaces are allocated once, in the constructor; Compute
+// does not allocate (proven by the test beside this file).
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "control/estimation/floating_base_estimator.hpp"
+#include "control/output/joint_setpoints.hpp"
+#include "control/wbc/whole_body_controller.hpp"
+#include "firmware/central/central_cycle.hpp"
+#include "firmware/central/robot_controller.hpp"
+
+namespace wbc::central {
+
+template <class Model>
+struct WholeBodyRobotSetup {
+  whole_body::ControllerConfig controller;
+  output::JointOutputTable<Model::kNumJoints> joint_output{};
+  typename estimation::FloatingBaseEstimator<Model>::Options estimator{};
+  std::array<double, Model::kNumJoints> posture_rad{};  ///< standing posture, model joint order
+  /// Cheater mode (simulator debugging only): RobotInput::base instead of the estimator.
+  bool use_input_base = false;
+  /// Share of the weight on the left foot the weight-distribution task asks for.
+  double support_fraction_left = 0.5;
+};
+
+struct WholeBodyRobotStatistics {
+  uint64_t ticks = 0;
+  uint64_t waiting_ticks = 0;    ///< safe commands: joints not all heard or no base estimate yet
+  uint64_t qp_failures = 0;      ///< ticks that used the controller's safe output
+  uint64_t faulted_joint_ticks = 0;
+  uint64_t estimator_rejections = 0;
+  int max_iterations = 0;
+  uint64_t total_iterations = 0;
+};
+
+template <class Model>
+class WholeBodyRobotController final : public RobotController {
+ public:
+  static constexpr int kNj = Model::kNumJoints;
+  using Wbc = whole_body::WholeBodyController<Model, 2>;
+  using Estimator = estimation::FloatingBaseEstimator<Model>;
+  using JointVector = Eigen::Matrix<double, kNj, 1>;
+
+  /// can_index[k]: the flat CAN index (CentralCycle::JointIndex) of model joint k, -1 = not on a bus.
+  WholeBodyRobotController(const WholeBodyRobotSetup<Model>& setup, const std::array<int, kNj>& can_index);
+  ~WholeBodyRobotController() override;
+
+  /// False (with a reason) when the configuration was refused; Compute then commands damping.
+  bool ConfigOk() const { return config_error_ == nullptr; }
+  const char* ConfigError() const { return config_error_; }
+
+  void Compute(const RobotInput& input, std::vector<hal::JointCommand>& commands) override;
+
+  // Scenario inputs (the behaviours of issue 8 will drive these).
+  void SetPosture(const std::array<double, kNj>& posture_rad);
+  void SetSupportFractionLeft(double fraction);
+  /// Offset of the balance point from the middle of the feet, world x y.
+  void SetComOffset(double dx_m, double dy_m);
+
+  const typename Wbc::Outputs& LastOutputs() const { return wbc_->outputs(); }
+  const WholeBodyRobotStatistics& Statistics() const { return stats_; }
+  const Estimator& BaseEstimator() const { return *estimator_; }
+  /// The q, v the last QP tick used.
+  const model::ConfigVector<Model, double>& LastConfiguration() const { return q_; }
+
+ private:
+  bool ReadJoints(const RobotInput& input);
+  bool UpdateBase(const RobotInput& input);
+  void StartReferences();
+  void SetReferences();
+  void Emit(const RobotInput& input, std::vector<hal::JointCommand>& commands, bool safe);
+
+  WholeBodyRobotSetup<Model> setup_;
+  std::array<int, kNj> can_index_;
+  const char* config_error_ = nullptr;
+  std::unique_ptr<Wbc> wbc_;
+  std::unique_ptr<Estimator> estimator_;
+  std::unique_ptr<output::JointSetpointStage<Model>> output_;
+  std::unique_ptr<model::Data<Model, double>> data_;
+  int task_com_ = -1, task_torso_ = -1, task_posture_ = -1, task_split_ = -1;
+  int left_sole_ = -1, right_sole_ = -1;
+  JointVector q_j_ = JointVector::Zero(), qd_j_ = JointVector::Zero();
+  std::array<bool, kNj> faulted_{};
+  model::ConfigVector<Model, double> q_ = model::ConfigVector<Model, double>::Zero();
+  model::TangentVector<Model, double> v_ = model::TangentVector<Model, double>::Zero();
+  bool started_ = false;
+  Eigen::Vector3d com_target_ = Eigen::Vector3d::Zero();
+  Eigen::Vector2d com_offset_ = Eigen::Vector2d::Zero();
+  Eigen::Matrix3d R_torso_ = Eigen::Matrix3d::Identity();
+  std::array<hal::JointCommand, kNj> model_commands_{};
+  WholeBodyRobotStatistics stats_;
+};
+
+}  // namespace wbc::central
