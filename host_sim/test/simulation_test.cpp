@@ -126,6 +126,28 @@ TEST(SimRun, PushIsFeltAndSurvived) {
   EXPECT_GT(summary.com_error_max_m, 0.002);  // the push moved the CoM
 }
 
+TEST(SimRun, EveryScenarioFileLoads) {
+  int count = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(kSource + "/host_sim/scenarios")) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++count;
+    Scenario s;
+    EXPECT_NO_THROW(s = LoadScenario(entry.path().string())) << entry.path();
+    EXPECT_EQ(s.name, entry.path().stem().string());
+    EXPECT_GT(s.duration_s, 0.0) << entry.path();
+  }
+  EXPECT_GE(count, 10);
+  // A bad file is refused with its name and line.
+  const std::string bad = ::testing::TempDir() + "/bad_scenario.yaml";
+  std::ofstream(bad) << "name: bad\nfaults:\n  - {type: meteor_strike, time: 1}\n";
+  try {
+    (void)LoadScenario(bad);
+    ADD_FAILURE() << "an unknown fault type was accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("bad_scenario.yaml:3"), std::string::npos) << e.what();
+  }
+}
+
 TEST(SimRun, AHardShoveIsAFallAndIsReportedAsOne) {
   // The fall detector must be able to say yes: 400 N for 0.3 s (120 N s,
   // about 2 m/s of CoM velocity) is far beyond what stiff joints absorb.
