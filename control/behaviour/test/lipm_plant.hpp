@@ -136,7 +136,10 @@ struct LipmPlant {
     }
   }
 
-  double GroundZ(std::size_t) const { return 0.0; }  // flat ground
+  // Flat ground, with an optional platform of platform_height for x > platform_x.
+  double platform_x = 1e9, platform_height = 0.0;
+  double GroundAt(const Eigen::Vector3d& p_W) const { return p_W.x() > platform_x ? platform_height : 0.0; }
+  double GroundZ(std::size_t f) const { return GroundAt(sole[f].p_W); }
 
   /// The swing foot follows its reference, never into the ground.
   void MoveFoot(Foot foot, const Eigen::Vector3d& p_W, const Eigen::Matrix3d& R_W) {

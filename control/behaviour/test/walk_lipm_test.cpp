@@ -34,6 +34,7 @@ struct WalkResult {
   int heel_strikes = 0;
   int off_time_strikes = 0;
   std::size_t allocations = 0;
+  double final_com_height_m = 0.0;
   double worst_time_s = 0.0, worst_margin_time_s = 0.0, max_initial_shift_m = 0.0;
 };
 
@@ -44,12 +45,15 @@ StanceFeet Standing(double width = 0.2) {
   return s;
 }
 
-WalkResult Walk(const FootstepPlan& plan, const StanceFeet& start, const char* name, bool count_allocations = false) {
+WalkResult Walk(const FootstepPlan& plan, const StanceFeet& start, const char* name, bool count_allocations = false,
+                double platform_x = 1e9, double platform_height = 0.0) {
   WalkingConfig config;
   config.com_height_m = 0.85;
   auto controller = std::make_unique<WalkingController>();
   test_plant::LipmPlant plant;
   plant.sole = start.sole;
+  plant.platform_x = platform_x;
+  plant.platform_height = platform_height;
   plant.p = Eigen::Vector3d(MidFeet(start.sole[0], start.sole[1]).p_W.x(), MidFeet(start.sole[0], start.sole[1]).p_W.y(),
                             config.com_height_m);
   WalkingMeasurement m;
@@ -116,6 +120,7 @@ WalkResult Walk(const FootstepPlan& plan, const StanceFeet& start, const char* n
   // would be exactly there; at "done" the final transfer just ended).
   const SolePose mid = MidFeet(plant.sole[0], plant.sole[1]);
   r.final_com_error_m = (plant.p.head<2>() - mid.p_W.head<2>()).norm();
+  r.final_com_height_m = plant.p.z() - mid.p_W.z();
   std::printf("[walk %-22s] steps %2d  time %.2f s (nominal %.2f)  DCM error max %.2f mm rms %.2f mm  "
               "min CoP margin: commanded %+.1f mm, realised %+.1f mm  foothold error %.2f mm  CoM-mid %.1f mm\n",
               name, plan.num_steps, r.finish_time_s, r.nominal_time_s, 1e3 * r.dcm_error_max_m, 1e3 * r.dcm_error_rms_m,
@@ -175,6 +180,24 @@ TEST(BehaviourWalkLipm, BackwardsSidewaysAndTurning) {
   ExpectWalked(Walk(plan, Standing(), "sideways 0.1 m"), 6, 0.005);
   ASSERT_TRUE(TurnInPlace(Standing(), std::numbers::pi / 2, 0.3, timing, plan));
   ExpectWalked(Walk(plan, Standing(), "turn 90 deg"), 12, 0.005);
+}
+
+TEST(BehaviourWalkLipm, StepsUpOntoAPlatform) {
+  // A 5 cm platform from x = 0.4 m: the plan's footholds follow it, the CoM
+  // height follows the stance feet (minimum-jerk per segment), so omega(t)
+  // varies in the closed loop (Riccati omega, VRP off the CoM height).
+  GaitTiming timing;
+  timing.transfer_duration_s = 0.4;
+  timing.swing_duration_s = 1.2;
+  timing.swing_apex_m = 0.05;
+  FootstepPlan plan;
+  ASSERT_TRUE(WalkStraight(Standing(), 6, 0.25, timing, plan));
+  for (int i = 0; i < plan.num_steps; ++i) {
+    if (plan[i].target.p_W.x() > 0.4) plan.steps[static_cast<std::size_t>(i)].target.p_W.z() = 0.05;
+  }
+  const WalkResult r = Walk(plan, Standing(), "step up 5 cm", false, 0.4, 0.05);
+  ExpectWalked(r, 6, 0.005);
+  EXPECT_NEAR(r.final_com_height_m, 0.85, 0.01);  // the CoM rose with the feet
 }
 
 TEST(BehaviourWalkLipm, RejectsABadPlanAndBadMeasurements) {
