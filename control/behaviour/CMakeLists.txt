@@ -27,3 +27,5 @@ if(WBC_HOST_TOOLS)
     target_compile_definitions(behaviour_footstep_plan_test PRIVATE WBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   endif()
 endif()
+
+wbc_add_benchmark(behaviour_walking_bench SOURCES bench/walking_bench.cpp LIBS wbc::control_behaviour)

@@ -113,13 +113,12 @@ WalkingStatus WalkingController::Replan(const WalkingMeasurement& measured, int 
   // starts wherever its future VRPs put it, not at the present DCM (at the
   // first step the CoP must first move away from the stance foot to set the
   // DCM moving). The DCM at t = 0 is linear in the horizontal start point p0
-  // of the first CoP segment, xi(0) = xi_A + alpha (p0 - p0_A), so one more
-  // plan with p0 shifted by 1 cm gives alpha and a third one meets
-  // xi(0) = target: the measured DCM at the first step, the running
-  // reference at the later ones (a continuous reference). The shift is
-  // bounded by max_initial_cop_shift_m; what it cannot absorb is blended.
-  // (Hopkins IV-B.1 meets the initial condition with MPC over a preview
-  // window instead.)
+  // of the first CoP segment, xi(0) = xi_A + alpha (p0 - p0_A) with alpha
+  // from StartCopSensitivity(), so a second plan meets xi(0) = target: the
+  // measured DCM at the first step, the running reference at the later ones
+  // (a continuous reference). The shift is bounded by
+  // max_initial_cop_shift_m; what it cannot absorb is blended. (Hopkins
+  // IV-B.1 meets the initial condition with MPC over a preview window instead.)
   // The running reference, advanced to this tick.
   Eigen::Vector3d xi_target = last_dcm_.xi + last_dt_s_ * last_dcm_.xi_dot;
   dcm::DcmReference first;
@@ -128,23 +127,14 @@ WalkingStatus WalkingController::Replan(const WalkingMeasurement& measured, int 
     // The measured DCM with the plan's own omega (Hopkins (1)).
     xi_target = measured.p_WCom + measured.v_WCom / first.omega;
   }
-  if (config_.max_initial_cop_shift_m > 0.0) {
-    const Eigen::Vector3d p0 = req.segments[0].p_WCopStart;
-    req.segments[0].p_WCopStart.x() += 0.01;
-    dcm::DcmReference shifted;
-    status = planner_.Plan(req);
-    planner_.Evaluate(0.0, shifted);
-    const double alpha = (shifted.xi.x() - first.xi.x()) / 0.01;
-    if (status == dcm::DcmPlanStatus::kOk && alpha > 1e-6) {
-      Eigen::Vector2d cop_shift = (xi_target - first.xi).head<2>() / alpha;
-      const double norm = cop_shift.norm();
-      if (norm > config_.max_initial_cop_shift_m) cop_shift *= config_.max_initial_cop_shift_m / norm;
-      req.segments[0].p_WCopStart = p0;
-      req.segments[0].p_WCopStart.head<2>() += cop_shift;
-      initial_cop_shift_ = cop_shift;
-    } else {
-      req.segments[0].p_WCopStart = p0;
-    }
+  initial_cop_shift_.setZero();
+  const double alpha = planner_.StartCopSensitivity();
+  if (config_.max_initial_cop_shift_m > 0.0 && alpha > 1e-6) {
+    Eigen::Vector2d cop_shift = (xi_target - first.xi).head<2>() / alpha;
+    const double norm = cop_shift.norm();
+    if (norm > config_.max_initial_cop_shift_m) cop_shift *= config_.max_initial_cop_shift_m / norm;
+    req.segments[0].p_WCopStart.head<2>() += cop_shift;
+    initial_cop_shift_ = cop_shift;
     status = planner_.Plan(req);  // the same validity as the first plan: only the CoP moved horizontally
     if (status != dcm::DcmPlanStatus::kOk) return WalkingStatus::kPlannerFailed;
     planner_.Evaluate(0.0, first);

@@ -211,6 +211,30 @@ DcmPlanStatus TimeVaryingDcmPlanner::Plan(const DcmPlanRequest& request) {
   return DcmPlanStatus::kOk;
 }
 
+double TimeVaryingDcmPlanner::StartCopSensitivity() const {
+  if (num_knots_ < 2) return 0.0;
+  const double T0 = request_.segments[0].duration_s;
+  const double h = segment_dt_s_[0];
+  const int pieces = request_.num_segments > 1 ? segment_first_knot_[1] : num_knots_ - 1;
+  auto a = [&](double t) {
+    DcmReference r;
+    EvaluateDcm(t, 0, r);
+    return r.omega - r.omega_dot / r.omega;
+  };
+  // d s / d tau = -a(t) (s - w(t)), tau = T0 - t.
+  auto f = [&](double t, double sens) { return -a(t) * (sens - (1.0 - t / T0)); };
+  double sens = 0.0;
+  for (int k = pieces; k > 0; --k) {
+    const double t = h * static_cast<double>(k);
+    const double k1 = f(t, sens);
+    const double k2 = f(t - 0.5 * h, sens + 0.5 * h * k1);
+    const double k3 = f(t - 0.5 * h, sens + 0.5 * h * k2);
+    const double k4 = f(t - h, sens + h * k3);
+    sens += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+  }
+  return sens;
+}
+
 bool TimeVaryingDcmPlanner::Evaluate(double t, DcmReference& reference) const {
   if (num_knots_ < 2 || !std::isfinite(t)) return false;
   t = std::clamp(t, 0.0, duration_s_);

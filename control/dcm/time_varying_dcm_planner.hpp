@@ -96,6 +96,15 @@ class TimeVaryingDcmPlanner {
   /// no plan or t is not finite (reference left untouched).
   bool Evaluate(double t, DcmReference& reference) const;
 
+  /// d xi_h(0) / d p_h: how the horizontal DCM at t = 0 moves when the start
+  /// point of the first CoP segment moves horizontally by p_h (the same
+  /// scalar for x and y; omega does not depend on horizontal positions).
+  /// Only the first segment's VRP depends on that point, with the weight
+  /// w(t) = 1 - t/T_0, so s = d xi/d p obeys s' = (omega - omega'/omega)(s - w)
+  /// on the first segment with s(T_0) = 0, integrated in reverse time like
+  /// the DCM itself. Lets a caller meet an initial DCM with one more Plan().
+  double StartCopSensitivity() const;
+
   bool HasPlan() const { return num_knots_ > 1; }
   double Duration() const { return duration_s_; }
   int NumKnots() const { return num_knots_; }

@@ -199,6 +199,27 @@ TEST(DcmPlanner, PlanIsContinuousAcrossSegments) {
   EXPECT_LT(worst_step, 0.05);
 }
 
+TEST(DcmPlanner, StartCopSensitivityMatchesAPerturbedPlan) {
+  auto planner = std::make_unique<TimeVaryingDcmPlanner>();
+  DcmPlanRequest req = StepUp();
+  ASSERT_EQ(planner->Plan(req), DcmPlanStatus::kOk);
+  const double sens = planner->StartCopSensitivity();
+  DcmReference a, b;
+  planner->Evaluate(0.0, a);
+  req.segments[0].p_WCopStart += Eigen::Vector3d(0.03, -0.02, 0.0);
+  ASSERT_EQ(planner->Plan(req), DcmPlanStatus::kOk);
+  planner->Evaluate(0.0, b);
+  // The DCM is linear in the horizontal VRP: the prediction is exact up to integration error.
+  EXPECT_LT(((b.xi - a.xi).head<2>() - sens * Eigen::Vector2d(0.03, -0.02)).norm(), 1e-9);
+  EXPECT_NEAR(b.xi.z(), a.xi.z(), 1e-12);
+  // Constant omega, constant-then-linear VRP: s(0) = 1 - (1 - e^{-w T})/(w T).
+  DcmPlanRequest flat = FlatWalk(0.9);
+  ASSERT_EQ(planner->Plan(flat), DcmPlanStatus::kOk);
+  const double w = std::sqrt(kG / 0.9), T = flat.segments[0].duration_s;
+  EXPECT_NEAR(planner->StartCopSensitivity(), 1.0 - (1.0 - std::exp(-w * T)) / (w * T), 1e-9);
+  EXPECT_GT(sens, 0.2);
+}
+
 TEST(DcmPlanner, RefusesBadInputAndKeepsThePreviousPlan) {
   auto planner = std::make_unique<TimeVaryingDcmPlanner>();
   DcmReference r;
