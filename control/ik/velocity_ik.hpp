@@ -453,9 +453,15 @@ IkStatus VelocityIk<Model>::Tick() {
       lo = std::max(lo, -vmax);
       hi = std::min(hi, vmax);
     }
-    if (lo > hi) {  // outside the limit by more than one step at full speed: full speed back
-      if (hi < 0.0) lo = hi;
-      else hi = lo;
+    if (lo > hi) {
+      // Outside a position limit by more than one step at full speed: back
+      // toward the range at exactly the velocity limit (below the lower
+      // limit lo > 0 and hi = vmax; above the upper one hi < 0 and lo = -vmax).
+      if (lo > 0.0) {
+        lo = hi;
+      } else {
+        hi = lo;
+      }
     }
     problem_.x_lower(kB + j) = lo;
     problem_.x_upper(kB + j) = hi;

@@ -127,6 +127,28 @@ TEST(ik_velocity, RespectsJointLimitsWithUnreachableTarget) {
   EXPECT_GT((FramePosition(ik, Model::kFrame_l_palm) - target).norm(), 0.3);
 }
 
+TEST(ik_velocity, StartOutsideJointLimitsReturnsAtTheVelocityLimit) {
+  // A measured state beyond the limits (an encoder offset, a fall): the IK
+  // must bring q_ik back into range without exceeding the velocity limits.
+  Ik::Config q = StandingPose();
+  q(7 + 3) = -0.2;   // l_knee_pitch below its lower limit 0 (8 rad/s)
+  q(7 + 19) = 0.5;   // l_elbow_pitch above its upper limit 0.1 (7 rad/s)
+  Ik::Options options;
+  options.dt = kDt;
+  auto ik = std::make_unique<Ik>(options);
+  ASSERT_TRUE(ik->Initialize(q));
+  ASSERT_EQ(ik->Tick(), IkStatus::kOk);
+  EXPECT_NEAR(ik->qd_d()(6 + 3), 8.0, 1e-9);    // full speed up
+  EXPECT_NEAR(ik->qd_d()(6 + 19), -7.0, 1e-9);  // full speed down
+  for (int k = 0; k < 100; ++k) {
+    ASSERT_EQ(ik->Tick(), IkStatus::kOk);
+    for (int j = 0; j < Model::kNumJoints; ++j) {
+      ASSERT_LE(std::abs(ik->qd_d()(6 + j)), Model::kJoints[static_cast<std::size_t>(j)].velocity_limit * (1 + 1e-9));
+    }
+  }
+  EXPECT_TRUE(WithinJointLimits(*ik, 1e-9));
+}
+
 TEST(ik_velocity, RespectsCartesianLimit) {
   Rig rig = MakeRig();
   Ik& ik = *rig.ik;
