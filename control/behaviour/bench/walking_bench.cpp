@@ -7,6 +7,7 @@
 //   build/host/bench/behaviour_walking_bench
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <memory>
 
 #include "control/behaviour/walking_controller.hpp"
@@ -18,6 +19,16 @@ namespace {
 using namespace wbc;
 
 constexpr double kTick_s = 0.002;
+
+// Wall time per iteration over the 2 ms tick (the QP benchmark's habit:
+// ratios from wall time), set from a clock started before the loop.
+struct TickFraction {
+  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+  void Report(benchmark::State& state) const {
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    state.counters["tick_fraction"] = s / static_cast<double>(state.iterations()) / kTick_s;
+  }
+};
 
 // The request a walking replan builds: `steps` steps of (transfer, swing) plus
 // the final transfer and the rest segment.
@@ -42,20 +53,20 @@ dcm::DcmPlanRequest Horizon(int steps, double transfer, double swing) {
 void BM_PlanThorHorizon(benchmark::State& state) {
   auto planner = std::make_unique<dcm::TimeVaryingDcmPlanner>();
   const dcm::DcmPlanRequest req = Horizon(3, 0.7, 2.8);  // 14 s, 1400 knots at 10 ms
+  const TickFraction clock;
   for (auto _ : state) benchmark::DoNotOptimize(planner->Plan(req));
   state.counters["knots"] = planner->NumKnots();
-  state.counters["tick_fraction"] = benchmark::Counter(kTick_s, benchmark::Counter::kIsIterationInvariantRate |
-                                                                          benchmark::Counter::kInvert);
+  clock.Report(state);
 }
 BENCHMARK(BM_PlanThorHorizon)->Unit(benchmark::kMicrosecond);
 
 void BM_PlanFastHorizon(benchmark::State& state) {
   auto planner = std::make_unique<dcm::TimeVaryingDcmPlanner>();
   const dcm::DcmPlanRequest req = Horizon(3, 0.2, 0.8);  // 6.5 s
+  const TickFraction clock;
   for (auto _ : state) benchmark::DoNotOptimize(planner->Plan(req));
   state.counters["knots"] = planner->NumKnots();
-  state.counters["tick_fraction"] = benchmark::Counter(kTick_s, benchmark::Counter::kIsIterationInvariantRate |
-                                                                          benchmark::Counter::kInvert);
+  clock.Report(state);
 }
 BENCHMARK(BM_PlanFastHorizon)->Unit(benchmark::kMicrosecond);
 
@@ -68,14 +79,14 @@ void BM_EvaluateAndTrack(benchmark::State& state) {
   in.p_WCom = Eigen::Vector3d(0.01, 0.0, 0.85);
   dcm::DcmTrackerOutput out;
   double t = 0.0;
+  const TickFraction clock;
   for (auto _ : state) {
     planner->Evaluate(t, in.reference);
     tracker.Update(in, kTick_s, out);
     benchmark::DoNotOptimize(out.l_dot_W.data());
     t = t > 13.0 ? 0.0 : t + kTick_s;
   }
-  state.counters["tick_fraction"] = benchmark::Counter(kTick_s, benchmark::Counter::kIsIterationInvariantRate |
-                                                                          benchmark::Counter::kInvert);
+  clock.Report(state);
 }
 BENCHMARK(BM_EvaluateAndTrack)->Unit(benchmark::kMicrosecond);
 
@@ -92,6 +103,7 @@ void BM_WalkingTickThorGait(benchmark::State& state) {
   behaviour::WalkingMeasurement m;
   behaviour::WalkingReferences ref;
   long ticks = 0;
+  const TickFraction clock;
   for (auto _ : state) {
     if (ticks == 0 || ref.phase == behaviour::StepPhase::kDone) {
       m = behaviour::WalkingMeasurement{};
@@ -110,8 +122,7 @@ void BM_WalkingTickThorGait(benchmark::State& state) {
     ++ticks;
   }
   state.counters["replans"] = controller->Replans();
-  state.counters["tick_fraction"] = benchmark::Counter(kTick_s, benchmark::Counter::kIsIterationInvariantRate |
-                                                                          benchmark::Counter::kInvert);
+  clock.Report(state);
 }
 BENCHMARK(BM_WalkingTickThorGait)->Unit(benchmark::kMicrosecond);
 

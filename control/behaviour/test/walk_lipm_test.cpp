@@ -35,6 +35,7 @@ struct WalkResult {
   int off_time_strikes = 0;
   std::size_t allocations = 0;
   double final_com_height_m = 0.0;
+  double final_dcm_error_m = 0.0;
   double worst_time_s = 0.0, worst_margin_time_s = 0.0, max_initial_shift_m = 0.0;
 };
 
@@ -45,8 +46,14 @@ StanceFeet Standing(double width = 0.2) {
   return s;
 }
 
+struct Disturbance {
+  Eigen::Vector3d bias_N = Eigen::Vector3d::Zero();   // constant force on the CoM, all the walk
+  Eigen::Vector3d push_N = Eigen::Vector3d::Zero();   // a push of 0.1 s ...
+  double push_time_s = -1.0;                          // ... starting then
+};
+
 WalkResult Walk(const FootstepPlan& plan, const StanceFeet& start, const char* name, bool count_allocations = false,
-                double platform_x = 1e9, double platform_height = 0.0) {
+                double platform_x = 1e9, double platform_height = 0.0, const Disturbance& disturbance = {}) {
   WalkingConfig config;
   config.com_height_m = 0.85;
   auto controller = std::make_unique<WalkingController>();
@@ -85,7 +92,10 @@ WalkResult Walk(const FootstepPlan& plan, const StanceFeet& start, const char* n
       ADD_FAILURE() << name << ": tick " << k << " invalid";
       break;
     }
-    plant.Step(ref.momentum.p_WCmp, ref.momentum.f_W.z(), Eigen::Vector3d::Zero(), ref.contacts, kDt);
+    const double t = (k + 1) * kDt;
+    Eigen::Vector3d f_ext = disturbance.bias_N;
+    if (t >= disturbance.push_time_s && t < disturbance.push_time_s + 0.1) f_ext += disturbance.push_N;
+    plant.Step(ref.momentum.p_WCmp, ref.momentum.f_W.z(), f_ext, ref.contacts, kDt);
     if (ref.swing_active) plant.MoveFoot(ref.swing_foot, ref.swing.p_W, ref.swing.R_W);
     if ((ref.events & (kHeelStrikeEarly | kHeelStrikeOnTime | kHeelStrikeLate)) != 0u) {
       ++r.heel_strikes;
@@ -115,6 +125,7 @@ WalkResult Walk(const FootstepPlan& plan, const StanceFeet& start, const char* n
     }
   }
   if (counter) r.allocations = counter->Count();
+  r.final_dcm_error_m = (plant.Dcm(ref.dcm.omega) - ref.dcm.xi).head<2>().norm();
   r.dcm_error_rms_m = std::sqrt(sum_sq / std::max(samples, 1));
   // The CoM comes to rest between the final feet (after the hold segment it
   // would be exactly there; at "done" the final transfer just ended).
@@ -180,6 +191,33 @@ TEST(BehaviourWalkLipm, BackwardsSidewaysAndTurning) {
   ExpectWalked(Walk(plan, Standing(), "sideways 0.1 m"), 6, 0.005);
   ASSERT_TRUE(TurnInPlace(Standing(), std::numbers::pi / 2, 0.3, timing, plan));
   ExpectWalked(Walk(plan, Standing(), "turn 90 deg"), 12, 0.005);
+}
+
+TEST(BehaviourWalkLipm, ThorGaitWithABiasForceAndASidewaysPush) {
+  // A constant 5 N pull forward (a model error the DCM integral must take up:
+  // k_Xi I = f a / (m c), 0.03 m s, inside the 0.05 m s anti-windup limit; a
+  // 15 N pull saturates it and leaves a 14 mm steady error) and a 10 N s push
+  // to the left in the single support of the fourth step (the right foot
+  // stands, the push is away from it: the hard side).
+  GaitTiming timing;
+  timing.transfer_duration_s = 0.7;
+  timing.swing_duration_s = 2.8;
+  timing.swing_apex_m = 0.09;
+  FootstepPlan plan;
+  ASSERT_TRUE(WalkStraight(Standing(), 10, 0.175, timing, plan));
+  Disturbance d;
+  d.bias_N = Eigen::Vector3d(5.0, 0.0, 0.0);
+  d.push_N = Eigen::Vector3d(0.0, 100.0, 0.0);
+  d.push_time_s = 0.3 + 3.5 * 3 + 0.7 + 1.0;  // first transfer stretched by 0.3 s; 1 s into the swing
+  ASSERT_EQ(plan[3].swing_foot, Foot::kRight);
+  const WalkResult r = Walk(plan, Standing(), "THOR, 5 N bias, 10 N s push", false, 1e9, 0.0, d);
+  EXPECT_TRUE(r.finished);
+  EXPECT_EQ(r.heel_strikes, 10);
+  EXPECT_EQ(r.off_time_strikes, 0);
+  EXPECT_LT(r.worst_foothold_error_m, 2e-3);
+  EXPECT_GT(r.dcm_error_max_m, 0.01);  // the push did move the DCM ...
+  EXPECT_LT(r.dcm_error_max_m, 0.06);
+  EXPECT_LT(r.final_dcm_error_m, 2e-3);  // ... and the tracker brought it back
 }
 
 TEST(BehaviourWalkLipm, StepsUpOntoAPlatform) {
