@@ -9,6 +9,7 @@
 
 #include <Eigen/Cholesky>
 #include <cmath>
+#include <cstdio>
 
 #include "boards/default_robot/generated/default_robot_model.hpp"
 #include "codegen/fixed/crba.hpp"
@@ -144,10 +145,12 @@ TEST(SimWorld, PassiveSwingWithWeldedBaseMatchesGeneratedDynamics) {
       worst = k;
     }
   }
+  std::printf("passive swing 0.2 s: largest joint motion %.4f rad, largest ODE - generated difference %.2e rad (%s)\n",
+              max_motion, max_error, Model::kJoints[static_cast<size_t>(worst)].name);
   // The limbs really swing (tenths of a radian), and ODE follows the generated
   // dynamics to a small fraction of that (first-order integrator vs RK4).
   EXPECT_GT(max_motion, 0.1);
-  EXPECT_LT(max_error, 0.02 * max_motion) << "worst joint " << worst << " " << Model::kJoints[static_cast<size_t>(worst)].name;
+  EXPECT_LT(max_error, 0.005 * max_motion) << "worst joint " << worst << " " << Model::kJoints[static_cast<size_t>(worst)].name;
   for (int k = 0; k < n; ++k) {
     EXPECT_NEAR(world.JointVelocity(k), vj[k], 0.05 * vj.cwiseAbs().maxCoeff() + 1e-3) << Model::kJoints[static_cast<size_t>(k)].name;
   }
