@@ -107,8 +107,10 @@ class VelocityIk {
   const Options& options() const { return options_; }
 
   /// Sets q_ik to the measured state (Feng IV: "the internal states are set to
-  /// the real robot states in the initialization stage"). Returns false (and
-  /// stays uninitialised) for a non-finite q or a non-unit quaternion.
+  /// the real robot states in the initialization stage") and releases every
+  /// contact (re-establish them with SetContactActive, which anchors them at
+  /// the new q_ik). Returns false and changes nothing for a non-finite q or a
+  /// quaternion whose norm is off 1 by 1e-3 or more.
   bool Initialize(const Config& q_measured) {
     if (!configured_ || !q_measured.allFinite()) return Reject();
     q_ik_ = q_measured;

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "control/ik/swing_foot_integrator.hpp"
+#include "tests/harness/allocation_counter.hpp"
 
 namespace wbc::ik {
 namespace {
@@ -44,6 +45,15 @@ TEST(ik_swing_foot, RefusesNonFiniteInput) {
   EXPECT_EQ(integrator.rejected_inputs(), 1u);
   EXPECT_TRUE(integrator.Update(Eigen::Vector3d(nan, 0, 0), planned).allFinite());
   EXPECT_EQ(integrator.rejected_inputs(), 2u);
+}
+
+TEST(ik_swing_foot, UpdateAllocatesNothing) {
+  SwingFootIntegrator integrator(0.05, 0.1);
+  wbc::testing::AllocationCounter counter;
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (int k = 0; k < 100; ++k) sum += integrator.Update(Eigen::Vector3d(0.1 * k, 0, 0), Eigen::Vector3d::Zero());
+  EXPECT_EQ(counter.Count(), 0u);
+  EXPECT_TRUE(sum.allFinite());
 }
 
 }  // namespace
