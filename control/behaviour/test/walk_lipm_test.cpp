@@ -33,6 +33,7 @@ struct WalkResult {
   double final_com_error_m = 0.0;
   int heel_strikes = 0;
   int off_time_strikes = 0;
+  int early_strikes = 0;
   std::size_t allocations = 0;
   double final_com_height_m = 0.0;
   double final_dcm_error_m = 0.0;
@@ -100,6 +101,7 @@ WalkResult Walk(const FootstepPlan& plan, const StanceFeet& start, const char* n
     if ((ref.events & (kHeelStrikeEarly | kHeelStrikeOnTime | kHeelStrikeLate)) != 0u) {
       ++r.heel_strikes;
       if ((ref.events & kHeelStrikeOnTime) == 0u) ++r.off_time_strikes;
+      if ((ref.events & kHeelStrikeEarly) != 0u) ++r.early_strikes;
       // The foot that just landed is at its foothold.
       const Footstep& s = plan[ref.step - 1];
       r.worst_foothold_error_m = std::max(r.worst_foothold_error_m,
@@ -236,6 +238,27 @@ TEST(BehaviourWalkLipm, StepsUpOntoAPlatform) {
   const WalkResult r = Walk(plan, Standing(), "step up 5 cm", false, 0.4, 0.05);
   ExpectWalked(r, 6, 0.005);
   EXPECT_NEAR(r.final_com_height_m, 0.85, 0.01);  // the CoM rose with the feet
+}
+
+TEST(BehaviourWalkLipm, UnplannedDebrisGivesEarlyHeelStrikes) {
+  // A 1 cm slab from x = 0.4 m that the plan does not know: the swing feet
+  // touch it before their nominal end, the sole force ends the swing early
+  // (Fig. 4), and the next plan starts from where the feet really are.
+  GaitTiming timing;
+  timing.transfer_duration_s = 0.4;
+  timing.swing_duration_s = 1.2;
+  timing.swing_apex_m = 0.05;
+  FootstepPlan plan;
+  ASSERT_TRUE(WalkStraight(Standing(), 6, 0.25, timing, plan));
+  const WalkResult r = Walk(plan, Standing(), "unplanned 1 cm slab", false, 0.4, 0.01);
+  EXPECT_TRUE(r.finished);
+  EXPECT_EQ(r.heel_strikes, 6);
+  EXPECT_EQ(r.early_strikes, 5);  // every foothold past x = 0.4 m (0.5, 0.75, 1.0, 1.25, 1.25 m)
+  EXPECT_LT(r.finish_time_s, r.nominal_time_s);
+  EXPECT_LT(r.worst_foothold_error_m, 0.02);  // landed a little short of the foothold, on the slab
+  EXPECT_LT(r.dcm_error_max_m, 0.02);
+  EXPECT_LT(r.final_dcm_error_m, 0.01);
+  EXPECT_NEAR(r.final_com_height_m, 0.85, 0.01);  // the CoM height follows the measured feet
 }
 
 TEST(BehaviourWalkLipm, RejectsABadPlanAndBadMeasurements) {
