@@ -4,3 +4,8 @@ if(NOT WBC_BAREMETAL)
   wbc_add_gtest(ik_velocity_ik_test SOURCES velocity_ik_test.cpp
                 LIBS wbc::control_ik_default_robot wbc::allocation_counter)
 endif()
+if(NOT WBC_BAREMETAL)
+  wbc_add_gtest(ik_anchoring_chain_test SOURCES anchoring_chain_test.cpp
+                LIBS wbc::control_ik_default_robot wbc::control_estimation_default_robot
+                     wbc::control_output)
+endif()
