@@ -156,6 +156,18 @@ DcmPlanStatus TimeVaryingDcmPlanner::Plan(const DcmPlanRequest& request) {
   dt_s_ = largest_dt;
   duration_s_ = duration;
   const Timeline mine{&request_, segment_start_s_.data(), segment_z_start_.data()};
+  // Cache the explicit trajectories at the knots (Evaluate() needs them at
+  // both ends of its interval), each from the segment that starts there.
+  for (int i = 0; i < n; ++i) {
+    const int first = segment_first_knot_[static_cast<std::size_t>(i)];
+    const int last_knot = i + 1 < n ? segment_first_knot_[static_cast<std::size_t>(i) + 1] : knots - 1;
+    for (int k = first; k < last_knot + (i + 1 == n ? 1 : 0); ++k) {
+      const Explicit e = ExplicitIn(mine, i, knot_time(i, k - first));
+      Knot& knot = knots_[static_cast<std::size_t>(k)];
+      knot.c = e.c;
+      knot.p_WVrp = e.p_WCop + Eigen::Vector3d::UnitZ() * (request_.gravity_mps2 / e.c);
+    }
+  }
 
   // Final boundary condition: at rest over the final VRP, omega at its rest value.
   {
@@ -259,21 +271,27 @@ void TimeVaryingDcmPlanner::EvaluateDcm(double t, int i, DcmReference& reference
   const double ta = t0 + h * static_cast<double>(k - first);
   const double s = std::clamp((t - ta) / h, 0.0, 1.0);
   const Explicit e = ExplicitIn(tl, i, t);
-  const Explicit ea = ExplicitIn(tl, i, ta);
-  const Explicit eb = ExplicitIn(tl, i, ta + h);
   const Eigen::Vector3d p_WVrp = e.p_WCop + Eigen::Vector3d::UnitZ() * (g / e.c);
   const Knot& a = knots_[static_cast<std::size_t>(k)];
   const Knot& b = knots_[static_cast<std::size_t>(k) + 1];
+  // The cache holds each knot as seen from the segment starting there; the
+  // end knot of this segment is recomputed from this segment (the CoP may
+  // jump between segments).
+  double cb = b.c;
+  Eigen::Vector3d vrp_b = b.p_WVrp;
+  if (k + 1 == last_knot && i + 1 < n) {
+    const Explicit eb = ExplicitIn(tl, i, ta + h);
+    cb = eb.c;
+    vrp_b = eb.p_WCop + Eigen::Vector3d::UnitZ() * (g / eb.c);
+  }
   // Cubic Hermite between knots, the slopes from the ODEs themselves, so the
   // interpolation error is of the order of the RK4 error.
   const double h00 = (1.0 + 2.0 * s) * (1.0 - s) * (1.0 - s), h10 = s * (1.0 - s) * (1.0 - s);
   const double h01 = s * s * (3.0 - 2.0 * s), h11 = s * s * (s - 1.0);
-  const double wa_dot = a.omega * a.omega - ea.c, wb_dot = b.omega * b.omega - eb.c;
+  const double wa_dot = a.omega * a.omega - a.c, wb_dot = b.omega * b.omega - cb;
   const double omega = h00 * a.omega + h10 * h * wa_dot + h01 * b.omega + h11 * h * wb_dot;
-  const Eigen::Vector3d vrp_a = ea.p_WCop + Eigen::Vector3d::UnitZ() * (g / ea.c);
-  const Eigen::Vector3d vrp_b = eb.p_WCop + Eigen::Vector3d::UnitZ() * (g / eb.c);
-  const Eigen::Vector3d xa_dot = (ea.c / a.omega) * (a.xi - vrp_a);
-  const Eigen::Vector3d xb_dot = (eb.c / b.omega) * (b.xi - vrp_b);
+  const Eigen::Vector3d xa_dot = (a.c / a.omega) * (a.xi - a.p_WVrp);
+  const Eigen::Vector3d xb_dot = (cb / b.omega) * (b.xi - vrp_b);
   const Eigen::Vector3d xi = h00 * a.xi + h10 * h * xa_dot + h01 * b.xi + h11 * h * xb_dot;
   const Eigen::Vector3d com_a_dot = a.omega * (a.xi - a.p_WCom);
   const Eigen::Vector3d com_b_dot = b.omega * (b.xi - b.p_WCom);

@@ -25,7 +25,7 @@
 // and the plan is the classic constant-omega DCM of Englsberger et al.
 //
 // Fixed capacity, no heap: the knots live in the planner object (about
-// 230 KiB: keep it static or allocate it once at start-up). Plan() runs once
+// 360 KiB: keep it static or allocate it once at start-up). Plan() runs once
 // per step onset (bounded: at most kMaxDcmKnots RK4 steps); Evaluate() runs
 // every tick in O(1).
 #include <Eigen/Core>
@@ -118,7 +118,9 @@ class TimeVaryingDcmPlanner {
   struct Knot {
     Eigen::Vector3d xi;
     Eigen::Vector3d p_WCom;
+    Eigen::Vector3d p_WVrp;  // cached explicit trajectory, from the segment starting at this knot
     double omega;
+    double c;                // omega^2 - omega'
   };
 
   DcmPlanRequest request_{};

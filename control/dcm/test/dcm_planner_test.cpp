@@ -106,9 +106,12 @@ DcmPlanRequest StepUp() {
   return req;
 }
 
-TEST(DcmPlanner, ReverseTimeIntegrationMatchesForwardDynamics) {
+// Worst difference between the plan and forward RK4 integration of (4)
+// under the planned VRP and omega, started from the plan every 0.5 s; forward
+// the DCM is unstable (error growth e^{omega t}), so each window is 1 s long.
+void ExpectForwardMatchesReverse(const DcmPlanRequest& request, double tolerance) {
   auto planner = std::make_unique<TimeVaryingDcmPlanner>();
-  ASSERT_EQ(planner->Plan(StepUp()), DcmPlanStatus::kOk);
+  ASSERT_EQ(planner->Plan(request), DcmPlanStatus::kOk);
   // Forward integration of Hopkins (4) under the planned VRP and omega,
   // started from the plan at several instants; forward the DCM is unstable
   // (error growth e^{omega t}), so each window is 1 s long.
@@ -135,8 +138,44 @@ TEST(DcmPlanner, ReverseTimeIntegrationMatchesForwardDynamics) {
     ASSERT_TRUE(planner->Evaluate(t0 + 1.0, r));
     worst = std::max(worst, (xi - r.xi).norm());
   }
-  EXPECT_LT(worst, 1e-5) << "forward vs reverse " << worst;
+  EXPECT_LT(worst, tolerance) << "forward vs reverse " << worst;
   EXPECT_GT(omega_max - omega_min, 0.05) << "the test plan must exercise a varying omega";
+}
+
+TEST(DcmPlanner, ReverseTimeIntegrationMatchesForwardDynamics) { ExpectForwardMatchesReverse(StepUp(), 1e-5); }
+
+TEST(DcmPlanner, ReverseTimeIntegrationMatchesForwardDynamicsAcrossACopJump) {
+  // The CoP may jump between segments (an initial-condition shift, a caller's
+  // choice): Evaluate() must use each segment's own side of the boundary.
+  DcmPlanRequest req = StepUp();
+  req.segments[3].p_WCopStart += Eigen::Vector3d(0.03, -0.02, 0.0);
+  req.segments[5].p_WCopEnd += Eigen::Vector3d(-0.02, 0.01, 0.0);
+  // The forward check's fixed steps straddle the jumps (first order there).
+  ExpectForwardMatchesReverse(req, 5e-5);
+  // Inside the last knot interval before a jump the interpolation must use
+  // the ending segment's VRP: integrate (4) finely from the knot 5 ms before
+  // the boundary to the middle of the interval and compare.
+  auto planner = std::make_unique<TimeVaryingDcmPlanner>();
+  ASSERT_EQ(planner->Plan(req), DcmPlanStatus::kOk);
+  const double tb = planner->SegmentStart(3), h = 0.005;
+  DcmReference r;
+  planner->Evaluate(tb - h, r);
+  Eigen::Vector3d xi = r.xi;
+  const int steps = 100;
+  const double dt = 0.5 * h / steps;
+  for (int k = 0; k < steps; ++k) {
+    auto f = [&](double t, const Eigen::Vector3d& x) {
+      DcmReference q;
+      planner->Evaluate(t, q);
+      return Eigen::Vector3d((q.omega - q.omega_dot / q.omega) * (x - q.p_WVrp));
+    };
+    const double t = tb - h + dt * k;
+    const Eigen::Vector3d k1 = f(t, xi), k2 = f(t + dt / 2, xi + dt / 2 * k1), k3 = f(t + dt / 2, xi + dt / 2 * k2),
+                          k4 = f(t + dt, xi + dt * k3);
+    xi += dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+  }
+  planner->Evaluate(tb - 0.5 * h, r);
+  EXPECT_LT((xi - r.xi).norm(), 1e-7);
 }
 
 TEST(DcmPlanner, RiccatiOmegaIsConsistentWithTheVerticalCom) {
