@@ -22,7 +22,7 @@
 // blended reference's VRP follows from (4)), and the tracker absorbs the
 // rest. That substitution is this implementation's, not the paper's.
 //
-// Fixed capacity, no heap after construction (the object holds the ~230 KiB
+// Fixed capacity, no heap after construction (the object holds the ~360 KiB
 // DCM plan: keep it static or allocate it once at start-up).
 #include <array>
 #include <cstdint>
