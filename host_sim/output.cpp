@@ -90,7 +90,7 @@ void WriteSummaryJson(const std::string& path, const SimulationSummary& s) {
   j["scenario"] = s.scenario;
   j["placeholder"] = s.placeholder;
   if (s.placeholder) j["placeholder_reason"] = s.placeholder_reason;
-  j["controller"] = "PostureHoldController (interim; no QP)";
+  j["controller"] = s.controller;
   j["duration_s"] = s.duration_s;
   j["simulated_s"] = s.simulated_s;
   j["fell"] = s.fell;
@@ -98,8 +98,14 @@ void WriteSummaryJson(const std::string& path, const SimulationSummary& s) {
   if (s.fell) j["fall_reason"] = s.fall_reason;
   j["com_error_m"] = {{"max", s.com_error_max_m}, {"rms", s.com_error_rms_m}, {"reference", "CoM xy at t = 0.5 s"}};
   j["cop_error_m"] = {{"max", s.cop_error_max_m}, {"rms", s.cop_error_rms_m}, {"reference", "CoM xy"}};
-  j["dcm_error_m"] = nullptr;  // no DCM reference without the balance controller
-  j["qp"] = nullptr;           // no QP controller runs yet
+  j["dcm_error_m"] = {{"max", s.dcm_error_max_m}, {"rms", s.dcm_error_rms_m}, {"reference", "CoM xy at t = 0.5 s"}};
+  if (s.controller_statistics.empty()) {
+    j["qp"] = nullptr;  // the interim controller solves no QP
+  } else {
+    nlohmann::json qp = nlohmann::json::object();
+    for (const auto& [name, value] : s.controller_statistics) qp[name] = value;
+    j["qp"] = qp;
+  }
   j["base_height_min_m"] = s.base_height_min_m;
   nlohmann::json buses = nlohmann::json::object();
   for (size_t b = 0; b < s.bus_names.size(); ++b) buses[s.bus_names[b]] = s.bus_load[b];
@@ -118,16 +124,19 @@ void WriteSummaryJson(const std::string& path, const SimulationSummary& s) {
 }
 
 void PrintSummary(std::FILE* out, const SimulationSummary& s) {
-  std::fprintf(out, "wbc-sim: scenario %s, %.2f s simulated, controller PostureHoldController (interim)\n",
-               s.scenario.c_str(), s.simulated_s);
+  std::fprintf(out, "wbc-sim: scenario %s, %.2f s simulated, controller %s\n", s.scenario.c_str(), s.simulated_s,
+               s.controller.c_str());
+  for (const auto& [name, value] : s.controller_statistics) std::fprintf(out, "  %s: %g\n", name.c_str(), value);
   if (s.placeholder) std::fprintf(out, "  PLACEHOLDER scenario: %s\n", s.placeholder_reason.c_str());
   if (s.fell) {
     std::fprintf(out, "  FELL at %.3f s (%s)\n", s.fall_time_s, s.fall_reason.c_str());
   } else {
     std::fprintf(out, "  stood: did not fall (lowest pelvis height %.3f m)\n", s.base_height_min_m);
   }
-  std::fprintf(out, "  CoM error (xy, vs t=0.5 s): max %.4f m, rms %.4f m; CoP-CoM: max %.4f m, rms %.4f m\n",
-               s.com_error_max_m, s.com_error_rms_m, s.cop_error_max_m, s.cop_error_rms_m);
+  std::fprintf(out, "  CoM error (xy, vs t=0.5 s): max %.4f m, rms %.4f m; DCM: max %.4f m, rms %.4f m; "
+               "CoP-CoM: max %.4f m, rms %.4f m\n",
+               s.com_error_max_m, s.com_error_rms_m, s.dcm_error_max_m, s.dcm_error_rms_m, s.cop_error_max_m,
+               s.cop_error_rms_m);
   std::fprintf(out, "  bus load:");
   for (size_t b = 0; b < s.bus_names.size(); ++b) std::fprintf(out, " %s %.0f%%", s.bus_names[b].c_str(), 100 * s.bus_load[b]);
   std::fprintf(out, "\n  central cycles %llu, deadline misses: compute %llu, bus commands %llu, joint replies %llu; "
@@ -160,11 +169,14 @@ void WritePlots(const std::string& dir, const std::vector<TracePoint>& trace, do
     o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"760\" height=\"560\" font-family=\"sans-serif\">\n"
       << "<rect width=\"760\" height=\"560\" fill=\"white\"/>\n";
     for (int axis = 0; axis < 2; ++axis) {
-      Series com{"CoM", "#1f77b4", {}, {}}, cop{"CoP", "#d62728", {}, {}};
+      Series com{"CoM", "#1f77b4", {}, {}}, cop{"CoP", "#d62728", {}, {}}, dcm{"DCM", "#2ca02c", {}, {}};
       std::vector<double> ys, ts;
       for (const TracePoint& p : trace) {
         com.x.push_back(p.t);
         com.y.push_back(p.com[axis]);
+        dcm.x.push_back(p.t);
+        dcm.y.push_back(p.dcm[axis]);
+        ys.push_back(p.dcm[axis]);
         ts.push_back(p.t);
         ys.push_back(p.com[axis]);
         if (p.cop_valid) {
@@ -176,9 +188,10 @@ void WritePlots(const std::string& dir, const std::vector<TracePoint>& trace, do
       const Axis at = Range(ts, 1e-3), ay = Range(ys, 0.02);
       const double y0 = 40.0 + 260.0 * axis, y1 = y0 + 200.0;
       Frame(o, 80, y0, 720, y1, at, ay, "time (s)", axis == 0 ? "x (m)" : "y (m)",
-            axis == 0 ? "CoM and CoP, fore-aft" : "CoM and CoP, lateral");
-      o << Polyline(cop, at, ay, 80, 720, y0, y1) << Polyline(com, at, ay, 80, 720, y0, y1);
-      Legend(o, {com, cop}, 640, y0 + 14);
+            axis == 0 ? "CoM, DCM and CoP, fore-aft" : "CoM, DCM and CoP, lateral");
+      o << Polyline(cop, at, ay, 80, 720, y0, y1) << Polyline(dcm, at, ay, 80, 720, y0, y1)
+        << Polyline(com, at, ay, 80, 720, y0, y1);
+      Legend(o, {com, dcm, cop}, 640, y0 + 14);
     }
     o << "</svg>\n";
     std::ofstream(dir + "/com_cop.svg") << o.str();

@@ -249,22 +249,46 @@ Simulation::Simulation(const codegen::RobotModel& model, const protocol::CanConf
     pc.stiffness_Nm_per_rad[static_cast<size_t>(k)] = static_cast<float>(g.stiffness);
     pc.damping_Nms_per_rad[static_cast<size_t>(k)] = static_cast<float>(g.damping);
   }
-  controller_ = std::make_unique<central::PostureHoldController<DefaultModel>>(pc, can_index);
+  // Flat CAN order (CentralCycle::JointIndex): bus order, then position on the bus.
+  {
+    int flat = 0;
+    for (const protocol::CanBusConfig& bus : can.buses) {
+      for (const protocol::JointCanEntry& joint : bus.joints) {
+        for (int k = 0; k < nj; ++k) {
+          if (model.bodies[static_cast<size_t>(model.joint_bodies[static_cast<size_t>(k)])].joint_name == joint.name) {
+            can_index[static_cast<size_t>(k)] = flat;
+          }
+        }
+        ++flat;
+      }
+    }
+  }
   std::vector<hal::CanBus*> central_buses;
   for (hal::VirtualCanBus::Node* node : central_nodes_) {
     central_ports_.push_back(std::make_unique<CountingBus>(*node));
     central_buses.push_back(central_ports_.back().get());
   }
-  cycle_ = std::make_unique<central::CentralCycle>(can_, central_buses, *controller_, sensors, clock_.get(),
+  central::RobotController* active = nullptr;
+  if (options.controller_factory) {
+    // Another controller in the seam (the whole-body controller): scenario
+    // keyframes do not reach it; the interim controller is not built.
+    custom_controller_ = options.controller_factory(ControllerContext{can_index, standing_posture_, scenario.cheater});
+    if (!custom_controller_) throw std::runtime_error("the controller factory returned no controller");
+    active = custom_controller_.get();
+    summary_.controller = options.controller_name.empty() ? "custom" : options.controller_name;
+  } else {
+    controller_ = std::make_unique<central::PostureHoldController<DefaultModel>>(pc, can_index);
+    active = controller_.get();
+    summary_.controller = "PostureHoldController (interim; no QP)";
+  }
+  cycle_ = std::make_unique<central::CentralCycle>(can_, central_buses, *active, sensors, clock_.get(),
                                                    settings.central_rate_hz, settings.stale_periods);
   for (int k = 0; k < nj; ++k) {
     const std::string& name = model.bodies[static_cast<size_t>(model.joint_bodies[static_cast<size_t>(k)])].joint_name;
-    can_index[static_cast<size_t>(k)] = cycle_->JointIndex(name);
+    if (can_index[static_cast<size_t>(k)] != cycle_->JointIndex(name)) {
+      throw std::runtime_error("joint order of the CAN configuration and the central cycle disagree at " + name);
+    }
   }
-  // The controller needs the mapping; build it again now the cycle knows it.
-  controller_ = std::make_unique<central::PostureHoldController<DefaultModel>>(pc, can_index);
-  cycle_ = std::make_unique<central::CentralCycle>(can_, central_buses, *controller_, sensors, clock_.get(),
-                                                   settings.central_rate_hz, settings.stale_periods);
 
   for (const FaultSpec& f : scenario.faults) faults_.push_back({f, false, false});
 
@@ -272,7 +296,7 @@ Simulation::Simulation(const codegen::RobotModel& model, const protocol::CanConf
     csv_ = std::fopen((options.out_dir + "/log.csv").c_str(), "w");
     if (csv_ == nullptr) throw std::runtime_error("cannot write " + options.out_dir + "/log.csv");
     std::fprintf(csv_,
-                 "t_s,com_x,com_y,com_z,cop_x,cop_y,base_z,base_roll,base_pitch,l_fz,r_fz,l_foot_x,l_foot_y,"
+                 "t_s,com_x,com_y,com_z,cop_x,cop_y,dcm_x,dcm_y,base_z,base_roll,base_pitch,l_fz,r_fz,l_foot_x,l_foot_y,"
                  "r_foot_x,r_foot_y,l_knee_q,l_knee_tau,r_knee_q,r_knee_tau,l_ankle_pitch_tau,states_rejected\n");
   }
   summary_.scenario = scenario.name;
@@ -400,6 +424,7 @@ void Simulation::ApplyFaults(double t) {
 }
 
 void Simulation::ApplyKeyframes(double t) {
+  if (!controller_) return;  // keyframes drive the interim controller only
   while (next_keyframe_ < scenario_.keyframes.size() && t >= scenario_.keyframes[next_keyframe_].time_s) {
     const PostureKeyframe& key = scenario_.keyframes[next_keyframe_];
     std::array<double, DefaultModel::kNumJoints> posture = standing_posture_;
@@ -576,6 +601,13 @@ void Simulation::Observe() {
     const Eigen::Vector3d tau = torque - Eigen::Vector3d(0, 0, z0).cross(force);
     cop = {-tau.y() / force.z(), tau.x() / force.z()};
   }
+  // Divergent component of motion, Hopkins et al. 2015 eq. (1): xi = x + xdot
+  // / omega, here with the constant omega = sqrt(g / z_c) of the linear
+  // inverted pendulum, z_c the CoM height above the soles (the time-varying
+  // omega of the paper needs a CoM height plan the interim controller lacks).
+  const Eigen::Vector3d com_velocity = world_->CenterOfMassVelocity();
+  const double omega = std::sqrt(9.81 / std::max(com.z() - z0, 0.1));
+  const Eigen::Vector2d dcm = com.head<2>() + com_velocity.head<2>() / omega;
   if (!com_ref_set_ && t >= 0.5) {
     com_ref_ = com.head<2>();
     com_ref_set_ = true;
@@ -585,6 +617,9 @@ void Simulation::Observe() {
     summary_.com_error_max_m = std::max(summary_.com_error_max_m, e);
     com_err_sq_ += e * e;
     ++com_samples_;
+    const double ed = (dcm - com_ref_).norm();
+    summary_.dcm_error_max_m = std::max(summary_.dcm_error_max_m, ed);
+    dcm_err_sq_ += ed * ed;
     if (cop_valid) {
       const double ec = (cop - com.head<2>()).norm();
       summary_.cop_error_max_m = std::max(summary_.cop_error_max_m, ec);
@@ -592,7 +627,7 @@ void Simulation::Observe() {
       ++cop_samples_;
     }
   }
-  trace_.push_back({t, com, cop, cop_valid, feet[0], feet[1]});
+  trace_.push_back({t, com, cop, cop_valid, dcm, feet[0], feet[1]});
   if (csv_ != nullptr) {
     const FootContact l = world_->FootWrench(sole_frames_[0]), r = world_->FootWrench(sole_frames_[1]);
     const double roll = std::atan2(R(2, 1), R(2, 2)), pitch = -std::asin(std::clamp(R(2, 0), -1.0, 1.0));
@@ -604,8 +639,8 @@ void Simulation::Observe() {
     };
     const auto lk = static_cast<size_t>(joint("l_knee_pitch")), rk = static_cast<size_t>(joint("r_knee_pitch"));
     const auto la = static_cast<size_t>(joint("l_ankle_pitch"));
-    std::fprintf(csv_, "%.4f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.3f,%.3f,%.6f,%.6f,%.6f,%.6f,%.6f,%.3f,%.6f,%.3f,%.3f,%u\n",
-                 t, com.x(), com.y(), com.z(), cop.x(), cop.y(), p_base.z(), roll, pitch, l.force_W.z(), r.force_W.z(),
+    std::fprintf(csv_, "%.4f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.3f,%.3f,%.6f,%.6f,%.6f,%.6f,%.6f,%.3f,%.6f,%.3f,%.3f,%u\n",
+                 t, com.x(), com.y(), com.z(), cop.x(), cop.y(), dcm.x(), dcm.y(), p_base.z(), roll, pitch, l.force_W.z(), r.force_W.z(),
                  feet[0].x(), feet[0].y(), feet[1].x(), feet[1].y(), q_[lk], actuators_[lk].JointTorqueNm(), q_[rk],
                  actuators_[rk].JointTorqueNm(), actuators_[la].JointTorqueNm(),
                  cycle_->Statistics().states_rejected.Rejected());
@@ -640,6 +675,7 @@ const SimulationSummary& Simulation::Finish() {
   finished_ = true;
   summary_.simulated_s = TimeS();
   summary_.com_error_rms_m = com_samples_ > 0 ? std::sqrt(com_err_sq_ / static_cast<double>(com_samples_)) : 0.0;
+  summary_.dcm_error_rms_m = com_samples_ > 0 ? std::sqrt(dcm_err_sq_ / static_cast<double>(com_samples_)) : 0.0;
   summary_.cop_error_rms_m = cop_samples_ > 0 ? std::sqrt(cop_err_sq_ / static_cast<double>(cop_samples_)) : 0.0;
   for (auto& bus : buses_) {
     summary_.bus_load.push_back(bus->Load().Load());
@@ -650,6 +686,9 @@ const SimulationSummary& Simulation::Finish() {
   summary_.states_rejected_central = cs.states_rejected.Rejected();
   summary_.send_failures = cs.send_failures;
   summary_.reply_deadline_misses = cycle_->Monitor().MissedReplies();
+  if (options_.controller_statistics && custom_controller_) {
+    options_.controller_statistics(*custom_controller_, summary_.controller_statistics);
+  }
   for (const VirtualBoard& b : boards_) {
     summary_.commands_rejected_boards += b.board.Counters().rejected.Rejected();
     summary_.board_timeouts += b.board.Counters().timeouts;

@@ -18,8 +18,10 @@
 #include <array>
 #include <cstdint>
 #include <cstdio>
+#include <functional>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "boards/default_robot/generated/default_robot_model.hpp"
@@ -38,11 +40,25 @@ namespace wbc::sim {
 
 using DefaultModel = robots::default_robot::Model;
 
+/// What a controller factory is given to build a controller for the seam.
+struct ControllerContext {
+  std::array<int, DefaultModel::kNumJoints> can_index;          ///< model joint -> flat CAN index
+  std::array<double, DefaultModel::kNumJoints> standing_posture; ///< sim.standing_posture, model order
+  bool cheater;                                                  ///< scenario asks for the ground-truth base
+};
+
 struct SimulationOptions {
   std::string out_dir;        ///< empty: write nothing
   bool capture = true;        ///< pcap + candump logs (out_dir/can/)
   double log_rate_hz = 100.0; ///< CSV rows per simulated second
   bool quiet = false;
+  /// Empty: the interim PostureHoldController. Otherwise the controller the
+  /// central cycle drives (e.g. central::WholeBodyRobotController).
+  std::function<std::unique_ptr<central::RobotController>(const ControllerContext&)> controller_factory;
+  std::string controller_name;
+  /// Called at Finish with the factory's controller: name/value pairs for
+  /// summary.json's "qp" object (solve statistics, iterations).
+  std::function<void(central::RobotController&, std::vector<std::pair<std::string, double>>&)> controller_statistics;
 };
 
 struct FaultRecord {
@@ -57,11 +73,14 @@ struct TracePoint {
   Eigen::Vector3d com;
   Eigen::Vector2d cop;
   bool cop_valid;
+  Eigen::Vector2d dcm;
   Eigen::Vector3d l_foot, r_foot;
 };
 
 struct SimulationSummary {
   std::string scenario;
+  std::string controller;
+  std::vector<std::pair<std::string, double>> controller_statistics;
   bool placeholder = false;
   std::string placeholder_reason;
   double duration_s = 0.0;
@@ -71,6 +90,7 @@ struct SimulationSummary {
   std::string fall_reason;
   double com_error_max_m = 0.0, com_error_rms_m = 0.0;  ///< |CoM_xy - CoM_xy at t = 0.5 s|
   double cop_error_max_m = 0.0, cop_error_rms_m = 0.0;  ///< |CoP - CoM_xy| while in contact
+  double dcm_error_max_m = 0.0, dcm_error_rms_m = 0.0;  ///< |DCM_xy - CoM_xy at t = 0.5 s|
   double base_height_min_m = 0.0;
   std::vector<std::string> bus_names;
   std::vector<double> bus_load;
@@ -150,7 +170,8 @@ class Simulation {
   std::vector<std::unique_ptr<CountingBus>> central_ports_;
   std::unique_ptr<Clock> clock_;
   std::unique_ptr<GroundTruth> ground_truth_;
-  std::unique_ptr<central::PostureHoldController<DefaultModel>> controller_;
+  std::unique_ptr<central::PostureHoldController<DefaultModel>> controller_;  ///< null when a factory's runs
+  std::unique_ptr<central::RobotController> custom_controller_;
   std::unique_ptr<central::CentralCycle> cycle_;
   std::array<double, DefaultModel::kNumJoints> standing_posture_{};
   GaussianNoise noise_;
@@ -171,7 +192,7 @@ class Simulation {
   double initial_base_z_ = 0.0;
   Eigen::Vector2d com_ref_ = Eigen::Vector2d::Zero();
   bool com_ref_set_ = false;
-  double com_err_sq_ = 0.0, cop_err_sq_ = 0.0;
+  double com_err_sq_ = 0.0, cop_err_sq_ = 0.0, dcm_err_sq_ = 0.0;
   uint64_t com_samples_ = 0, cop_samples_ = 0;
   std::FILE* csv_ = nullptr;
   std::vector<TracePoint> trace_;

@@ -126,6 +126,52 @@ TEST(SimRun, PushIsFeltAndSurvived) {
   EXPECT_GT(summary.com_error_max_m, 0.002);  // the push moved the CoM
 }
 
+/// A controller for the seam test: damps every joint and counts its calls.
+class DampingController final : public central::RobotController {
+ public:
+  void Compute(const central::RobotInput& input, std::vector<hal::JointCommand>& commands) override {
+    ++calls;
+    imu_seen = imu_seen || input.imu.valid;
+    base_seen = base_seen || input.base.valid;
+    for (auto& c : commands) {
+      c = hal::JointCommand{};
+      c.mode = hal::JointMode::kDamping;
+      c.damping_Nms_per_rad = 5.0f;
+    }
+  }
+  int calls = 0;
+  bool imu_seen = false, base_seen = false;
+};
+
+TEST(SimRun, AnotherControllerPlugsIntoTheSeam) {
+  // What the coordinator does with the whole-body controller: a factory
+  // builds the controller, its statistics land in summary.json's "qp".
+  const Inputs& in = Shared();
+  SimulationOptions options;
+  options.controller_name = "damping (test)";
+  options.controller_factory = [](const ControllerContext& context) -> std::unique_ptr<central::RobotController> {
+    EXPECT_TRUE(context.cheater);
+    return std::make_unique<DampingController>();
+  };
+  options.controller_statistics = [](central::RobotController& c, std::vector<std::pair<std::string, double>>& out) {
+    const auto& d = static_cast<DampingController&>(c);  // the factory above made it
+    out.push_back({"calls", d.calls});
+    out.push_back({"imu_seen", d.imu_seen ? 1.0 : 0.0});
+    out.push_back({"base_seen", d.base_seen ? 1.0 : 0.0});
+  };
+  Scenario s = Stand(2.0);
+  s.cheater = true;  // ground truth reaches RobotInput::base
+  Simulation sim(in.model, in.can, in.settings, s, options);
+  sim.Run();
+  const SimulationSummary& summary = sim.Finish();
+  EXPECT_EQ(summary.controller, "damping (test)");
+  ASSERT_EQ(summary.controller_statistics.size(), 3u);
+  EXPECT_EQ(summary.controller_statistics[0].second, 2000.0);
+  EXPECT_EQ(summary.controller_statistics[1].second, 1.0);
+  EXPECT_EQ(summary.controller_statistics[2].second, 1.0);
+  EXPECT_TRUE(summary.fell);  // damping alone cannot hold a standing robot
+}
+
 TEST(SimRun, EveryScenarioFileLoads) {
   int count = 0;
   for (const auto& entry : std::filesystem::directory_iterator(kSource + "/host_sim/scenarios")) {
