@@ -34,6 +34,8 @@ struct WalkResult {
   int heel_strikes = 0;
   int off_time_strikes = 0;
   int early_strikes = 0;
+  int toe_shifts = 0, toe_pivots = 0;
+  bool saw_toe_pivot_contact = false;
   std::size_t allocations = 0;
   double final_com_height_m = 0.0;
   double final_dcm_error_m = 0.0;
@@ -48,6 +50,7 @@ StanceFeet Standing(double width = 0.2) {
 }
 
 struct Disturbance {
+  bool straight_trailing_knee = false;  // the trailing knee at its soft limit in every later transfer
   Eigen::Vector3d bias_N = Eigen::Vector3d::Zero();   // constant force on the CoM, all the walk
   Eigen::Vector3d push_N = Eigen::Vector3d::Zero();   // a push of 0.1 s ...
   double push_time_s = -1.0;                          // ... starting then
@@ -89,6 +92,10 @@ WalkResult Walk(const FootstepPlan& plan, const StanceFeet& start, const char* n
   const int max_ticks = static_cast<int>((r.nominal_time_s + 5.0) / kDt);
   for (int k = 0; k < max_ticks; ++k) {
     measure();
+    if (disturbance.straight_trailing_knee && ref.phase == StepPhase::kDoubleSupport && ref.step >= 1 &&
+        ref.step < plan.num_steps) {
+      m.knee_pitch_rad[static_cast<std::size_t>(Index(plan[ref.step].swing_foot))] = 0.05;
+    }
     if (!controller->Tick(m, kDt, ref)) {
       ADD_FAILURE() << name << ": tick " << k << " invalid";
       break;
@@ -98,6 +105,11 @@ WalkResult Walk(const FootstepPlan& plan, const StanceFeet& start, const char* n
     if (t >= disturbance.push_time_s && t < disturbance.push_time_s + 0.1) f_ext += disturbance.push_N;
     plant.Step(ref.momentum.p_WCmp, ref.momentum.f_W.z(), f_ext, ref.contacts, kDt);
     if (ref.swing_active) plant.MoveFoot(ref.swing_foot, ref.swing.p_W, ref.swing.R_W);
+    if ((ref.events & kToeOffShift) != 0u) ++r.toe_shifts;
+    if ((ref.events & kToeOffPivot) != 0u) ++r.toe_pivots;
+    for (const FootContact& c : ref.contacts) {
+      if (c.mode == ContactMode::kToePivot) r.saw_toe_pivot_contact = true;
+    }
     if ((ref.events & (kHeelStrikeEarly | kHeelStrikeOnTime | kHeelStrikeLate)) != 0u) {
       ++r.heel_strikes;
       if ((ref.events & kHeelStrikeOnTime) == 0u) ++r.off_time_strikes;
@@ -220,6 +232,25 @@ TEST(BehaviourWalkLipm, ThorGaitWithABiasForceAndASidewaysPush) {
   EXPECT_GT(r.dcm_error_max_m, 0.01);  // the push did move the DCM ...
   EXPECT_LT(r.dcm_error_max_m, 0.06);
   EXPECT_LT(r.final_dcm_error_m, 2e-3);  // ... and the tracker brought it back
+}
+
+TEST(BehaviourWalkLipm, ReactiveToeOffReachesTheContactReferences) {
+  // The trailing knee reads straight (below its soft limit) in every transfer
+  // after the first: the references must carry the toe-off contact modes of
+  // Fig. 4 to the QP, and the walk must go on.
+  GaitTiming timing;
+  timing.transfer_duration_s = 0.4;
+  timing.swing_duration_s = 1.0;
+  FootstepPlan plan;
+  ASSERT_TRUE(WalkStraight(Standing(), 4, 0.3, timing, plan));
+  Disturbance d;
+  d.straight_trailing_knee = true;
+  const WalkResult r = Walk(plan, Standing(), "toe-off", false, 1e9, 0.0, d);
+  EXPECT_TRUE(r.finished);
+  EXPECT_EQ(r.heel_strikes, 4);
+  EXPECT_EQ(r.toe_shifts, 3);
+  EXPECT_EQ(r.toe_pivots, 3);
+  EXPECT_TRUE(r.saw_toe_pivot_contact);
 }
 
 TEST(BehaviourWalkLipm, StepsUpOntoAPlatform) {
