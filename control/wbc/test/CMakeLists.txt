@@ -13,3 +13,28 @@ if(NOT WBC_BAREMETAL)
   wbc_add_gtest(wbc_realtime_test SOURCES allocation_test.cpp
                 LIBS wbc::control_wbc wbc::default_robot_model wbc::allocation_counter)
 endif()
+
+# Robots of ../shared/robots: models generated at build time by wbc-codegen
+# (as codegen/CMakeLists.txt does), with the sole frames of data/<robot>.yaml.
+if(WBC_HOST_TOOLS)  # wbc-codegen is defined later (codegen/), resolved at generate time
+  set(wbc_robots_dir "${PROJECT_SOURCE_DIR}/../shared/robots")
+  foreach(robot unitree_h1 jvrc1)
+    set(urdf "${wbc_robots_dir}/${robot}/${robot}.urdf")
+    if(NOT EXISTS "${urdf}")
+      continue()
+    endif()
+    set(config "${CMAKE_CURRENT_SOURCE_DIR}/data/${robot}.yaml")
+    set(out "${CMAKE_CURRENT_BINARY_DIR}/generated/${robot}")
+    add_custom_command(OUTPUT "${out}/${robot}_model.hpp"
+      COMMAND $<TARGET_FILE:wbc-codegen> generate --urdf "${urdf}" --config "${config}" --name ${robot} --out "${out}"
+      DEPENDS wbc-codegen "${urdf}" "${config}"
+      COMMENT "wbc-codegen: ${robot} (whole-body controller test)")
+    wbc_add_gtest(wbc_robot_${robot}_test SOURCES robots_test.cpp "${out}/${robot}_model.hpp"
+                  LIBS wbc::control_wbc wbc::model_fixed)
+    if(TARGET wbc_robot_${robot}_test)
+      target_include_directories(wbc_robot_${robot}_test PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated")
+      target_compile_definitions(wbc_robot_${robot}_test PRIVATE
+        WBC_ROBOT_HEADER="${robot}/${robot}_model.hpp" WBC_ROBOT_NAMESPACE=${robot})
+    endif()
+  endforeach()
+endif()
