@@ -44,5 +44,37 @@ TEST(SeriesElasticPlant, FreeLoadMovesAndTorqueSaturates) {
   EXPECT_NEAR(plant.State().joint_velocity_rad_per_s, 10.0 / (p.motor_friction_Nms + p.load_friction_Nms), 1e-3);
 }
 
+TEST(SeriesElasticPlant, SpringDampingIsTransmittedAndDampsTheLockedMode) {
+  // b_s in parallel with the spring: the joint receives k d + b_s d', and the
+  // locked-output mode decays at (b_m + b_s) / 2J instead of b_m / 2J.
+  SeriesElasticParameters<double> p;
+  p.output_locked = true;
+  p.motor_friction_Nms = 0.0;
+  SeriesElasticParameters<double> damped = p;
+  damped.spring_damping_Nms_per_rad = 20.0;
+  SeriesElasticPlant<double> a(p), b(damped);
+  SeriesElasticState<double> x;
+  x.motor_angle_rad = 0.01;
+  a.SetState(x);
+  b.SetState(x);
+  for (int i = 0; i < 200; ++i) {  // 0.2 s = 6 decay times 2J / b_s
+    a.Step(1e-3, 0.0, 0.0);
+    b.Step(1e-3, 0.0, 0.0);
+  }
+  const auto energy = [](const SeriesElasticPlant<double>& plant) {
+    const auto& s = plant.State();
+    const auto& q = plant.Parameters();
+    return 0.5 * q.motor_inertia_kgm2 * s.motor_velocity_rad_per_s * s.motor_velocity_rad_per_s +
+           0.5 * q.spring_stiffness_Nm_per_rad * plant.SpringDeflectionRad() * plant.SpringDeflectionRad();
+  };
+  const double e0 = 0.5 * p.spring_stiffness_Nm_per_rad * 0.01 * 0.01;
+  EXPECT_NEAR(energy(a), e0, 1e-6 * e0);           // undamped: RK4 keeps the energy
+  EXPECT_LT(energy(b), std::exp(-5.0) * e0);       // damped: e^(-b t / J) = e^(-13.3)
+  const auto& s = b.State();
+  EXPECT_DOUBLE_EQ(b.TransmittedTorqueNm(), p.spring_stiffness_Nm_per_rad * b.SpringDeflectionRad() +
+                                                20.0 * (s.motor_velocity_rad_per_s - s.joint_velocity_rad_per_s));
+  EXPECT_DOUBLE_EQ(a.TransmittedTorqueNm(), a.SpringTorqueNm());  // b_s = 0: the old spring torque
+}
+
 }  // namespace
 }  // namespace wbc::sim
