@@ -292,6 +292,28 @@ TEST(BehaviourWalkLipm, UnplannedDebrisGivesEarlyHeelStrikes) {
   EXPECT_NEAR(r.final_com_height_m, 0.85, 0.01);  // the CoM height follows the measured feet
 }
 
+TEST(BehaviourWalkLipm, UnplannedDipGivesLateHeelStrikes) {
+  // The ground 1 cm lower than planned from x = 0.4 m: each swing reaches its
+  // nominal end in the air and keeps descending at the touchdown speed
+  // (0.05 m/s: 0.2 s late). Meanwhile the DCM plan has moved on into the next
+  // transfer (the plan is not held while a swing is late), so the commanded
+  // CoP leaves the stance sole and the DCM error grows before the landing.
+  GaitTiming timing;
+  timing.transfer_duration_s = 0.4;
+  timing.swing_duration_s = 1.2;
+  timing.swing_apex_m = 0.05;
+  FootstepPlan plan;
+  ASSERT_TRUE(WalkStraight(Standing(), 6, 0.25, timing, plan));
+  const WalkResult r = Walk(plan, Standing(), "unplanned 1 cm dip", false, 0.4, -0.01);
+  EXPECT_TRUE(r.finished);
+  EXPECT_EQ(r.heel_strikes, 6);
+  EXPECT_EQ(r.off_time_strikes, 5);
+  EXPECT_GT(r.finish_time_s, r.nominal_time_s);
+  EXPECT_LT(r.dcm_error_max_m, 0.02);
+  EXPECT_LT(r.min_command_margin_m, 0.0);  // the known weakness, measured: see the comment above
+  EXPECT_LT(r.final_dcm_error_m, 0.01);
+}
+
 TEST(BehaviourWalkLipm, RejectsABadPlanAndBadMeasurements) {
   auto controller = std::make_unique<WalkingController>();
   FootstepPlan plan;
