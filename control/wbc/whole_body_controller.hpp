@@ -252,6 +252,11 @@ class WholeBodyController {
     return outputs_;
   }
   const Outputs& outputs() const { return outputs_; }
+  /// Benchmark only: the QP build of SolveProblem (weighted cost) without the solve.
+  void BuildOnly() {
+    BuildConstraints();
+    BuildCost(-1);
+  }
   /// The last stage: outputs from the solution (ok) or the safe output.
   void FinishTick(bool ok) { Finish(ok); }
 
