@@ -25,6 +25,11 @@ target_link_libraries(wbc_sim PUBLIC wbc::sim_world wbc::sim_plant wbc::central 
 add_executable(wbc-sim wbc_sim_main.cpp)
 target_link_libraries(wbc-sim PRIVATE wbc::sim wbc::can_config_yaml wbc::warnings)
 target_compile_definitions(wbc-sim PRIVATE WBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# --controller whole_body: the whole-body pipeline behind the same seam, when it is built.
+if(TARGET wbc::central_whole_body_yaml)
+  target_link_libraries(wbc-sim PRIVATE wbc::central_whole_body_yaml)
+  target_compile_definitions(wbc-sim PRIVATE WBC_SIM_HAS_WHOLE_BODY)
+endif()
 
 set(WBC_SIM_TEST_DEFS WBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 wbc_add_gtest(sim_world_test SOURCES test/world_test.cpp LIBS wbc::sim_world wbc::default_robot_model)

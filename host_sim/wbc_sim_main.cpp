@@ -11,6 +11,9 @@
 #include <string>
 
 #include "firmware/protocol/can_config_yaml.hpp"
+#ifdef WBC_SIM_HAS_WHOLE_BODY
+#include "firmware/central/whole_body/whole_body_setup_yaml.hpp"
+#endif
 #include "host_sim/simulation.hpp"
 
 #ifndef WBC_SOURCE_DIR
@@ -25,6 +28,7 @@ void Usage() {
       "               [--scenario NAME|PATH] [--duration S] [--out DIR] [--seed N]\n"
       "               [--push-force N] [--push-direction X,Y,Z] [--push-time S] [--push-duration S]\n"
       "               [--push-body LINK] [--step-length M] [--step-duration S] [--cheater] [--no-capture]\n"
+      "               [--controller posture_hold|whole_body] [--controller-config controller.yaml]\n"
       "Scenarios: host_sim/scenarios/*.yaml. Options override the scenario's values.\n");
 }
 
@@ -52,7 +56,7 @@ int main(int argc, char** argv) {
   std::string robot = "default", config, urdf, scenario_name = "stand", out_dir;
   double duration = -1, push_force = -1, push_time = -1, push_duration = -1, step_length = -1, step_duration = -1;
   long long seed = -1;
-  std::string push_direction, push_body;
+  std::string push_direction, push_body, controller = "posture_hold", controller_config;
   bool cheater = false, capture = true;
   try {
     for (int i = 1; i < argc; ++i) {
@@ -77,6 +81,8 @@ int main(int argc, char** argv) {
       else if (a == "--step-duration") step_duration = std::stod(next());
       else if (a == "--cheater") cheater = true;
       else if (a == "--no-capture") capture = false;
+      else if (a == "--controller") controller = next();
+      else if (a == "--controller-config") controller_config = next();
       else if (a == "--help" || a == "-h") {
         Usage();
         return 0;
@@ -122,6 +128,43 @@ int main(int argc, char** argv) {
     sim::SimulationOptions options;
     options.out_dir = out_dir;
     options.capture = capture;
+    if (controller == "whole_body") {
+#ifdef WBC_SIM_HAS_WHOLE_BODY
+      // The whole-body pipeline (firmware/central/whole_body) in the seam;
+      // scenario keyframes do not drive it (they drive the interim controller).
+      using Model = wbc::robots::default_robot::Model;
+      using Controller = central::WholeBodyRobotController<Model>;
+      if (controller_config.empty()) {
+        controller_config = (std::filesystem::path(config).parent_path() / "controller.yaml").string();
+      }
+      central::WholeBodyRobotSetup<Model> setup;
+      if (!central::LoadWholeBodySetup(controller_config, setup, error)) throw std::runtime_error(error);
+      options.controller_name = "WholeBodyRobotController (whole-body QP, " + controller_config + ")";
+      options.controller_factory = [setup](const sim::ControllerContext& context) mutable {
+        setup.posture_rad = context.standing_posture;
+        setup.use_input_base = context.cheater;
+        auto c = std::make_unique<Controller>(setup, context.can_index);
+        if (!c->ConfigOk()) throw std::runtime_error(std::string("whole-body controller: ") + c->ConfigError());
+        return std::unique_ptr<central::RobotController>(std::move(c));
+      };
+      options.controller_statistics = [](central::RobotController& c, std::vector<std::pair<std::string, double>>& out) {
+        const central::WholeBodyRobotStatistics& s = static_cast<Controller&>(c).Statistics();  // the factory's type
+        out.push_back({"ticks", static_cast<double>(s.ticks)});
+        out.push_back({"waiting_ticks", static_cast<double>(s.waiting_ticks)});
+        out.push_back({"qp_failures", static_cast<double>(s.qp_failures)});
+        out.push_back({"iterations_max", static_cast<double>(s.max_iterations)});
+        const uint64_t solved = s.ticks - s.waiting_ticks;
+        out.push_back({"iterations_mean",
+                       solved > 0 ? static_cast<double>(s.total_iterations) / static_cast<double>(solved) : 0.0});
+        out.push_back({"faulted_joint_ticks", static_cast<double>(s.faulted_joint_ticks)});
+        out.push_back({"estimator_rejections", static_cast<double>(s.estimator_rejections)});
+      };
+#else
+      throw std::runtime_error("--controller whole_body: this wbc-sim was built without the whole-body pipeline");
+#endif
+    } else if (controller != "posture_hold") {
+      throw std::runtime_error("--controller: posture_hold or whole_body, not '" + controller + "'");
+    }
     sim::Simulation simulation(model, can, settings, scenario, options);
     const bool tty = isatty(STDOUT_FILENO) != 0;
     const auto wall_start = std::chrono::steady_clock::now();
