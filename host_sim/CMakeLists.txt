@@ -31,6 +31,22 @@ if(TARGET wbc::central_whole_body_yaml)
   target_compile_definitions(wbc-sim PRIVATE WBC_SIM_HAS_WHOLE_BODY)
 endif()
 
+if(WBC_BUILD_TESTS)
+  # The executable end to end: the push scenario with the interim controller
+  # and, where it is built, with the whole-body pipeline in the seam.
+  add_test(NAME sim_cli_push_posture_hold
+           COMMAND wbc-sim --scenario push --duration 3 --no-capture --out ${CMAKE_BINARY_DIR}/sim_cli_posture_hold)
+  set_tests_properties(sim_cli_push_posture_hold PROPERTIES LABELS "unit" TIMEOUT 300
+                       PASS_REGULAR_EXPRESSION "stood: did not fall")
+  if(TARGET wbc::central_whole_body_yaml)
+    add_test(NAME sim_cli_push_whole_body
+             COMMAND wbc-sim --scenario push --duration 3 --controller whole_body --no-capture
+                     --out ${CMAKE_BINARY_DIR}/sim_cli_whole_body)
+    set_tests_properties(sim_cli_push_whole_body PROPERTIES LABELS "unit" TIMEOUT 300
+                         PASS_REGULAR_EXPRESSION "stood: did not fall.*\n.*CoM error")
+  endif()
+endif()
+
 set(WBC_SIM_TEST_DEFS WBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 wbc_add_gtest(sim_world_test SOURCES test/world_test.cpp LIBS wbc::sim_world wbc::default_robot_model)
 wbc_add_gtest(sim_run_test SOURCES test/simulation_test.cpp LIBS wbc::sim wbc::can_config_yaml)

@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -29,6 +31,7 @@ void Usage() {
       "               [--push-force N] [--push-direction X,Y,Z] [--push-time S] [--push-duration S]\n"
       "               [--push-body LINK] [--step-length M] [--step-duration S] [--cheater] [--no-capture]\n"
       "               [--controller posture_hold|whole_body] [--controller-config controller.yaml]\n"
+      "               [--joint-output joint_output.yaml]\n"
       "Scenarios: host_sim/scenarios/*.yaml. Options override the scenario's values.\n");
 }
 
@@ -56,7 +59,7 @@ int main(int argc, char** argv) {
   std::string robot = "default", config, urdf, scenario_name = "stand", out_dir;
   double duration = -1, push_force = -1, push_time = -1, push_duration = -1, step_length = -1, step_duration = -1;
   long long seed = -1;
-  std::string push_direction, push_body, controller = "posture_hold", controller_config;
+  std::string push_direction, push_body, controller = "posture_hold", controller_config, joint_output;
   bool cheater = false, capture = true;
   try {
     for (int i = 1; i < argc; ++i) {
@@ -83,6 +86,7 @@ int main(int argc, char** argv) {
       else if (a == "--no-capture") capture = false;
       else if (a == "--controller") controller = next();
       else if (a == "--controller-config") controller_config = next();
+      else if (a == "--joint-output") joint_output = next();
       else if (a == "--help" || a == "-h") {
         Usage();
         return 0;
@@ -137,8 +141,29 @@ int main(int argc, char** argv) {
       if (controller_config.empty()) {
         controller_config = (std::filesystem::path(config).parent_path() / "controller.yaml").string();
       }
+      // The output stage's table may live in its own file (--joint-output,
+      // by default control/output/default_robot_joint_output.yaml when the
+      // controller file has no joint_output section): the two are joined
+      // into DIR/controller_used.yaml, which is what the run used.
+      std::ifstream controller_in(controller_config);
+      std::stringstream controller_text;
+      controller_text << controller_in.rdbuf();
+      if (!controller_in) throw std::runtime_error("cannot read " + controller_config);
+      std::string used = controller_config;
+      const bool has_output = controller_text.str().find("\njoint_output:") != std::string::npos ||
+                              controller_text.str().rfind("joint_output:", 0) == 0;
+      if (joint_output.empty() && !has_output) joint_output = source + "/control/output/default_robot_joint_output.yaml";
+      if (!joint_output.empty()) {
+        std::ifstream output_in(joint_output);
+        if (!output_in) throw std::runtime_error("cannot read " + joint_output);
+        std::filesystem::create_directories(out_dir);
+        used = out_dir + "/controller_used.yaml";
+        std::ofstream merged(used);
+        merged << "# " << controller_config << " + " << joint_output << " (joined by wbc-sim)\n"
+               << controller_text.str() << "\n" << output_in.rdbuf();
+      }
       central::WholeBodyRobotSetup<Model> setup;
-      if (!central::LoadWholeBodySetup(controller_config, setup, error)) throw std::runtime_error(error);
+      if (!central::LoadWholeBodySetup(used, setup, error)) throw std::runtime_error(error);
       options.controller_name = "WholeBodyRobotController (whole-body QP, " + controller_config + ")";
       options.controller_factory = [setup](const sim::ControllerContext& context) mutable {
         setup.posture_rad = context.standing_posture;
