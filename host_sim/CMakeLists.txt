@@ -27,15 +27,23 @@ target_link_libraries(wbc-sim PRIVATE wbc::sim wbc::can_config_yaml wbc::warning
 target_compile_definitions(wbc-sim PRIVATE WBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # --controller whole_body: the whole-body pipeline behind the same seam, when it is built.
 if(TARGET wbc::central_whole_body_yaml)
-  target_link_libraries(wbc-sim PRIVATE wbc::central_whole_body_yaml)
+  add_library(wbc_sim_whole_body STATIC whole_body_factory.cpp)
+  add_library(wbc::sim_whole_body ALIAS wbc_sim_whole_body)
+  target_link_libraries(wbc_sim_whole_body PUBLIC wbc::sim PRIVATE wbc::central_whole_body_yaml wbc::warnings)
+  target_link_libraries(wbc-sim PRIVATE wbc::sim_whole_body)
   target_compile_definitions(wbc-sim PRIVATE WBC_SIM_HAS_WHOLE_BODY)
+  wbc_add_gtest(sim_whole_body_test SOURCES test/whole_body_test.cpp LIBS wbc::sim_whole_body wbc::can_config_yaml)
+  if(TARGET sim_whole_body_test)
+    target_compile_definitions(sim_whole_body_test PRIVATE WBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  endif()
 endif()
 
 if(WBC_BUILD_TESTS)
   # The executable end to end: the push scenario with the interim controller
   # and, where it is built, with the whole-body pipeline in the seam.
   add_test(NAME sim_cli_push_posture_hold
-           COMMAND wbc-sim --scenario push --duration 3 --no-capture --out ${CMAKE_BINARY_DIR}/sim_cli_posture_hold)
+           COMMAND wbc-sim --scenario push --duration 3 --controller posture_hold --no-capture
+                   --out ${CMAKE_BINARY_DIR}/sim_cli_posture_hold)
   set_tests_properties(sim_cli_push_posture_hold PROPERTIES LABELS "unit" TIMEOUT 300
                        PASS_REGULAR_EXPRESSION "stood: did not fall")
   if(TARGET wbc::central_whole_body_yaml)
@@ -44,6 +52,15 @@ if(WBC_BUILD_TESTS)
                      --out ${CMAKE_BINARY_DIR}/sim_cli_whole_body)
     set_tests_properties(sim_cli_push_whole_body PROPERTIES LABELS "unit" TIMEOUT 300
                          PASS_REGULAR_EXPRESSION "stood: did not fall.*\n.*CoM error")
+    # Push recovery in double support with the DCM balance (issue 8): the
+    # largest 0.1 s shove at the torso survived is 221 N (22.1 N s, found by
+    # bisection, docs/balance-walking.md); this keeps a margin below it.
+    # The interim posture-hold controller falls at 171 N.
+    add_test(NAME sim_cli_push_recovery_whole_body
+             COMMAND wbc-sim --scenario push --push-force 180 --duration 4 --no-capture
+                     --out ${CMAKE_BINARY_DIR}/sim_cli_push_recovery)
+    set_tests_properties(sim_cli_push_recovery_whole_body PROPERTIES LABELS "unit" TIMEOUT 300
+                         PASS_REGULAR_EXPRESSION "stood: did not fall")
   endif()
 endif()
 

@@ -112,6 +112,7 @@ Simulation::Simulation(const codegen::RobotModel& model, const protocol::CanConf
     const auto it = settings.standing_posture.find(name);
     if (it != settings.standing_posture.end()) q0[k] = it->second;
     standing_posture_[static_cast<size_t>(k)] = q0[k];
+    posture_now_[static_cast<size_t>(k)] = q0[k];
   }
   for (size_t f = 0; f < model.frames.size(); ++f) {
     if (model.frames[f].name == "l_sole") sole_frames_[0] = static_cast<int>(f);
@@ -424,7 +425,7 @@ void Simulation::ApplyFaults(double t) {
 }
 
 void Simulation::ApplyKeyframes(double t) {
-  if (!controller_) return;  // keyframes drive the interim controller only
+  if (!controller_ && !options_.controller_keyframe) return;  // keyframes cannot reach this controller
   while (next_keyframe_ < scenario_.keyframes.size() && t >= scenario_.keyframes[next_keyframe_].time_s) {
     const PostureKeyframe& key = scenario_.keyframes[next_keyframe_];
     std::array<double, DefaultModel::kNumJoints> posture = standing_posture_;
@@ -439,7 +440,7 @@ void Simulation::ApplyKeyframes(double t) {
       if (!found) throw std::runtime_error("keyframe: no joint '" + name + "'");
     }
     // Keyframes are reached by interpolation: a ramp over the gap to the next one.
-    ramp_from_ = controller_->Config().posture_rad;
+    ramp_from_ = posture_now_;
     ramp_to_ = posture;
     ramp_start_s_ = key.time_s;
     ramp_end_s_ = next_keyframe_ + 1 < scenario_.keyframes.size() ? scenario_.keyframes[next_keyframe_ + 1].time_s
@@ -456,9 +457,14 @@ void Simulation::ApplyKeyframes(double t) {
     const double blend = s * s * (3.0 - 2.0 * s);
     std::array<double, DefaultModel::kNumJoints> posture{};
     for (size_t k = 0; k < posture.size(); ++k) posture[k] = ramp_from_[k] + blend * (ramp_to_[k] - ramp_from_[k]);
-    controller_->SetPosture(posture);
+    posture_now_ = posture;
     support_left_ = support_from_ + blend * (support_to_ - support_from_);
-    controller_->SetSupportFractionLeft(support_left_);
+    if (controller_) {
+      controller_->SetPosture(posture);
+      controller_->SetSupportFractionLeft(support_left_);
+    } else {
+      options_.controller_keyframe(*custom_controller_, posture, support_left_);
+    }
     if (s >= 1.0) ramping_ = false;
   }
 }

@@ -59,6 +59,12 @@ struct SimulationOptions {
   /// Called at Finish with the factory's controller: name/value pairs for
   /// summary.json's "qp" object (solve statistics, iterations).
   std::function<void(central::RobotController&, std::vector<std::pair<std::string, double>>&)> controller_statistics;
+  /// Called when a scenario keyframe moves the posture or the weight split
+  /// (ramped, every central cycle while a ramp runs) with the factory's
+  /// controller; empty: keyframes do not reach it.
+  std::function<void(central::RobotController&, const std::array<double, DefaultModel::kNumJoints>& posture,
+                     double support_fraction_left)>
+      controller_keyframe;
 };
 
 struct FaultRecord {
@@ -178,6 +184,7 @@ class Simulation {
   std::vector<ActiveFault> faults_;
   size_t next_keyframe_ = 0;
   std::array<double, DefaultModel::kNumJoints> ramp_from_{}, ramp_to_{};
+  std::array<double, DefaultModel::kNumJoints> posture_now_{};  ///< the posture the keyframes last set
   double ramp_start_s_ = 0.0, ramp_end_s_ = 0.0;
   double support_from_ = 0.5, support_to_ = 0.5, support_left_ = 0.5;
   bool ramping_ = false;

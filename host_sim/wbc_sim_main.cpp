@@ -7,14 +7,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 
 #include "firmware/protocol/can_config_yaml.hpp"
 #ifdef WBC_SIM_HAS_WHOLE_BODY
-#include "firmware/central/whole_body/whole_body_setup_yaml.hpp"
+#include "host_sim/whole_body_factory.hpp"
 #endif
 #include "host_sim/simulation.hpp"
 
@@ -31,7 +29,6 @@ void Usage() {
       "               [--push-force N] [--push-direction X,Y,Z] [--push-time S] [--push-duration S]\n"
       "               [--push-body LINK] [--step-length M] [--step-duration S] [--cheater] [--no-capture]\n"
       "               [--controller posture_hold|whole_body] [--controller-config controller.yaml]\n"
-      "               [--joint-output joint_output.yaml]\n"
       "Scenarios: host_sim/scenarios/*.yaml. Options override the scenario's values.\n");
 }
 
@@ -59,7 +56,7 @@ int main(int argc, char** argv) {
   std::string robot = "default", config, urdf, scenario_name = "stand", out_dir;
   double duration = -1, push_force = -1, push_time = -1, push_duration = -1, step_length = -1, step_duration = -1;
   long long seed = -1;
-  std::string push_direction, push_body, controller = "posture_hold", controller_config, joint_output;
+  std::string push_direction, push_body, controller = "whole_body", controller_config;
   bool cheater = false, capture = true;
   try {
     for (int i = 1; i < argc; ++i) {
@@ -86,7 +83,6 @@ int main(int argc, char** argv) {
       else if (a == "--no-capture") capture = false;
       else if (a == "--controller") controller = next();
       else if (a == "--controller-config") controller_config = next();
-      else if (a == "--joint-output") joint_output = next();
       else if (a == "--help" || a == "-h") {
         Usage();
         return 0;
@@ -134,56 +130,12 @@ int main(int argc, char** argv) {
     options.capture = capture;
     if (controller == "whole_body") {
 #ifdef WBC_SIM_HAS_WHOLE_BODY
-      // The whole-body pipeline (firmware/central/whole_body) in the seam;
-      // scenario keyframes do not drive it (they drive the interim controller).
-      using Model = wbc::robots::default_robot::Model;
-      using Controller = central::WholeBodyRobotController<Model>;
+      // The whole-body pipeline (firmware/central/whole_body) in the seam; the
+      // scenario's keyframes move its posture reference and weight split.
       if (controller_config.empty()) {
         controller_config = (std::filesystem::path(config).parent_path() / "controller.yaml").string();
       }
-      // The output stage's table may live in its own file (--joint-output,
-      // by default control/output/default_robot_joint_output.yaml when the
-      // controller file has no joint_output section): the two are joined
-      // into DIR/controller_used.yaml, which is what the run used.
-      std::ifstream controller_in(controller_config);
-      std::stringstream controller_text;
-      controller_text << controller_in.rdbuf();
-      if (!controller_in) throw std::runtime_error("cannot read " + controller_config);
-      std::string used = controller_config;
-      const bool has_output = controller_text.str().find("\njoint_output:") != std::string::npos ||
-                              controller_text.str().rfind("joint_output:", 0) == 0;
-      if (joint_output.empty() && !has_output) joint_output = source + "/control/output/default_robot_joint_output.yaml";
-      if (!joint_output.empty()) {
-        std::ifstream output_in(joint_output);
-        if (!output_in) throw std::runtime_error("cannot read " + joint_output);
-        std::filesystem::create_directories(out_dir);
-        used = out_dir + "/controller_used.yaml";
-        std::ofstream merged(used);
-        merged << "# " << controller_config << " + " << joint_output << " (joined by wbc-sim)\n"
-               << controller_text.str() << "\n" << output_in.rdbuf();
-      }
-      central::WholeBodyRobotSetup<Model> setup;
-      if (!central::LoadWholeBodySetup(used, setup, error)) throw std::runtime_error(error);
-      options.controller_name = "WholeBodyRobotController (whole-body QP, " + controller_config + ")";
-      options.controller_factory = [setup](const sim::ControllerContext& context) mutable {
-        setup.posture_rad = context.standing_posture;
-        setup.use_input_base = context.cheater;
-        auto c = std::make_unique<Controller>(setup, context.can_index);
-        if (!c->ConfigOk()) throw std::runtime_error(std::string("whole-body controller: ") + c->ConfigError());
-        return std::unique_ptr<central::RobotController>(std::move(c));
-      };
-      options.controller_statistics = [](central::RobotController& c, std::vector<std::pair<std::string, double>>& out) {
-        const central::WholeBodyRobotStatistics& s = static_cast<Controller&>(c).Statistics();  // the factory's type
-        out.push_back({"ticks", static_cast<double>(s.ticks)});
-        out.push_back({"waiting_ticks", static_cast<double>(s.waiting_ticks)});
-        out.push_back({"qp_failures", static_cast<double>(s.qp_failures)});
-        out.push_back({"iterations_max", static_cast<double>(s.max_iterations)});
-        const uint64_t solved = s.ticks - s.waiting_ticks;
-        out.push_back({"iterations_mean",
-                       solved > 0 ? static_cast<double>(s.total_iterations) / static_cast<double>(solved) : 0.0});
-        out.push_back({"faulted_joint_ticks", static_cast<double>(s.faulted_joint_ticks)});
-        out.push_back({"estimator_rejections", static_cast<double>(s.estimator_rejections)});
-      };
+      sim::UseWholeBodyController(options, controller_config);
 #else
       throw std::runtime_error("--controller whole_body: this wbc-sim was built without the whole-body pipeline");
 #endif

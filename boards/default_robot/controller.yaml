@@ -38,8 +38,42 @@ controller:
     - {name: r_hand, type: frame_position, frame: r_palm, weight: 1, kp: 40, kd: 12, enabled: false}
     - {name: l_cop, type: cop, contact: l_sole, weight: 0.001, enabled: false}
     - {name: r_cop, type: cop, contact: r_sole, weight: 0.001, enabled: false}
+    # Balance by the time-varying DCM (firmware/central/whole_body): the DCM
+    # tracker's linear momentum rate (Hopkins (19)) drives linear_momentum,
+    # angular_momentum damps the angular momentum; the pipeline enables both
+    # and keeps only the height row of com. The weight is 100 / m^2 of the
+    # com task's: momentum rows are m times larger than CoM acceleration rows
+    # (at 100 the factor's conditioning made the QP fail its KKT check).
+    - {name: linear_momentum, type: linear_momentum_rate, weight: 0.03, kd: 0, enabled: false}
     - {name: angular_momentum, type: angular_momentum_rate, weight: 0.001, kd: 1, enabled: false}
     - {name: reg_qdd, type: regularize_acceleration, weight: 1.0e-6}
     - {name: reg_tau, type: regularize_torque, weight: 1.0e-9}
     - {name: reg_force, type: regularize_force, weight: 1.0e-9}
     - {name: torque_change, type: torque_change, weight: 1.0e-6, enabled: false}
+
+# The output stage's per-joint table (schema: control/output/joint_output_yaml.hpp,
+# docs/ik-estimation-setpoints.md). Starting values in the spirit of Hopkins et
+# al. 2015 (V-C, Table I), not tuned on hardware: the series-elastic legs run
+# the ID torque with low-gain velocity feedback on the leaky-integrated
+# setpoint (alpha = 75 1/s, gamma = 0.625, no position stiffness: compliance
+# comes from the ID); the stiff upper body tracks its position references
+# (alpha = 0: pure integral of q_ddot). Limits come from the generated model.
+joint_output:
+  defaults: {mode: impedance, stiffness: 80, damping: 4, leak_rate: 0, velocity_scale: 1, safe_damping: 2}
+  joints:
+    l_hip_yaw: {stiffness: 0, damping: 3, leak_rate: 75, velocity_scale: 0.625, safe_damping: 5}
+    l_hip_roll: {stiffness: 0, damping: 3, leak_rate: 75, velocity_scale: 0.625, safe_damping: 5}
+    l_hip_pitch: {stiffness: 0, damping: 3, leak_rate: 75, velocity_scale: 0.625, safe_damping: 5}
+    l_knee_pitch: {stiffness: 0, damping: 3, leak_rate: 75, velocity_scale: 0.625, safe_damping: 5}
+    l_ankle_pitch: {stiffness: 0, damping: 2, leak_rate: 75, velocity_scale: 0.625, safe_damping: 3}
+    l_ankle_roll: {stiffness: 0, damping: 2, leak_rate: 75, velocity_scale: 0.625, safe_damping: 3}
+    r_hip_yaw: {stiffness: 0, damping: 3, leak_rate: 75, velocity_scale: 0.625, safe_damping: 5}
+    r_hip_roll: {stiffness: 0, damping: 3, leak_rate: 75, velocity_scale: 0.625, safe_damping: 5}
+    r_hip_pitch: {stiffness: 0, damping: 3, leak_rate: 75, velocity_scale: 0.625, safe_damping: 5}
+    r_knee_pitch: {stiffness: 0, damping: 3, leak_rate: 75, velocity_scale: 0.625, safe_damping: 5}
+    r_ankle_pitch: {stiffness: 0, damping: 2, leak_rate: 75, velocity_scale: 0.625, safe_damping: 3}
+    r_ankle_roll: {stiffness: 0, damping: 2, leak_rate: 75, velocity_scale: 0.625, safe_damping: 3}
+    waist_yaw: {stiffness: 300, damping: 10, safe_damping: 5}
+    waist_pitch: {stiffness: 400, damping: 12, safe_damping: 5}
+    neck_yaw: {stiffness: 10, damping: 0.5, safe_damping: 0.5}
+    neck_pitch: {stiffness: 10, damping: 0.5, safe_damping: 0.5}

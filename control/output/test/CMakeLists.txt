@@ -7,5 +7,5 @@ if(WBC_HOST_TOOLS)
                 LIBS wbc::control_output_yaml wbc::default_robot_model)
   target_compile_definitions(output_joint_output_yaml_test PRIVATE
                              WBC_OUTPUT_TEST_YAML="${CMAKE_CURRENT_SOURCE_DIR}/joint_output_test.yaml"
-                             WBC_OUTPUT_DEFAULT_ROBOT_YAML="${CMAKE_CURRENT_SOURCE_DIR}/../default_robot_joint_output.yaml")
+                             WBC_OUTPUT_DEFAULT_ROBOT_YAML="${PROJECT_SOURCE_DIR}/boards/default_robot/controller.yaml")
 endif()

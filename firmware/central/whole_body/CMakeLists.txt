@@ -5,7 +5,8 @@
 add_library(wbc_central_whole_body STATIC whole_body_robot_controller.cpp)
 add_library(wbc::central_whole_body ALIAS wbc_central_whole_body)
 target_link_libraries(wbc_central_whole_body
-  PUBLIC wbc::central wbc::control_wbc wbc::control_estimation wbc::control_output wbc::default_robot_model
+  PUBLIC wbc::central wbc::control_wbc wbc::control_estimation wbc::control_output wbc::control_behaviour
+         wbc::default_robot_model
   PRIVATE wbc::warnings)
 
 if(WBC_HOST_TOOLS)

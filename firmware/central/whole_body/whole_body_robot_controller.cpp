@@ -22,6 +22,32 @@ int FrameIndex(const char* name) {
   return -1;
 }
 
+template <class Model>
+int TaskIndex(const whole_body::ControllerConfig& c, const char* name) {
+  for (int i = 0; i < c.num_tasks; ++i) {
+    if (std::strncmp(c.tasks[static_cast<std::size_t>(i)].name, name, whole_body::kNameLength) == 0) return i;
+  }
+  return -1;
+}
+
+/// With DCM balance the momentum-rate tasks balance the robot and the CoM
+/// task keeps only its height row: two horizontal laws would fight.
+template <class Model>
+whole_body::ControllerConfig BalanceConfig(const WholeBodyRobotSetup<Model>& setup) {
+  whole_body::ControllerConfig c = setup.controller;
+  const int linear = TaskIndex<Model>(c, "linear_momentum");
+  const int angular = TaskIndex<Model>(c, "angular_momentum");
+  const int com = TaskIndex<Model>(c, "com");
+  if (!setup.dcm_balance || linear < 0) return c;
+  c.tasks[static_cast<std::size_t>(linear)].enabled = true;
+  if (angular >= 0) c.tasks[static_cast<std::size_t>(angular)].enabled = true;
+  if (com >= 0) {
+    auto& axes = c.tasks[static_cast<std::size_t>(com)].axes;
+    axes[0] = axes[1] = false;
+  }
+  return c;
+}
+
 /// The rotation about world z closest to R (its yaw), so the torso is held upright.
 Eigen::Matrix3d YawOnly(const Eigen::Matrix3d& R) {
   const double yaw = std::atan2(R(1, 0), R(0, 0));
@@ -35,7 +61,7 @@ WholeBodyRobotController<Model>::WholeBodyRobotController(const WholeBodyRobotSe
                                                           const std::array<int, kNj>& can_index)
     : setup_(setup),
       can_index_(can_index),
-      wbc_(std::make_unique<Wbc>(setup.controller)),
+      wbc_(std::make_unique<Wbc>(BalanceConfig(setup))),
       estimator_(std::make_unique<Estimator>(setup.estimator)),
       output_(std::make_unique<output::JointSetpointStage<Model>>(setup.joint_output, setup.controller.dt)),
       data_(std::make_unique<model::Data<Model, double>>()) {
@@ -45,6 +71,9 @@ WholeBodyRobotController<Model>::WholeBodyRobotController(const WholeBodyRobotSe
   task_torso_ = wbc_->FindTask("torso");
   task_posture_ = wbc_->FindTask("posture");
   task_split_ = wbc_->FindTask("split");
+  task_linear_momentum_ = wbc_->FindTask("linear_momentum");
+  task_angular_momentum_ = wbc_->FindTask("angular_momentum");
+  dcm_balance_ = setup_.dcm_balance && task_linear_momentum_ >= 0;
   if (!wbc_->ConfigOk()) {
     config_error_ = wbc_->ConfigError();
   } else if (!output_->configured()) {
@@ -147,6 +176,31 @@ bool WholeBodyRobotController<Model>::UpdateBase(const RobotInput& input) {
 }
 
 template <class Model>
+void WholeBodyRobotController<Model>::MeasureForStand() {
+  // CoM, its velocity and the angular momentum about it from the centroidal
+  // momentum h_G = A v = [m v_com; k].
+  model::JacobianMatrix<Model, double> A;
+  Eigen::Vector3d com;
+  model::CentroidalMomentumMatrix(*data_, q_, A, com);
+  const model::Vector6<double> h = A * v_;
+  behaviour::StandMeasurement& m = stand_measured_;
+  m.p_WCom = com;
+  m.v_WCom = h.template head<3>() / Model::kTotalMass;
+  m.k_WCom = h.template tail<3>();
+  const int soles[2] = {left_sole_, right_sole_};
+  for (int s = 0; s < 2; ++s) {
+    Eigen::Matrix3d R;
+    Eigen::Vector3d p;
+    model::FramePose(*data_, soles[s], R, p);
+    m.sole[static_cast<std::size_t>(s)].p_W = p;
+    m.sole[static_cast<std::size_t>(s)].q_W = Eigen::Quaterniond(R);
+    // The controller's own last normal forces: the sole sensors' frames and
+    // signs are the robot configuration's business, not this balance loop's.
+    m.sole_force_z_N[static_cast<std::size_t>(s)] = wbc_->outputs().wrench_W[static_cast<std::size_t>(s)](2);
+  }
+}
+
+template <class Model>
 void WholeBodyRobotController<Model>::StartReferences() {
   model::ForwardKinematics(*data_, q_);
   Eigen::Matrix3d R_l, R_r;
@@ -154,7 +208,9 @@ void WholeBodyRobotController<Model>::StartReferences() {
   model::FramePose(*data_, left_sole_, R_l, p_l);
   model::FramePose(*data_, right_sole_, R_r, p_r);
   const Eigen::Vector3d com = model::CenterOfMass(*data_);
-  com_target_ = Eigen::Vector3d(0.5 * (p_l.x() + p_r.x()), 0.5 * (p_l.y() + p_r.y()), com.z());
+  p_W_left_sole_ = p_l;
+  p_W_right_sole_ = p_r;
+  com_height_ = com.z();
   if (task_torso_ >= 0) {
     const int frame = wbc_->config().tasks[static_cast<std::size_t>(task_torso_)].frame;
     Eigen::Matrix3d R_WT;
@@ -162,12 +218,43 @@ void WholeBodyRobotController<Model>::StartReferences() {
     model::FramePose(*data_, frame, R_WT, p_WT);
     R_torso_ = YawOnly(R_WT);
   }
+  if (dcm_balance_) {
+    MeasureForStand();
+    behaviour::StandConfig config = setup_.stand;
+    config.mass_kg = Model::kTotalMass;
+    config.com_height_m = com.z() - 0.5 * (p_l.z() + p_r.z());
+    config.com_offset_integrator = false;  // needs the measured CoP (sole sensors), not wired yet
+    if (!stand_.Start(stand_measured_, config, 0)) dcm_balance_ = false;
+  }
 }
 
 template <class Model>
 void WholeBodyRobotController<Model>::SetReferences() {
-  const Eigen::Vector3d com_d = com_target_ + Eigen::Vector3d(com_offset_.x(), com_offset_.y(), 0.0);
+  // The balance point lies between the soles where the weight split puts it:
+  // a CoM over the point that divides the feet in the ratio of the split is
+  // what lets the feet carry that split with their CoPs inside the soles.
+  const double f = setup_.support_fraction_left;
+  const Eigen::Vector3d between = f * p_W_left_sole_ + (1.0 - f) * p_W_right_sole_;
+  const Eigen::Vector3d com_d(between.x() + com_offset_.x(), between.y() + com_offset_.y(), com_height_);
   wbc_->SetComReference(task_com_, com_d);
+  if (dcm_balance_) {
+    MeasureForStand();
+    // The weight split (and a scenario's offset) moves the balance point off
+    // the middle of the feet. The DCM law is invariant to a horizontal
+    // translation, so the behaviour is shown the CoM shifted by the opposite
+    // amount instead of being given a second reference.
+    const Eigen::Vector3d shift(com_d.x() - 0.5 * (p_W_left_sole_.x() + p_W_right_sole_.x()),
+                                com_d.y() - 0.5 * (p_W_left_sole_.y() + p_W_right_sole_.y()), 0.0);
+    stand_measured_.p_WCom -= shift;
+    if (stand_.Tick(stand_measured_, setup_.controller.dt, stand_refs_) && stand_refs_.valid) {
+      // Hopkins (19): the DCM tracker's linear momentum rate.
+      wbc_->SetMomentumReference(task_linear_momentum_, Model::kTotalMass * stand_measured_.v_WCom,
+                                 stand_refs_.momentum.l_dot_W);
+      if (task_angular_momentum_ >= 0) {
+        wbc_->SetMomentumReference(task_angular_momentum_, Eigen::Vector3d::Zero(), stand_refs_.momentum.k_dot_W);
+      }
+    }
+  }
   if (task_torso_ >= 0) {
     wbc_->SetFrameReference(task_torso_, R_torso_, Eigen::Vector3d::Zero());
   }

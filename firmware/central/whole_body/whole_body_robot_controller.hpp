@@ -29,6 +29,7 @@
 #include <memory>
 #include <vector>
 
+#include "control/behaviour/stand_behaviour.hpp"
 #include "control/estimation/floating_base_estimator.hpp"
 #include "control/output/joint_setpoints.hpp"
 #include "control/wbc/whole_body_controller.hpp"
@@ -47,6 +48,12 @@ struct WholeBodyRobotSetup {
   bool use_input_base = false;
   /// Share of the weight on the left foot the weight-distribution task asks for.
   double support_fraction_left = 0.5;
+  /// Balance by the time-varying DCM (Hopkins II-B, IV-A.1: control/behaviour
+  /// StandBehaviour + control/dcm tracker) through the momentum-rate tasks
+  /// named "linear_momentum" and "angular_momentum"; the "com" task then
+  /// only holds the height. Off: the "com" task's PD alone balances.
+  bool dcm_balance = true;
+  behaviour::StandConfig stand{};
 };
 
 struct WholeBodyRobotStatistics {
@@ -88,6 +95,9 @@ class WholeBodyRobotController final : public RobotController {
   const Estimator& BaseEstimator() const { return *estimator_; }
   /// The q, v the last QP tick used.
   const model::ConfigVector<Model, double>& LastConfiguration() const { return q_; }
+  /// The balance references of the last tick (valid only with dcm_balance).
+  const behaviour::StandReferences& StandRefs() const { return stand_refs_; }
+  bool DcmBalance() const { return dcm_balance_; }
 
  private:
   bool ReadJoints(const RobotInput& input);
@@ -104,13 +114,20 @@ class WholeBodyRobotController final : public RobotController {
   std::unique_ptr<output::JointSetpointStage<Model>> output_;
   std::unique_ptr<model::Data<Model, double>> data_;
   int task_com_ = -1, task_torso_ = -1, task_posture_ = -1, task_split_ = -1;
+  int task_linear_momentum_ = -1, task_angular_momentum_ = -1;
+  bool dcm_balance_ = false;
+  behaviour::StandBehaviour stand_;
+  behaviour::StandReferences stand_refs_{};
+  behaviour::StandMeasurement stand_measured_{};
+  void MeasureForStand();
   int left_sole_ = -1, right_sole_ = -1;
   JointVector q_j_ = JointVector::Zero(), qd_j_ = JointVector::Zero();
   std::array<bool, kNj> faulted_{};
   model::ConfigVector<Model, double> q_ = model::ConfigVector<Model, double>::Zero();
   model::TangentVector<Model, double> v_ = model::TangentVector<Model, double>::Zero();
   bool started_ = false;
-  Eigen::Vector3d com_target_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d p_W_left_sole_ = Eigen::Vector3d::Zero(), p_W_right_sole_ = Eigen::Vector3d::Zero();
+  double com_height_ = 0.0;
   Eigen::Vector2d com_offset_ = Eigen::Vector2d::Zero();
   Eigen::Matrix3d R_torso_ = Eigen::Matrix3d::Identity();
   std::array<hal::JointCommand, kNj> model_commands_{};

@@ -174,6 +174,42 @@ TEST(WholeBodyRobotController, StandingTorquesHoldTheRobotUp) {
   EXPECT_NEAR(l_knee, r_knee, 0.05 * std::abs(l_knee));
 }
 
+// With the momentum-rate tasks present the DCM balance takes over the
+// horizontal CoM rows: a standing robot at rest still gets the gravity
+// torques, the balance references are valid and the DCM sits over the feet.
+TEST(WholeBodyRobotController, DcmBalanceStandsAtRest) {
+  auto setup = StandSetup();
+  whole_body::ControllerConfig& c = setup.controller;
+  whole_body::TaskConfig& lin = c.tasks[static_cast<size_t>(c.num_tasks++)];
+  CopyName(lin.name, "linear_momentum");
+  lin.type = whole_body::TaskType::kLinearMomentumRate;
+  lin.weight = 0.03;
+  lin.enabled = false;  // the pipeline enables it
+  whole_body::TaskConfig& ang = c.tasks[static_cast<size_t>(c.num_tasks++)];
+  CopyName(ang.name, "angular_momentum");
+  ang.type = whole_body::TaskType::kAngularMomentumRate;
+  ang.weight = 1e-3;
+  ang.kd.fill(1.0);
+  Controller controller(setup, IdentityOrder());
+  ASSERT_TRUE(controller.ConfigOk()) << controller.ConfigError();
+  EXPECT_TRUE(controller.DcmBalance());
+  StandingInput in(setup);
+  std::vector<hal::JointCommand> commands(kNj);
+  for (int i = 0; i < 20; ++i) controller.Compute(in.input, commands);
+  const auto& out = controller.LastOutputs();
+  ASSERT_EQ(out.status, whole_body::SolveStatus::kOk) << whole_body::ToString(out.status);
+  const double weight = Model::kTotalMass * 9.81;
+  EXPECT_NEAR(out.wrench_W[0](2) + out.wrench_W[1](2), weight, 1e-2 * weight);
+  ASSERT_TRUE(controller.StandRefs().valid);
+  // At rest the DCM equals the CoM, and the law asks for no horizontal momentum change beyond
+  // what the CoM's offset from the middle of the feet calls for.
+  const auto& m = controller.StandRefs().momentum;
+  EXPECT_LT(std::abs(m.l_dot_W.y()), 0.5 * weight);
+  EXPECT_TRUE(AllFinite(commands));
+  // Without the tasks, no DCM balance.
+  EXPECT_FALSE(Controller(StandSetup(), IdentityOrder()).DcmBalance());
+}
+
 TEST(WholeBodyRobotController, FaultedJointIsDampedTheOthersGoOn) {
   const auto setup = StandSetup();
   Controller controller(setup, IdentityOrder());

@@ -1,0 +1,125 @@
+// The whole-body pipeline (estimator -> whole-body QP with the DCM balance ->
+// joint setpoints) in the simulator's seam, on the default robot with every
+// joint board and the central firmware in the loop:
+//  - stands 10 s on flat ground, every QP tick solved, the CoM still;
+//  - a scenario's keyframes reach it: the weight shift moves the CoM toward
+//    the loaded foot and back, without a QP failure;
+//  - two runs are byte-identical;
+//  - a bad controller file stops before the run with the file named.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "firmware/protocol/can_config_yaml.hpp"
+#include "host_sim/whole_body_factory.hpp"
+
+namespace wbc::sim {
+namespace {
+
+const std::string kSource = WBC_SOURCE_DIR;
+const std::string kRobotDir = kSource + "/boards/default_robot/";
+
+struct Inputs {
+  Inputs() {
+    model = LoadRobotModel(kRobotDir + "default_robot.urdf", kRobotDir + "robot.yaml");
+    std::string error;
+    EXPECT_TRUE(protocol::LoadCanConfig(kRobotDir + "robot.yaml", can, error)) << error;
+    settings = LoadSimSettings(kRobotDir + "robot.yaml");
+  }
+  codegen::RobotModel model;
+  protocol::CanConfig can;
+  SimSettings settings;
+};
+
+const Inputs& Shared() {
+  static const Inputs inputs;
+  return inputs;
+}
+
+Scenario Named(const std::string& name, double duration) {
+  Scenario s = LoadScenario(kSource + "/host_sim/scenarios/" + name + ".yaml");
+  s.duration_s = duration;
+  return s;
+}
+
+double Statistic(const SimulationSummary& s, const std::string& name) {
+  for (const auto& [k, v] : s.controller_statistics) {
+    if (k == name) return v;
+  }
+  ADD_FAILURE() << "no statistic " << name;
+  return -1;
+}
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+TEST(SimWholeBody, StandsTenSeconds) {
+  const Inputs& in = Shared();
+  SimulationOptions options;
+  UseWholeBodyController(options, kRobotDir + "controller.yaml");
+  Simulation sim(in.model, in.can, in.settings, Named("stand", 10.0), options);
+  sim.Run();
+  const SimulationSummary& s = sim.Finish();
+  EXPECT_FALSE(s.fell) << "fell at " << s.fall_time_s << " s: " << s.fall_reason;
+  EXPECT_EQ(s.central_cycles, 10000u);
+  EXPECT_EQ(Statistic(s, "qp_failures"), 0.0);
+  EXPECT_LE(Statistic(s, "waiting_ticks"), 5.0);  // until every joint has reported
+  EXPECT_LT(s.com_error_max_m, 0.01);
+  std::printf("whole-body stand 10 s: CoM error max %.4f m rms %.4f m, CoP-CoM max %.4f m\n", s.com_error_max_m,
+              s.com_error_rms_m, s.cop_error_max_m);
+}
+
+TEST(SimWholeBody, KeyframesShiftTheWeight) {
+  const Inputs& in = Shared();
+  SimulationOptions options;
+  UseWholeBodyController(options, kRobotDir + "controller.yaml");
+  // weight_shift.yaml: 80 % on the left foot from 1 s (ramped), back to 50 % from 4 s.
+  Simulation sim(in.model, in.can, in.settings, Named("weight_shift", 7.0), options);
+  sim.Run();
+  const SimulationSummary& s = sim.Finish();
+  EXPECT_FALSE(s.fell) << "fell at " << s.fall_time_s << " s: " << s.fall_reason;
+  EXPECT_EQ(Statistic(s, "qp_failures"), 0.0);
+  // The feet are 0.2 m apart: 80 % on the left puts the CoM 0.06 m toward it.
+  EXPECT_GT(s.com_error_max_m, 0.04);
+  EXPECT_LT(s.com_error_max_m, 0.08);
+}
+
+TEST(SimWholeBody, RunsAreByteIdentical) {
+  const Inputs& in = Shared();
+  const std::string root = ::testing::TempDir() + "/wbc_sim_whole_body_determinism";
+  std::string logs[2];
+  for (int run = 0; run < 2; ++run) {
+    const std::string dir = root + "/" + std::to_string(run);
+    std::filesystem::create_directories(dir);
+    SimulationOptions options;
+    options.out_dir = dir;
+    UseWholeBodyController(options, kRobotDir + "controller.yaml");
+    Simulation sim(in.model, in.can, in.settings, Named("push", 2.5), options);
+    sim.Run();
+    sim.Finish();
+    logs[run] = ReadFile(dir + "/log.csv") + ReadFile(dir + "/summary.json");
+  }
+  ASSERT_GT(logs[0].size(), 1000u);
+  EXPECT_TRUE(logs[0] == logs[1]);
+}
+
+TEST(SimWholeBody, BadControllerFileNamesTheFile) {
+  const std::string path = ::testing::TempDir() + "/bad_controller.yaml";
+  std::ofstream(path) << "controller:\n  formulation: sideways\n";
+  SimulationOptions options;
+  try {
+    UseWholeBodyController(options, path);
+    FAIL() << "accepted a bad controller file";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace wbc::sim
