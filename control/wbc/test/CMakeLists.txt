@@ -34,7 +34,7 @@ if(WBC_HOST_TOOLS)  # wbc-codegen is defined later (codegen/), resolved at gener
     if(TARGET wbc_robot_${robot}_test)
       target_include_directories(wbc_robot_${robot}_test PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated")
       target_compile_definitions(wbc_robot_${robot}_test PRIVATE
-        WBC_ROBOT_HEADER="${robot}/${robot}_model.hpp" WBC_ROBOT_NAMESPACE=${robot})
+        WBC_ROBOT_HEADER="${robot}/${robot}_model.hpp" WBC_ROBOT_NAMESPACE=${robot} WBC_ROBOT_SUITE=wbc_robot_${robot})
     endif()
   endforeach()
 endif()

@@ -80,7 +80,7 @@ TickTrace Ticks(Controller& ctrl, int warmup, int counted, bool switch_contact) 
   return r;
 }
 
-TEST(WbcRealTime, FullTickAllocatesNothingAndRepeatsBitForBit) {
+TEST(wbc_realtime, FullTickAllocatesNothingAndRepeatsBitForBit) {
   for (Priorities p : {Priorities::kWeighted, Priorities::kStrict}) {
     for (Formulation f : {Formulation::kFull, Formulation::kReduced}) {
       for (ContactModel cm : {ContactModel::kSurface, ContactModel::kPoints, ContactModel::kPyramid}) {
@@ -132,7 +132,7 @@ std::size_t MeasureStack(Controller& ctrl) {
   return kStackSize - untouched;
 }
 
-TEST(WbcRealTime, MeasuredFootprintAndStackDepth) {
+TEST(wbc_realtime, MeasuredFootprintAndStackDepth) {
   const auto fp = Controller::MeasureFootprint();
   std::printf("controller footprint (default robot, 2 contacts): total %zu B; qp problem %zu, workspace %zu, "
               "solution %zu, model data %zu, model terms %zu, row scratch %zu\n",

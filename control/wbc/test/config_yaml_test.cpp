@@ -14,7 +14,7 @@ namespace {
 
 using Model = wbc::robots::default_robot::Model;
 
-TEST(WbcConfigYaml, DefaultRobotControllerYamlLoadsAndStands) {
+TEST(wbc_config_yaml, DefaultRobotControllerYamlLoadsAndStands) {
   ControllerConfig cfg;
   std::string error;
   const std::string path = std::string(WBC_SOURCE_DIR) + "/boards/default_robot/controller.yaml";
@@ -45,7 +45,7 @@ std::string Parse(const std::string& text) {
   return error;
 }
 
-TEST(WbcConfigYaml, ErrorsNameFileKeyAndProblem) {
+TEST(wbc_config_yaml, ErrorsNameFileKeyAndProblem) {
   EXPECT_EQ(Parse("other: 1\n"), "bad.yaml: controller: missing top-level section");
   EXPECT_EQ(Parse("controller:\n  formulation: fast\n"),
             "bad.yaml: controller.formulation: unknown value 'fast' (one of: full, reduced)");

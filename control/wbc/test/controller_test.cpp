@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "boards/default_robot/generated/default_robot_model.hpp"
@@ -99,9 +100,15 @@ struct Case {
   Formulation formulation;
 };
 
-class Standing : public ::testing::TestWithParam<Case> {};
+std::string CaseName(const ::testing::TestParamInfo<Case>& param_info) {
+  const char* models[] = {"surface", "points", "pyramid"};
+  return std::string(models[static_cast<int>(param_info.param.model)]) +
+         (param_info.param.formulation == Formulation::kFull ? "_full" : "_reduced");
+}
 
-TEST_P(Standing, DoubleSupportAtRestIsGravityCompensationWithTheAskedSplit) {
+class wbc_standing : public ::testing::TestWithParam<Case> {};
+
+TEST_P(wbc_standing, DoubleSupportAtRestIsGravityCompensationWithTheAskedSplit) {
   const Case c = GetParam();
   auto ctrl = std::make_unique<Controller>(DefaultConfig(c.model, c.formulation));
   ASSERT_TRUE(ctrl->ConfigOk()) << ctrl->ConfigError();
@@ -142,10 +149,11 @@ TEST_P(Standing, DoubleSupportAtRestIsGravityCompensationWithTheAskedSplit) {
 }
 
 INSTANTIATE_TEST_SUITE_P(
-    AllModels, Standing,
+    wbc_standing, wbc_standing,
     ::testing::Values(Case{ContactModel::kSurface, Formulation::kFull}, Case{ContactModel::kSurface, Formulation::kReduced},
                       Case{ContactModel::kPoints, Formulation::kFull}, Case{ContactModel::kPoints, Formulation::kReduced},
-                      Case{ContactModel::kPyramid, Formulation::kFull}, Case{ContactModel::kPyramid, Formulation::kReduced}));
+                      Case{ContactModel::kPyramid, Formulation::kFull}, Case{ContactModel::kPyramid, Formulation::kReduced}),
+    CaseName);
 
 }  // namespace
 }  // namespace wbc::whole_body
@@ -153,7 +161,7 @@ INSTANTIATE_TEST_SUITE_P(
 namespace wbc::whole_body {
 namespace {
 
-TEST(WbcController, BothFormulationsGiveTheSameTorquesAndForces) {
+TEST(wbc_controller, BothFormulationsGiveTheSameTorquesAndForces) {
   for (ContactModel cm : {ContactModel::kSurface, ContactModel::kPoints, ContactModel::kPyramid}) {
     auto full = std::make_unique<Controller>(DefaultConfig(cm, Formulation::kFull));
     auto reduced = std::make_unique<Controller>(DefaultConfig(cm, Formulation::kReduced));
@@ -182,7 +190,7 @@ TEST(WbcController, BothFormulationsGiveTheSameTorquesAndForces) {
   }
 }
 
-TEST(WbcController, SingleSupportCarriesTheRobotOnOneFoot) {
+TEST(wbc_controller, SingleSupportCarriesTheRobotOnOneFoot) {
   for (Formulation f : {Formulation::kFull, Formulation::kReduced}) {
     ControllerConfig cfg = DefaultConfig(ContactModel::kSurface, f);
     cfg.contacts[0].ramp_time = 0.0;  // immediate take-off
@@ -212,7 +220,7 @@ TEST(WbcController, SingleSupportCarriesTheRobotOnOneFoot) {
   }
 }
 
-TEST(WbcController, WeightShiftFollowsTheAskedDistribution) {
+TEST(wbc_controller, WeightShiftFollowsTheAskedDistribution) {
   auto ctrl = std::make_unique<Controller>(DefaultConfig(ContactModel::kPoints, Formulation::kReduced));
   const auto ids = testing::FindStandingTasks(*ctrl);
   ctrl->SetTaskWeight(ids.split, 1.0);
@@ -228,7 +236,7 @@ TEST(WbcController, WeightShiftFollowsTheAskedDistribution) {
   }
 }
 
-TEST(WbcController, HandReachesItsTargetWhileStanding) {
+TEST(wbc_controller, HandReachesItsTargetWhileStanding) {
   for (Formulation f : {Formulation::kFull, Formulation::kReduced}) {
     ControllerConfig cfg = DefaultConfig(ContactModel::kSurface, f);
     // The right arm's posture rows nearly off: the hand task owns the arm.
@@ -265,7 +273,7 @@ TEST(WbcController, HandReachesItsTargetWhileStanding) {
   }
 }
 
-TEST(WbcController, ContactReleaseAndCreationRampTheForceWithoutAJump) {
+TEST(wbc_controller, ContactReleaseAndCreationRampTheForceWithoutAJump) {
   for (ContactModel cm : {ContactModel::kSurface, ContactModel::kPyramid}) {
     ControllerConfig cfg = DefaultConfig(cm, Formulation::kFull);
     cfg.contacts[0].ramp_time = 0.1;
@@ -297,7 +305,7 @@ TEST(WbcController, ContactReleaseAndCreationRampTheForceWithoutAJump) {
   }
 }
 
-TEST(WbcController, NanStateGivesTheSafeOutputAndNeverNan) {
+TEST(wbc_controller, NanStateGivesTheSafeOutputAndNeverNan) {
   auto ctrl = std::make_unique<Controller>(DefaultConfig(ContactModel::kSurface, Formulation::kFull));
   auto q = StandingQ();
   ctrl->SetState(q, model::TangentVector<Model, double>::Zero());
@@ -328,7 +336,7 @@ TEST(WbcController, NanStateGivesTheSafeOutputAndNeverNan) {
   EXPECT_FALSE(ctrl->outputs().safe_output);
 }
 
-TEST(WbcController, FailedSolveGivesTheSafeOutput) {
+TEST(wbc_controller, FailedSolveGivesTheSafeOutput) {
   ControllerConfig cfg = DefaultConfig(ContactModel::kSurface, Formulation::kFull);
   const auto q = StandingQ();
   // Infeasible: both feet must push 1500 N down while the torques are ~0.
@@ -356,7 +364,7 @@ TEST(WbcController, FailedSolveGivesTheSafeOutput) {
   EXPECT_EQ(ctrl4->Solve().status, SolveStatus::kOk);
 }
 
-TEST(WbcController, RefusesBadConfigurations) {
+TEST(wbc_controller, RefusesBadConfigurations) {
   ControllerConfig cfg = DefaultConfig(ContactModel::kSurface, Formulation::kFull);
   cfg.tasks[0].level = kMaxLevels;
   Controller a(cfg);

@@ -72,7 +72,7 @@ Experiment RunExperiment(Priorities priorities, StrictMode mode, int hand_level,
   return e;
 }
 
-TEST(WbcHierarchy, SwappingStrictPrioritiesSwapsWhichTaskIsMet) {
+TEST(wbc_hierarchy, SwappingStrictPrioritiesSwapsWhichTaskIsMet) {
   for (Formulation f : {Formulation::kFull, Formulation::kReduced}) {
     for (StrictMode mode : {StrictMode::kEquality, StrictMode::kSlackBound}) {
       const Experiment hand_first = RunExperiment(Priorities::kStrict, mode, 0, 1, f);
@@ -89,7 +89,7 @@ TEST(WbcHierarchy, SwappingStrictPrioritiesSwapsWhichTaskIsMet) {
   }
 }
 
-TEST(WbcHierarchy, WeightedPrioritiesMeetNeitherConflictingTaskExactly) {
+TEST(wbc_hierarchy, WeightedPrioritiesMeetNeitherConflictingTaskExactly) {
   // Equal weights in one QP: a compromise (LQP 3.1.2, "close to but not
   // equivalent to" the hierarchy).
   const Experiment w = RunExperiment(Priorities::kWeighted, StrictMode::kEquality, 0, 0, Formulation::kFull);

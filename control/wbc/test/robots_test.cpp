@@ -61,7 +61,7 @@ model::ConfigVector<Model, double> Stance() {
   return testing::StandingConfiguration<Model>(Model::kFrame_l_sole, Model::kFrame_r_sole, joints);
 }
 
-TEST(WbcRobot, StandsInDoubleSupportWithGravityCompensation) {
+TEST(WBC_ROBOT_SUITE, StandsInDoubleSupportWithGravityCompensation) {
   const auto q = Stance();
   const model::TangentVector<Model, double> v = model::TangentVector<Model, double>::Zero();
   static model::Data<Model, double> d;
@@ -118,7 +118,7 @@ TEST(WbcRobot, StandsInDoubleSupportWithGravityCompensation) {
   }
 }
 
-TEST(WbcRobot, BothFormulationsAgree) {
+TEST(WBC_ROBOT_SUITE, BothFormulationsAgree) {
   const auto q = Stance();
   model::TangentVector<Model, double> v = model::TangentVector<Model, double>::Zero();
   for (int i = 0; i < Model::kNv; ++i) v(i) = 0.03 * std::cos(0.5 + i);
