@@ -382,3 +382,90 @@ TEST(wbc_controller, RefusesBadConfigurations) {
 
 }  // namespace
 }  // namespace wbc::whole_body
+
+namespace wbc::whole_body {
+namespace {
+
+TEST(wbc_tasks, CopTaskMovesEachFootsCentreOfPressure) {
+  for (Formulation f : {Formulation::kFull, Formulation::kReduced}) {
+    auto ctrl = std::make_unique<Controller>(DefaultConfig(ContactModel::kPoints, f));
+    const auto ids = testing::FindStandingTasks(*ctrl);
+    ctrl->SetTaskEnabled(ids.l_cop, true);
+    ctrl->SetTaskEnabled(ids.r_cop, true);
+    ctrl->SetTaskWeight(ids.l_cop, 1.0);
+    ctrl->SetTaskWeight(ids.r_cop, 1.0);
+    ctrl->SetCopReference(ids.l_cop, Eigen::Vector2d(0.04, 0.01));
+    ctrl->SetCopReference(ids.r_cop, Eigen::Vector2d(0.04, -0.01));
+    ctrl->SetState(StandingQ(), model::TangentVector<Model, double>::Zero());
+    const auto& o = ctrl->Solve();
+    ASSERT_EQ(o.status, SolveStatus::kOk);
+    // Feng III-A.2: p = [-My/Fz, Mx/Fz]; the body accelerates to allow it.
+    EXPECT_NEAR(o.cop[0].x(), 0.04, 2e-3);
+    EXPECT_NEAR(o.cop[0].y(), 0.01, 2e-3);
+    EXPECT_NEAR(o.cop[1].x(), 0.04, 2e-3);
+    EXPECT_NEAR(o.cop[1].y(), -0.01, 2e-3);
+  }
+}
+
+TEST(wbc_tasks, RowsOfFrameMomentumAndFreeAxisTasks) {
+  auto ctrl = std::make_unique<Controller>(DefaultConfig(ContactModel::kSurface, Formulation::kFull));
+  const auto q = StandingQ();
+  model::TangentVector<Model, double> v = model::TangentVector<Model, double>::Zero();
+  for (int i = 0; i < kNv; ++i) v(i) = 0.1 * std::cos(0.3 * i);
+  ctrl->SetState(q, v);
+  ASSERT_EQ(ctrl->Solve().status, SolveStatus::kOk);
+  const auto& terms = ctrl->terms();
+  TaskContext<Model, 2, Controller::kSlots> ctx;
+  ctx.terms = &terms;
+  ctx.q = &q;
+  ctx.v = &v;
+  Controller::JointVector tau_prev = Controller::JointVector::Zero();
+  ctx.tau_previous = &tau_prev;
+  Eigen::Matrix<double, Controller::kMaxZ, Controller::kMaxZ> rows;
+  Eigen::Matrix<double, Controller::kMaxZ, 1> b;
+  bool touches_tau = false;
+  // Orientation with a free axis (Feng V-B.2): two rows, both normal to the axis.
+  TaskConfig t = testing::MakeTask("o", TaskType::kFrameOrientation, 1.0, 30.0, 10.0);
+  t.frame = Model::kFrame_torso;
+  t.free_axis = true;
+  t.free_axis_D = {0.0, 0.0, 1.0};
+  TaskReference<Model> ref;
+  ref.R_WD = Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  const int torso_slot = 2;  // contacts 0, 1, then the torso task's frame
+  ASSERT_EQ(terms.frames[torso_slot].frame, Model::kFrame_torso);
+  ASSERT_EQ(BuildTaskRows(t, ref, ctx, torso_slot, rows, b, touches_tau), 2);
+  const Eigen::Vector3d axis = ref.R_WD.col(2);
+  const auto J_ang = terms.frames[torso_slot].J.bottomRows<3>();
+  for (int r = 0; r < 2; ++r) {
+    // Each row is n' J_ang with n normal to the free axis.
+    const Eigen::Vector3d n = J_ang.transpose().colPivHouseholderQr().solve(rows.row(r).head(kNv).transpose());
+    EXPECT_NEAR(n.dot(axis), 0.0, 1e-9);
+    EXPECT_NEAR(n.norm(), 1.0, 1e-9);
+  }
+  // Without the free axis and with axes x, z only: two rows, J's angular x and z.
+  t.free_axis = false;
+  t.axes = {false, false, false, true, false, true};
+  ASSERT_EQ(BuildTaskRows(t, ref, ctx, torso_slot, rows, b, touches_tau), 2);
+  EXPECT_EQ(rows.row(0).head(kNv), terms.frames[torso_slot].J.row(3));
+  EXPECT_EQ(rows.row(1).head(kNv), terms.frames[torso_slot].J.row(5));
+  // Angular momentum rate (Hopkins (19)): rows A_ang, b = ḣ_d + kd (h_d - h) - Ȧv.
+  TaskConfig m = testing::MakeTask("m", TaskType::kAngularMomentumRate, 1.0, 0.0, 2.0);
+  TaskReference<Model> mref;
+  mref.acceleration.tail<3>() = Eigen::Vector3d(0.1, 0.2, 0.3);
+  ASSERT_EQ(BuildTaskRows(m, mref, ctx, -1, rows, b, touches_tau), 3);
+  for (int a = 0; a < 3; ++a) {
+    EXPECT_EQ(rows.row(a).head(kNv), terms.A.row(3 + a));
+    EXPECT_NEAR(b(a), mref.acceleration(3 + a) - 2.0 * terms.momentum(3 + a) - terms.A_dot_v(3 + a), 1e-12);
+  }
+  EXPECT_FALSE(touches_tau);
+  // Torque change (Feng III-A.5): identity on τ, b = τ_prev.
+  tau_prev.setConstant(1.5);
+  TaskConfig dt = testing::MakeTask("dt", TaskType::kTorqueChange, 1.0);
+  ASSERT_EQ(BuildTaskRows(dt, mref, ctx, -1, rows, b, touches_tau), kNj);
+  EXPECT_TRUE(touches_tau);
+  EXPECT_EQ(rows(3, kNv + 3), 1.0);
+  EXPECT_EQ(b(3), 1.5);
+}
+
+}  // namespace
+}  // namespace wbc::whole_body
