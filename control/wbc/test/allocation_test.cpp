@@ -151,8 +151,14 @@ TEST(wbc_realtime, MeasuredFootprintAndStackDepth) {
   }
   std::printf("tick stack depth, worst over formulations/contact models/priorities: %zu B "
               "(thread start-up included)\n", worst);
-  // Nothing big on the stack: no matrix-sized temporaries (one 98 x 98 matrix is 75 KiB).
+  // Nothing big on the stack: no matrix-sized temporaries (one 98 x 98 matrix
+  // is 75 KiB). Sanitizer builds (-O1, redzones) have larger frames (42 KiB
+  // measured): the bound there only catches such a temporary.
+#if defined(__SANITIZE_ADDRESS__)
+  EXPECT_LT(worst, 64u * 1024u);
+#else
   EXPECT_LT(worst, 16u * 1024u);
+#endif
 }
 
 }  // namespace
