@@ -3,8 +3,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
+
+#include "control/config/text_file.hpp"
 
 namespace wbc::behaviour {
 
@@ -157,18 +157,9 @@ bool ParseFootstepPlan(const std::string& yaml_text, FootstepPlan& plan, std::st
 }
 
 bool LoadFootstepPlan(const std::string& path, FootstepPlan& plan, std::string& error) {
-  std::ifstream in(path);
-  if (!in) {
-    error = path + ": cannot open";
-    return false;
-  }
-  std::stringstream text;
-  text << in.rdbuf();
-  if (!ParseFootstepPlan(text.str(), plan, error)) {
-    error = path + ": " + error;
-    return false;
-  }
-  return true;
+  return wbc::config::ParseTextFile(path, error, [&](const std::string& text, std::string& e) {
+    return ParseFootstepPlan(text, plan, e);
+  });
 }
 
 }  // namespace wbc::behaviour

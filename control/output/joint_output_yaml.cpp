@@ -2,9 +2,9 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <fstream>
-#include <sstream>
 #include <vector>
+
+#include "control/config/text_file.hpp"
 
 namespace wbc::output {
 
@@ -134,18 +134,9 @@ bool ParseJointOutputYaml(const std::string& yaml_text, const std::string& secti
 bool LoadJointOutputYaml(const std::string& path, const std::string& section,
                          std::span<const char* const> joint_names, std::span<JointOutputConfig> table,
                          std::string& error) {
-  std::ifstream in(path);
-  if (!in) {
-    error = path + ": cannot open";
-    return false;
-  }
-  std::stringstream text;
-  text << in.rdbuf();
-  if (!ParseJointOutputYaml(text.str(), section, joint_names, table, error)) {
-    error = path + ": " + error;
-    return false;
-  }
-  return true;
+  return wbc::config::ParseTextFile(path, error, [&](const std::string& text, std::string& e) {
+    return ParseJointOutputYaml(text, section, joint_names, table, e);
+  });
 }
 
 }  // namespace wbc::output

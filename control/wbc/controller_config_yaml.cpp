@@ -4,8 +4,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cstdio>
-#include <fstream>
-#include <sstream>
+
+#include "control/config/text_file.hpp"
 
 namespace wbc::whole_body {
 namespace {
@@ -330,14 +330,10 @@ bool ParseControllerConfig(const std::string& yaml_text, const std::string& file
 
 bool LoadControllerConfig(const std::string& path, const ModelNames& names, ControllerConfig& config,
                           std::string& error) {
-  std::ifstream in(path);
-  if (!in) {
-    error = path + ": cannot open";
-    return false;
-  }
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return ParseControllerConfig(buffer.str(), path, names, config, error);
+  // The parser names the file itself (with the line), so only reading is shared.
+  std::string text;
+  if (!wbc::config::ReadTextFile(path, text, error)) return false;
+  return ParseControllerConfig(text, path, names, config, error);
 }
 
 }  // namespace wbc::whole_body

@@ -2,8 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <fstream>
-#include <sstream>
+#include "control/config/text_file.hpp"
 
 namespace wbc::protocol {
 
@@ -97,18 +96,9 @@ bool ParseCanConfig(const std::string& yaml_text, CanConfig& config, std::string
 }
 
 bool LoadCanConfig(const std::string& path, CanConfig& config, std::string& error) {
-  std::ifstream in(path);
-  if (!in) {
-    error = path + ": cannot open";
-    return false;
-  }
-  std::stringstream text;
-  text << in.rdbuf();
-  if (!ParseCanConfig(text.str(), config, error)) {
-    error = path + ": " + error;
-    return false;
-  }
-  return true;
+  return wbc::config::ParseTextFile(path, error, [&](const std::string& text, std::string& e) {
+    return ParseCanConfig(text, config, e);
+  });
 }
 
 }  // namespace wbc::protocol

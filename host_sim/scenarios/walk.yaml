@@ -2,8 +2,8 @@
 # footstep planner in the seam; the interim posture-hold controller cannot
 # step. The footstep plan is read, and the run stands in place.
 name: walk
-description: walk a footstep plan (placeholder: the walking controller is not yet connected to the whole-body QP)
-placeholder: the step behaviour (control/behaviour) is not yet connected to the whole-body QP in the central pipeline; the robot stands while the plan is ignored
+description: "walk a footstep plan (placeholder: the walking controller is not yet connected to the whole-body QP)"
+placeholder: "the step behaviour (control/behaviour) is not yet connected to the whole-body QP in the central pipeline; the robot stands while the plan is ignored"
 duration: 4
 seed: 1
 terrain: {type: flat}

@@ -10,31 +10,16 @@
 #include <fstream>
 #include <sstream>
 
-#include "firmware/protocol/can_config_yaml.hpp"
 #include "host_sim/simulation.hpp"
+#include "host_sim/test/default_robot_inputs.hpp"
 
 namespace wbc::sim {
 namespace {
 
 const std::string kSource = WBC_SOURCE_DIR;
 
-struct Inputs {
-  Inputs() {
-    const std::string dir = kSource + "/boards/default_robot/";
-    model = LoadRobotModel(dir + "default_robot.urdf", dir + "robot.yaml");
-    std::string error;
-    EXPECT_TRUE(protocol::LoadCanConfig(dir + "robot.yaml", can, error)) << error;
-    settings = LoadSimSettings(dir + "robot.yaml");
-  }
-  codegen::RobotModel model;
-  protocol::CanConfig can;
-  SimSettings settings;
-};
-
-const Inputs& Shared() {
-  static const Inputs inputs;
-  return inputs;
-}
+using Inputs = testing::DefaultRobotInputs;
+const Inputs& Shared() { return testing::DefaultRobot(); }
 
 Scenario Stand(double duration) {
   Scenario s = LoadScenario(kSource + "/host_sim/scenarios/stand.yaml");

@@ -12,37 +12,15 @@
 #include <fstream>
 #include <sstream>
 
-#include "firmware/protocol/can_config_yaml.hpp"
+#include "host_sim/test/default_robot_inputs.hpp"
 #include "host_sim/whole_body_factory.hpp"
 
 namespace wbc::sim {
 namespace {
 
-const std::string kSource = WBC_SOURCE_DIR;
-const std::string kRobotDir = kSource + "/boards/default_robot/";
-
-struct Inputs {
-  Inputs() {
-    model = LoadRobotModel(kRobotDir + "default_robot.urdf", kRobotDir + "robot.yaml");
-    std::string error;
-    EXPECT_TRUE(protocol::LoadCanConfig(kRobotDir + "robot.yaml", can, error)) << error;
-    settings = LoadSimSettings(kRobotDir + "robot.yaml");
-  }
-  codegen::RobotModel model;
-  protocol::CanConfig can;
-  SimSettings settings;
-};
-
-const Inputs& Shared() {
-  static const Inputs inputs;
-  return inputs;
-}
-
-Scenario Named(const std::string& name, double duration) {
-  Scenario s = LoadScenario(kSource + "/host_sim/scenarios/" + name + ".yaml");
-  s.duration_s = duration;
-  return s;
-}
+using testing::DefaultRobot;
+using testing::NamedScenario;
+const std::string kRobotDir = testing::kDefaultRobotDir;
 
 double Statistic(const SimulationSummary& s, const std::string& name) {
   for (const auto& [k, v] : s.controller_statistics) {
@@ -60,10 +38,10 @@ std::string ReadFile(const std::string& path) {
 }
 
 TEST(SimWholeBody, StandsTenSeconds) {
-  const Inputs& in = Shared();
+  const auto& in = DefaultRobot();
   SimulationOptions options;
   UseWholeBodyController(options, kRobotDir + "controller.yaml");
-  Simulation sim(in.model, in.can, in.settings, Named("stand", 10.0), options);
+  Simulation sim(in.model, in.can, in.settings, NamedScenario("stand", 10.0), options);
   sim.Run();
   const SimulationSummary& s = sim.Finish();
   EXPECT_FALSE(s.fell) << "fell at " << s.fall_time_s << " s: " << s.fall_reason;
@@ -76,11 +54,11 @@ TEST(SimWholeBody, StandsTenSeconds) {
 }
 
 TEST(SimWholeBody, KeyframesShiftTheWeight) {
-  const Inputs& in = Shared();
+  const auto& in = DefaultRobot();
   SimulationOptions options;
   UseWholeBodyController(options, kRobotDir + "controller.yaml");
   // weight_shift.yaml: 80 % on the left foot from 1 s (ramped), back to 50 % from 4 s.
-  Simulation sim(in.model, in.can, in.settings, Named("weight_shift", 7.0), options);
+  Simulation sim(in.model, in.can, in.settings, NamedScenario("weight_shift", 7.0), options);
   sim.Run();
   const SimulationSummary& s = sim.Finish();
   EXPECT_FALSE(s.fell) << "fell at " << s.fall_time_s << " s: " << s.fall_reason;
@@ -91,7 +69,7 @@ TEST(SimWholeBody, KeyframesShiftTheWeight) {
 }
 
 TEST(SimWholeBody, RunsAreByteIdentical) {
-  const Inputs& in = Shared();
+  const auto& in = DefaultRobot();
   const std::string root = ::testing::TempDir() + "/wbc_sim_whole_body_determinism";
   std::string logs[2];
   for (int run = 0; run < 2; ++run) {
@@ -100,7 +78,7 @@ TEST(SimWholeBody, RunsAreByteIdentical) {
     SimulationOptions options;
     options.out_dir = dir;
     UseWholeBodyController(options, kRobotDir + "controller.yaml");
-    Simulation sim(in.model, in.can, in.settings, Named("push", 2.5), options);
+    Simulation sim(in.model, in.can, in.settings, NamedScenario("push", 2.5), options);
     sim.Run();
     sim.Finish();
     logs[run] = ReadFile(dir + "/log.csv") + ReadFile(dir + "/summary.json");
