@@ -267,9 +267,7 @@ void WholeBodyRobotController<Model>::SetReferences() {
 }
 
 template <class Model>
-void WholeBodyRobotController<Model>::Emit(const RobotInput& input, std::vector<hal::JointCommand>& commands,
-                                           bool safe) {
-  (void)input;
+void WholeBodyRobotController<Model>::Emit(std::vector<hal::JointCommand>& commands, bool safe) {
   if (safe) {
     output_->SafeCommands(model_commands_);
   } else {
@@ -301,7 +299,7 @@ void WholeBodyRobotController<Model>::Compute(const RobotInput& input, std::vect
   const bool joints_heard = ReadJoints(input);
   if (config_error_ != nullptr || !joints_heard || !UpdateBase(input)) {
     ++stats_.waiting_ticks;
-    Emit(input, commands, /*safe=*/true);
+    Emit(commands, /*safe=*/true);
     return;
   }
   if (!started_) {
@@ -316,7 +314,7 @@ void WholeBodyRobotController<Model>::Compute(const RobotInput& input, std::vect
   stats_.max_iterations = std::max(stats_.max_iterations, out.iterations);
   if (out.safe_output) ++stats_.qp_failures;
   // The controller's safe output (decayed torques, q̈ = 0) is a defined command too.
-  Emit(input, commands, /*safe=*/false);
+  Emit(commands, /*safe=*/false);
 }
 
 template class WholeBodyRobotController<robots::default_robot::Model>;

@@ -104,7 +104,7 @@ class WholeBodyRobotController final : public RobotController {
   bool UpdateBase(const RobotInput& input);
   void StartReferences();
   void SetReferences();
-  void Emit(const RobotInput& input, std::vector<hal::JointCommand>& commands, bool safe);
+  void Emit(std::vector<hal::JointCommand>& commands, bool safe);
 
   WholeBodyRobotSetup<Model> setup_;
   std::array<int, kNj> can_index_;
