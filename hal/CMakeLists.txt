@@ -15,4 +15,5 @@ wbc_add_gtest(hal_interfaces_test SOURCES test/interfaces_test.cpp LIBS wbc::hal
 if(NOT WBC_BAREMETAL)
   add_subdirectory(virtual_can)
   add_subdirectory(socketcan)
+  add_subdirectory(udp)
 endif()
