@@ -375,55 +375,6 @@ void Simulation::PublishSensors() {
   sole_ft_[1].Publish(ft[1]);
 }
 
-void Simulation::ApplyFaults(double t) {
-  for (ActiveFault& af : faults_) {
-    const FaultSpec& f = af.spec;
-    const bool should_start = !af.started && t >= f.time_s;
-    const bool should_end = af.started && !af.ended && f.duration_s > 0.0 && t >= f.time_s + f.duration_s;
-    if (!should_start && !should_end) continue;
-    std::string subject = f.joint;
-    switch (f.type) {
-      case FaultType::kBoardSilent: boards_[FlatIndex(f.joint)].silent = should_start; break;
-      case FaultType::kDropFrames:
-      case FaultType::kCorruptFrames: {
-        VirtualBoard& b = boards_[FlatIndex(f.joint)];
-        hal::VirtualCanFaults vf;
-        if (should_start) {
-          (f.type == FaultType::kDropFrames ? vf.drop_probability : vf.corrupt_probability) = f.probability;
-        }
-        buses_[b.bus]->SetFaults(*b.node, vf);
-        break;
-      }
-      case FaultType::kSensorNaN:
-        subject = f.sensor == "joint" ? f.joint : f.sensor;
-        if (f.sensor == "joint") {
-          actuators_[static_cast<size_t>(boards_[FlatIndex(f.joint)].model_joint)].InjectFault(
-              should_start ? SensorFault::kNaN : SensorFault::kNone);
-        }
-        break;
-      case FaultType::kStuckEncoder:
-        actuators_[static_cast<size_t>(boards_[FlatIndex(f.joint)].model_joint)].InjectFault(
-            should_start ? SensorFault::kStuckEncoder : SensorFault::kNone);
-        break;
-      case FaultType::kBusOff: {
-        subject = f.bus;
-        size_t b = 0;
-        while (b < can_.buses.size() && can_.buses[b].name != f.bus) ++b;
-        if (b == can_.buses.size()) throw std::runtime_error("bus_off: no bus '" + f.bus + "'");
-        if (should_start) buses_[b]->ForceBusOff(*central_nodes_[b], /*auto_recover=*/true);
-        break;
-      }
-    }
-    if (should_start) {
-      af.started = true;
-      summary_.injected.push_back({FaultTypeName(f.type), subject, t});
-    } else {
-      af.ended = true;
-      summary_.injected.push_back({std::string(FaultTypeName(f.type)) + "_end", subject, t});
-    }
-  }
-}
-
 void Simulation::ApplyKeyframes(double t) {
   if (!controller_ && !options_.controller_keyframe) return;  // keyframes cannot reach this controller
   while (next_keyframe_ < scenario_.keyframes.size() && t >= scenario_.keyframes[next_keyframe_].time_s) {
@@ -493,24 +444,6 @@ void Simulation::CentralCycleDue() {
   }
 }
 
-std::string Simulation::SubjectOf(const central::FaultEvent& e) const {
-  switch (e.kind) {
-    case central::FaultKind::kBusOff: return can_.buses[static_cast<size_t>(e.subject)].name;
-    case central::FaultKind::kImuInvalid: return "imu";
-    case central::FaultKind::kSoleFtInvalid: return e.subject == 0 ? "left_ft" : "right_ft";
-    case central::FaultKind::kFramesRejected: return "any";
-    default: break;
-  }
-  size_t flat = 0;
-  for (const auto& bus : can_.buses) {
-    for (const auto& joint : bus.joints) {
-      if (static_cast<int>(flat) == e.subject) return joint.name;
-      ++flat;
-    }
-  }
-  return "?";
-}
-
 void Simulation::BoardsTick() {
   const uint64_t now_ns = clock_->NowNs();
   for (auto& bus : buses_) bus->AdvanceTo(now_ns);
@@ -573,86 +506,6 @@ void Simulation::PhysicsStep() {
   last_imu_velocity_W_ = v;
 }
 
-void Simulation::Observe() {
-  const double t = TimeS();
-  const Eigen::Vector3d com = world_->CenterOfMass();
-  Eigen::Matrix3d R;
-  Eigen::Vector3d p_base;
-  world_->BodyPose(0, R, p_base);
-  summary_.base_height_min_m = std::min(summary_.base_height_min_m, p_base.z());
-  const double tilt = std::acos(std::clamp(R(2, 2), -1.0, 1.0));
-  if (!summary_.fell && (p_base.z() < initial_base_z_ - 0.3 || tilt > 45.0 * M_PI / 180.0)) {
-    summary_.fell = true;
-    summary_.fall_time_s = t;
-    summary_.fall_reason = p_base.z() < initial_base_z_ - 0.3 ? "pelvis dropped more than 0.3 m" : "pelvis tilted beyond 45 deg";
-  }
-  // CoP of both feet together on the plane of the soles.
-  Eigen::Vector3d force = Eigen::Vector3d::Zero(), torque = Eigen::Vector3d::Zero();
-  Eigen::Vector3d feet[2];
-  for (int s = 0; s < 2; ++s) {
-    const codegen::Frame& f = model_.frames[static_cast<size_t>(sole_frames_[s])];
-    Eigen::Matrix3d Rf;
-    Eigen::Vector3d pf;
-    world_->BodyPose(f.body, Rf, pf);
-    feet[s] = pf + Rf * f.X_BF.p;
-    const FootContact c = world_->FootWrench(sole_frames_[s]);
-    force += c.force_W;
-    torque += c.torque_W + feet[s].cross(c.force_W);
-  }
-  const double z0 = 0.5 * (feet[0].z() + feet[1].z());
-  Eigen::Vector2d cop = Eigen::Vector2d::Zero();
-  const bool cop_valid = force.z() > 20.0;
-  if (cop_valid) {
-    // Torque about (0, 0, z0): tau_O - z0 e_z x F; then p_x = -tau_y / F_z, p_y = tau_x / F_z.
-    const Eigen::Vector3d tau = torque - Eigen::Vector3d(0, 0, z0).cross(force);
-    cop = {-tau.y() / force.z(), tau.x() / force.z()};
-  }
-  // Divergent component of motion, Hopkins et al. 2015 eq. (1): xi = x + xdot
-  // / omega, here with the constant omega = sqrt(g / z_c) of the linear
-  // inverted pendulum, z_c the CoM height above the soles (the time-varying
-  // omega of the paper needs a CoM height plan the interim controller lacks).
-  const Eigen::Vector3d com_velocity = world_->CenterOfMassVelocity();
-  const double omega = std::sqrt(9.81 / std::max(com.z() - z0, 0.1));
-  const Eigen::Vector2d dcm = com.head<2>() + com_velocity.head<2>() / omega;
-  if (!com_ref_set_ && t >= 0.5) {
-    com_ref_ = com.head<2>();
-    com_ref_set_ = true;
-  }
-  if (com_ref_set_ && !summary_.fell) {
-    const double e = (com.head<2>() - com_ref_).norm();
-    summary_.com_error_max_m = std::max(summary_.com_error_max_m, e);
-    com_err_sq_ += e * e;
-    ++com_samples_;
-    const double ed = (dcm - com_ref_).norm();
-    summary_.dcm_error_max_m = std::max(summary_.dcm_error_max_m, ed);
-    dcm_err_sq_ += ed * ed;
-    if (cop_valid) {
-      const double ec = (cop - com.head<2>()).norm();
-      summary_.cop_error_max_m = std::max(summary_.cop_error_max_m, ec);
-      cop_err_sq_ += ec * ec;
-      ++cop_samples_;
-    }
-  }
-  trace_.push_back({t, com, cop, cop_valid, dcm, feet[0], feet[1]});
-  if (csv_ != nullptr) {
-    const FootContact l = world_->FootWrench(sole_frames_[0]), r = world_->FootWrench(sole_frames_[1]);
-    const double roll = std::atan2(R(2, 1), R(2, 2)), pitch = -std::asin(std::clamp(R(2, 0), -1.0, 1.0));
-    auto joint = [&](const char* name) {
-      for (int k = 0; k < model_.num_joints(); ++k) {
-        if (model_.bodies[static_cast<size_t>(model_.joint_bodies[static_cast<size_t>(k)])].joint_name == name) return k;
-      }
-      return 0;
-    };
-    const auto lk = static_cast<size_t>(joint("l_knee_pitch")), rk = static_cast<size_t>(joint("r_knee_pitch"));
-    const auto la = static_cast<size_t>(joint("l_ankle_pitch"));
-    std::fprintf(csv_, "%.4f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.3f,%.3f,%.6f,%.6f,%.6f,%.6f,%.6f,%.3f,%.6f,%.3f,%.3f,%u\n",
-                 t, com.x(), com.y(), com.z(), cop.x(), cop.y(), dcm.x(), dcm.y(), p_base.z(), roll, pitch, l.force_W.z(), r.force_W.z(),
-                 feet[0].x(), feet[0].y(), feet[1].x(), feet[1].y(), q_[lk], actuators_[lk].JointTorqueNm(), q_[rk],
-                 actuators_[rk].JointTorqueNm(), actuators_[la].JointTorqueNm(),
-                 cycle_->Statistics().states_rejected.Rejected());
-  }
-}
-
 bool Simulation::Step() {
   if (tick_ >= end_tick_) return false;
   ApplyFaults(TimeS());
@@ -674,41 +527,6 @@ void Simulation::Run(void (*progress)(double)) {
     }
   }
   if (progress != nullptr) progress(1.0);
-}
-
-const SimulationSummary& Simulation::Finish() {
-  if (finished_) return summary_;
-  finished_ = true;
-  summary_.simulated_s = TimeS();
-  summary_.com_error_rms_m = com_samples_ > 0 ? std::sqrt(com_err_sq_ / static_cast<double>(com_samples_)) : 0.0;
-  summary_.dcm_error_rms_m = com_samples_ > 0 ? std::sqrt(dcm_err_sq_ / static_cast<double>(com_samples_)) : 0.0;
-  summary_.cop_error_rms_m = cop_samples_ > 0 ? std::sqrt(cop_err_sq_ / static_cast<double>(cop_samples_)) : 0.0;
-  for (auto& bus : buses_) {
-    summary_.bus_load.push_back(bus->Load().Load());
-    summary_.frames_on_bus += bus->Load().frames;
-  }
-  const central::CentralStatistics& cs = cycle_->Statistics();
-  summary_.central_cycles = cs.cycles;
-  summary_.states_rejected_central = cs.states_rejected.Rejected();
-  summary_.send_failures = cs.send_failures;
-  summary_.reply_deadline_misses = cycle_->Monitor().MissedReplies();
-  if (options_.controller_statistics && custom_controller_) {
-    options_.controller_statistics(*custom_controller_, summary_.controller_statistics);
-  }
-  for (const VirtualBoard& b : boards_) {
-    summary_.commands_rejected_boards += b.board.Counters().rejected.Rejected();
-    summary_.board_timeouts += b.board.Counters().timeouts;
-  }
-  if (csv_ != nullptr) {
-    std::fclose(csv_);
-    csv_ = nullptr;
-  }
-  captures_.clear();  // flush and close the capture files
-  if (!options_.out_dir.empty()) {
-    WriteSummaryJson(options_.out_dir + "/summary.json", summary_);
-    WritePlots(options_.out_dir, trace_, 0.24, 0.12);
-  }
-  return summary_;
 }
 
 }  // namespace wbc::sim

@@ -1,0 +1,126 @@
+// Observation of the co-simulation: per log period the ground-truth CoM,
+// CoP, DCM, fall detection, the CSV row and the plot trace; at the end the
+// summary (summary.json, plots).
+#include <algorithm>
+#include <cmath>
+
+#include "host_sim/simulation.hpp"
+
+namespace wbc::sim {
+
+void Simulation::Observe() {
+  const double t = TimeS();
+  const Eigen::Vector3d com = world_->CenterOfMass();
+  Eigen::Matrix3d R;
+  Eigen::Vector3d p_base;
+  world_->BodyPose(0, R, p_base);
+  summary_.base_height_min_m = std::min(summary_.base_height_min_m, p_base.z());
+  const double tilt = std::acos(std::clamp(R(2, 2), -1.0, 1.0));
+  if (!summary_.fell && (p_base.z() < initial_base_z_ - 0.3 || tilt > 45.0 * M_PI / 180.0)) {
+    summary_.fell = true;
+    summary_.fall_time_s = t;
+    summary_.fall_reason = p_base.z() < initial_base_z_ - 0.3 ? "pelvis dropped more than 0.3 m" : "pelvis tilted beyond 45 deg";
+  }
+  // CoP of both feet together on the plane of the soles.
+  Eigen::Vector3d force = Eigen::Vector3d::Zero(), torque = Eigen::Vector3d::Zero();
+  Eigen::Vector3d feet[2];
+  for (int s = 0; s < 2; ++s) {
+    const codegen::Frame& f = model_.frames[static_cast<size_t>(sole_frames_[s])];
+    Eigen::Matrix3d Rf;
+    Eigen::Vector3d pf;
+    world_->BodyPose(f.body, Rf, pf);
+    feet[s] = pf + Rf * f.X_BF.p;
+    const FootContact c = world_->FootWrench(sole_frames_[s]);
+    force += c.force_W;
+    torque += c.torque_W + feet[s].cross(c.force_W);
+  }
+  const double z0 = 0.5 * (feet[0].z() + feet[1].z());
+  Eigen::Vector2d cop = Eigen::Vector2d::Zero();
+  const bool cop_valid = force.z() > 20.0;
+  if (cop_valid) {
+    // Torque about (0, 0, z0): tau_O - z0 e_z x F; then p_x = -tau_y / F_z, p_y = tau_x / F_z.
+    const Eigen::Vector3d tau = torque - Eigen::Vector3d(0, 0, z0).cross(force);
+    cop = {-tau.y() / force.z(), tau.x() / force.z()};
+  }
+  // Divergent component of motion, Hopkins et al. 2015 eq. (1): xi = x + xdot
+  // / omega, here with the constant omega = sqrt(g / z_c) of the linear
+  // inverted pendulum, z_c the CoM height above the soles (the time-varying
+  // omega of the paper needs a CoM height plan the interim controller lacks).
+  const Eigen::Vector3d com_velocity = world_->CenterOfMassVelocity();
+  const double omega = std::sqrt(9.81 / std::max(com.z() - z0, 0.1));
+  const Eigen::Vector2d dcm = com.head<2>() + com_velocity.head<2>() / omega;
+  if (!com_ref_set_ && t >= 0.5) {
+    com_ref_ = com.head<2>();
+    com_ref_set_ = true;
+  }
+  if (com_ref_set_ && !summary_.fell) {
+    const double e = (com.head<2>() - com_ref_).norm();
+    summary_.com_error_max_m = std::max(summary_.com_error_max_m, e);
+    com_err_sq_ += e * e;
+    ++com_samples_;
+    const double ed = (dcm - com_ref_).norm();
+    summary_.dcm_error_max_m = std::max(summary_.dcm_error_max_m, ed);
+    dcm_err_sq_ += ed * ed;
+    if (cop_valid) {
+      const double ec = (cop - com.head<2>()).norm();
+      summary_.cop_error_max_m = std::max(summary_.cop_error_max_m, ec);
+      cop_err_sq_ += ec * ec;
+      ++cop_samples_;
+    }
+  }
+  trace_.push_back({t, com, cop, cop_valid, dcm, feet[0], feet[1]});
+  if (csv_ != nullptr) {
+    const FootContact l = world_->FootWrench(sole_frames_[0]), r = world_->FootWrench(sole_frames_[1]);
+    const double roll = std::atan2(R(2, 1), R(2, 2)), pitch = -std::asin(std::clamp(R(2, 0), -1.0, 1.0));
+    auto joint = [&](const char* name) {
+      for (int k = 0; k < model_.num_joints(); ++k) {
+        if (model_.bodies[static_cast<size_t>(model_.joint_bodies[static_cast<size_t>(k)])].joint_name == name) return k;
+      }
+      return 0;
+    };
+    const auto lk = static_cast<size_t>(joint("l_knee_pitch")), rk = static_cast<size_t>(joint("r_knee_pitch"));
+    const auto la = static_cast<size_t>(joint("l_ankle_pitch"));
+    std::fprintf(csv_, "%.4f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.3f,%.3f,%.6f,%.6f,%.6f,%.6f,%.6f,%.3f,%.6f,%.3f,%.3f,%u\n",
+                 t, com.x(), com.y(), com.z(), cop.x(), cop.y(), dcm.x(), dcm.y(), p_base.z(), roll, pitch, l.force_W.z(), r.force_W.z(),
+                 feet[0].x(), feet[0].y(), feet[1].x(), feet[1].y(), q_[lk], actuators_[lk].JointTorqueNm(), q_[rk],
+                 actuators_[rk].JointTorqueNm(), actuators_[la].JointTorqueNm(),
+                 cycle_->Statistics().states_rejected.Rejected());
+  }
+}
+
+const SimulationSummary& Simulation::Finish() {
+  if (finished_) return summary_;
+  finished_ = true;
+  summary_.simulated_s = TimeS();
+  summary_.com_error_rms_m = com_samples_ > 0 ? std::sqrt(com_err_sq_ / static_cast<double>(com_samples_)) : 0.0;
+  summary_.dcm_error_rms_m = com_samples_ > 0 ? std::sqrt(dcm_err_sq_ / static_cast<double>(com_samples_)) : 0.0;
+  summary_.cop_error_rms_m = cop_samples_ > 0 ? std::sqrt(cop_err_sq_ / static_cast<double>(cop_samples_)) : 0.0;
+  for (auto& bus : buses_) {
+    summary_.bus_load.push_back(bus->Load().Load());
+    summary_.frames_on_bus += bus->Load().frames;
+  }
+  const central::CentralStatistics& cs = cycle_->Statistics();
+  summary_.central_cycles = cs.cycles;
+  summary_.states_rejected_central = cs.states_rejected.Rejected();
+  summary_.send_failures = cs.send_failures;
+  summary_.reply_deadline_misses = cycle_->Monitor().MissedReplies();
+  if (options_.controller_statistics && custom_controller_) {
+    options_.controller_statistics(*custom_controller_, summary_.controller_statistics);
+  }
+  for (const VirtualBoard& b : boards_) {
+    summary_.commands_rejected_boards += b.board.Counters().rejected.Rejected();
+    summary_.board_timeouts += b.board.Counters().timeouts;
+  }
+  if (csv_ != nullptr) {
+    std::fclose(csv_);
+    csv_ = nullptr;
+  }
+  captures_.clear();  // flush and close the capture files
+  if (!options_.out_dir.empty()) {
+    WriteSummaryJson(options_.out_dir + "/summary.json", summary_);
+    WritePlots(options_.out_dir, trace_, 0.24, 0.12);
+  }
+  return summary_;
+}
+
+}  // namespace wbc::sim
