@@ -6,10 +6,17 @@
 if(WBC_BAREMETAL)
   return()
 endif()
-add_library(wbc_control_teleop STATIC sha256.cpp motion_message.cpp channel.cpp)
+add_library(wbc_control_teleop STATIC sha256.cpp motion_message.cpp channel.cpp synthetic_motion.cpp)
 add_library(wbc::control_teleop ALIAS wbc_control_teleop)
 target_include_directories(wbc_control_teleop PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(wbc_control_teleop PUBLIC wbc::eigen wbc::control_qp PRIVATE wbc::warnings)
 
 wbc_add_gtest(teleop_channel_test SOURCES test/channel_test.cpp
               LIBS wbc::control_teleop wbc::allocation_counter)
+
+if(WBC_HOST_TOOLS)
+  add_library(wbc_teleop_files STATIC motion_file.cpp)
+  add_library(wbc::teleop_files ALIAS wbc_teleop_files)
+  target_link_libraries(wbc_teleop_files PUBLIC wbc::control_teleop PRIVATE wbc::warnings)
+  wbc_add_gtest(teleop_motion_test SOURCES test/motion_test.cpp LIBS wbc::teleop_files)
+endif()
