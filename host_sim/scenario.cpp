@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <filesystem>
 #include <stdexcept>
 
@@ -180,9 +181,27 @@ Scenario LoadScenario(const std::string& path) {
       }
     }
     if (const YAML::Node w = root["walk"]) {
+      sc.walk = true;
+      Read(w, "type", sc.walk_type);
       Read(w, "step_length", sc.step_length_m);
       Read(w, "step_duration", sc.step_duration_s);
+      Read(w, "transfer_fraction", sc.transfer_fraction);
+      Read(w, "apex", sc.swing_apex_m);
+      double turn_deg = 0.0, max_turn_deg = sc.max_turn_step_rad * 180.0 / M_PI;
+      Read(w, "turn_angle_deg", turn_deg);
+      Read(w, "max_turn_step_deg", max_turn_deg);
+      sc.turn_angle_rad = turn_deg * M_PI / 180.0;
+      sc.max_turn_step_rad = max_turn_deg * M_PI / 180.0;
+      Read(w, "start", sc.walk_start_s);
+      Read(w, "footsteps", sc.footsteps_file);
       Read(w, "steps", sc.steps);
+      if (sc.walk_type != "straight" && sc.walk_type != "sideways" && sc.walk_type != "turn" && sc.walk_type != "plan") {
+        throw std::runtime_error(Where(path, w) + "walk.type: straight, sideways, turn or plan, not '" + sc.walk_type + "'");
+      }
+      if (!sc.footsteps_file.empty() && std::filesystem::path(sc.footsteps_file).is_relative()) {
+        sc.footsteps_file = (std::filesystem::path(path).parent_path() / sc.footsteps_file).string();
+      }
+      if (sc.walk_type == "plan" && sc.footsteps_file.empty()) sc.footsteps_file = path;  // footstep_plan: inline
     }
   } catch (const YAML::Exception& e) {
     throw std::runtime_error(path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);

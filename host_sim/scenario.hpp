@@ -89,8 +89,17 @@ struct Scenario {
   std::vector<Push> pushes;
   std::vector<PostureKeyframe> keyframes;
   std::vector<FaultSpec> faults;
-  double step_length_m = 0.0;    ///< walk (placeholder): footstep plan
-  double step_duration_s = 0.0;
+  // walk: (whole-body pipeline, walk mode) what the robot walks.
+  bool walk = false;
+  std::string walk_type = "straight";  ///< straight | sideways | turn | plan
+  double step_length_m = 0.0;    ///< straight: stride (negative: backwards); sideways: side step (+: left)
+  double step_duration_s = 0.0;  ///< transfer + swing of one step
+  double transfer_fraction = 0.2;  ///< share of step_duration in double support
+  double swing_apex_m = 0.05;
+  double turn_angle_rad = 0.0;   ///< turn
+  double max_turn_step_rad = 0.4;
+  double walk_start_s = 1.0;     ///< standing time before the first step
+  std::string footsteps_file;    ///< plan: FootstepPlan YAML (footholds in the start mid-feet frame); empty: inline
   int steps = 0;
 };
 

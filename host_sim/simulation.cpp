@@ -273,7 +273,7 @@ Simulation::Simulation(const codegen::RobotModel& model, const protocol::CanConf
   if (options.controller_factory) {
     // Another controller in the seam (the whole-body controller): scenario
     // keyframes do not reach it; the interim controller is not built.
-    custom_controller_ = options.controller_factory(ControllerContext{can_index, standing_posture_, scenario.cheater});
+    custom_controller_ = options.controller_factory(ControllerContext{can_index, standing_posture_, scenario.cheater, &scenario_});
     if (!custom_controller_) throw std::runtime_error("the controller factory returned no controller");
     active = custom_controller_.get();
     summary_.controller = options.controller_name.empty() ? "custom" : options.controller_name;
@@ -313,6 +313,7 @@ Simulation::Simulation(const codegen::RobotModel& model, const protocol::CanConf
 
 Simulation::~Simulation() {
   if (csv_ != nullptr) std::fclose(csv_);
+  if (controller_csv_ != nullptr) std::fclose(controller_csv_);
 }
 
 size_t Simulation::FlatIndex(const std::string& joint) const {

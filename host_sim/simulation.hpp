@@ -45,6 +45,7 @@ struct ControllerContext {
   std::array<int, DefaultModel::kNumJoints> can_index;          ///< model joint -> flat CAN index
   std::array<double, DefaultModel::kNumJoints> standing_posture; ///< sim.standing_posture, model order
   bool cheater;                                                  ///< scenario asks for the ground-truth base
+  const Scenario* scenario = nullptr;                            ///< the run's scenario (walk:, ...)
 };
 
 struct SimulationOptions {
@@ -59,6 +60,10 @@ struct SimulationOptions {
   /// Called at Finish with the factory's controller: name/value pairs for
   /// summary.json's "qp" object (solve statistics, iterations).
   std::function<void(central::RobotController&, std::vector<std::pair<std::string, double>>&)> controller_statistics;
+  /// Called at every log row with the factory's controller: name/value pairs
+  /// of its internal references (DCM, VRP, step phase, ...), written to
+  /// out_dir/controller.csv (the names of the first call are the header).
+  std::function<void(central::RobotController&, std::vector<std::pair<std::string, double>>&)> controller_trace;
   /// Called when a scenario keyframe moves the posture or the weight split
   /// (ramped, every central cycle while a ramp runs) with the factory's
   /// controller; empty: keyframes do not reach it.
@@ -81,6 +86,7 @@ struct TracePoint {
   bool cop_valid;
   Eigen::Vector2d dcm;
   Eigen::Vector3d l_foot, r_foot;
+  std::vector<std::pair<std::string, double>> controller;  ///< the controller's trace row (may be empty)
 };
 
 struct SimulationSummary {
@@ -202,6 +208,8 @@ class Simulation {
   double com_err_sq_ = 0.0, cop_err_sq_ = 0.0, dcm_err_sq_ = 0.0;
   uint64_t com_samples_ = 0, cop_samples_ = 0;
   std::FILE* csv_ = nullptr;
+  std::FILE* controller_csv_ = nullptr;
+  std::vector<std::pair<std::string, double>> controller_row_;
   std::vector<TracePoint> trace_;
   SimulationSummary summary_;
   bool finished_ = false;

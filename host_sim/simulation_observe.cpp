@@ -3,6 +3,7 @@
 // summary (summary.json, plots).
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "host_sim/simulation.hpp"
 
@@ -68,7 +69,21 @@ void Simulation::Observe() {
       ++cop_samples_;
     }
   }
-  trace_.push_back({t, com, cop, cop_valid, dcm, feet[0], feet[1]});
+  controller_row_.clear();
+  if (options_.controller_trace && custom_controller_) options_.controller_trace(*custom_controller_, controller_row_);
+  trace_.push_back({t, com, cop, cop_valid, dcm, feet[0], feet[1], controller_row_});
+  if (!controller_row_.empty() && !options_.out_dir.empty()) {
+    if (controller_csv_ == nullptr) {
+      controller_csv_ = std::fopen((options_.out_dir + "/controller.csv").c_str(), "w");
+      if (controller_csv_ == nullptr) throw std::runtime_error("cannot write " + options_.out_dir + "/controller.csv");
+      std::fprintf(controller_csv_, "t_s");
+      for (const auto& [name, value] : controller_row_) std::fprintf(controller_csv_, ",%s", name.c_str());
+      std::fprintf(controller_csv_, "\n");
+    }
+    std::fprintf(controller_csv_, "%.4f", t);
+    for (const auto& [name, value] : controller_row_) std::fprintf(controller_csv_, ",%.6g", value);
+    std::fprintf(controller_csv_, "\n");
+  }
   if (csv_ != nullptr) {
     const FootContact l = world_->FootWrench(sole_frames_[0]), r = world_->FootWrench(sole_frames_[1]);
     const double roll = std::atan2(R(2, 1), R(2, 2)), pitch = -std::asin(std::clamp(R(2, 0), -1.0, 1.0));
@@ -114,6 +129,10 @@ const SimulationSummary& Simulation::Finish() {
   if (csv_ != nullptr) {
     std::fclose(csv_);
     csv_ = nullptr;
+  }
+  if (controller_csv_ != nullptr) {
+    std::fclose(controller_csv_);
+    controller_csv_ = nullptr;
   }
   captures_.clear();  // flush and close the capture files
   if (!options_.out_dir.empty()) {

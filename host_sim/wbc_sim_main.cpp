@@ -4,6 +4,8 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
+#include <limits>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -27,7 +29,9 @@ void Usage() {
       "usage: wbc-sim [--robot default] [--config robot.yaml] [--urdf robot.urdf]\n"
       "               [--scenario NAME|PATH] [--duration S] [--out DIR] [--seed N]\n"
       "               [--push-force N] [--push-direction X,Y,Z] [--push-time S] [--push-duration S]\n"
-      "               [--push-body LINK] [--step-length M] [--step-duration S] [--cheater] [--no-capture]\n"
+      "               [--push-body LINK] [--cheater] [--no-capture]\n"
+      "               [--walk straight|sideways|turn|plan] [--footsteps PLAN.yaml] [--steps N]\n"
+      "               [--step-length M] [--step-duration S] [--apex M] [--turn-angle DEG] [--walk-start S]\n"
       "               [--controller posture_hold|whole_body] [--controller-config controller.yaml]\n"
       "Scenarios: host_sim/scenarios/*.yaml. Options override the scenario's values.\n");
 }
@@ -54,7 +58,11 @@ Eigen::Vector3d ParseVector(const std::string& text) {
 int main(int argc, char** argv) {
   using namespace wbc;
   std::string robot = "default", config, urdf, scenario_name = "stand", out_dir;
-  double duration = -1, push_force = -1, push_time = -1, push_duration = -1, step_length = -1, step_duration = -1;
+  double duration = -1, push_force = -1, push_time = -1, push_duration = -1, step_duration = -1;
+  double step_length = std::numeric_limits<double>::quiet_NaN(), turn_angle = std::numeric_limits<double>::quiet_NaN();
+  double apex = -1, walk_start = -1;
+  int steps = -1;
+  std::string walk_type, footsteps;
   long long seed = -1;
   std::string push_direction, push_body, controller = "whole_body", controller_config;
   bool cheater = false, capture = true;
@@ -78,6 +86,12 @@ int main(int argc, char** argv) {
       else if (a == "--push-duration") push_duration = std::stod(next());
       else if (a == "--push-body") push_body = next();
       else if (a == "--step-length") step_length = std::stod(next());
+      else if (a == "--walk") walk_type = next();
+      else if (a == "--footsteps") footsteps = next();
+      else if (a == "--steps") steps = std::stoi(next());
+      else if (a == "--apex") apex = std::stod(next());
+      else if (a == "--turn-angle") turn_angle = std::stod(next());
+      else if (a == "--walk-start") walk_start = std::stod(next());
       else if (a == "--step-duration") step_duration = std::stod(next());
       else if (a == "--cheater") cheater = true;
       else if (a == "--no-capture") capture = false;
@@ -111,8 +125,28 @@ int main(int argc, char** argv) {
     if (duration > 0) scenario.duration_s = duration;
     if (seed >= 0) scenario.seed = static_cast<uint64_t>(seed);
     if (cheater) scenario.cheater = true;
-    if (step_length >= 0) scenario.step_length_m = step_length;
+    // Walking: any walk option makes the run walk (whole-body pipeline).
+    if (!walk_type.empty() || !footsteps.empty() || steps >= 0 || std::isfinite(step_length) ||
+        std::isfinite(turn_angle)) {
+      scenario.walk = true;
+    }
+    if (!footsteps.empty()) {
+      scenario.walk_type = "plan";
+      scenario.footsteps_file = footsteps;
+    }
+    if (!walk_type.empty()) {
+      if (walk_type != "straight" && walk_type != "sideways" && walk_type != "turn" && walk_type != "plan") {
+        throw std::runtime_error("--walk: straight, sideways, turn or plan, not '" + walk_type + "'");
+      }
+      if (walk_type == "plan" && scenario.footsteps_file.empty()) throw std::runtime_error("--walk plan needs --footsteps FILE");
+      scenario.walk_type = walk_type;
+    }
+    if (steps >= 0) scenario.steps = steps;
+    if (std::isfinite(step_length)) scenario.step_length_m = step_length;
     if (step_duration >= 0) scenario.step_duration_s = step_duration;
+    if (apex >= 0) scenario.swing_apex_m = apex;
+    if (std::isfinite(turn_angle)) scenario.turn_angle_rad = turn_angle * M_PI / 180.0;
+    if (walk_start >= 0) scenario.walk_start_s = walk_start;
     if (push_force >= 0 || !push_direction.empty() || push_time >= 0 || push_duration >= 0 || !push_body.empty()) {
       if (scenario.pushes.empty()) scenario.pushes.push_back(sim::Push{"pelvis", 2.0, 0.1, Eigen::Vector3d(1, 0, 0)});
       sim::Push& p = scenario.pushes.front();

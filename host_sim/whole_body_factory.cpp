@@ -1,10 +1,43 @@
 #include "host_sim/whole_body_factory.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
+#include "control/behaviour/footstep_plan_yaml.hpp"
 #include "firmware/central/whole_body/whole_body_setup_yaml.hpp"
 
 namespace wbc::sim {
+namespace {
+
+/// The scenario's walk: section as the pipeline's walk command.
+central::WalkCommand WalkCommandOf(const Scenario& sc) {
+  central::WalkCommand cmd;
+  cmd.start_after_s = sc.walk_start_s;
+  cmd.steps = sc.steps;
+  const double step_s = sc.step_duration_s > 0.0 ? sc.step_duration_s : 1.0;
+  cmd.timing.transfer_duration_s = std::clamp(sc.transfer_fraction, 0.05, 0.95) * step_s;
+  cmd.timing.swing_duration_s = step_s - cmd.timing.transfer_duration_s;
+  cmd.timing.swing_apex_m = sc.swing_apex_m;
+  cmd.max_turn_step_rad = sc.max_turn_step_rad;
+  if (sc.walk_type == "straight") {
+    cmd.kind = central::WalkCommand::Kind::kStraight;
+    cmd.distance = sc.step_length_m;
+  } else if (sc.walk_type == "sideways") {
+    cmd.kind = central::WalkCommand::Kind::kSideways;
+    cmd.distance = sc.step_length_m;
+  } else if (sc.walk_type == "turn") {
+    cmd.kind = central::WalkCommand::Kind::kTurn;
+    cmd.distance = sc.turn_angle_rad;
+  } else {
+    cmd.kind = central::WalkCommand::Kind::kPlan;
+    std::string error;
+    if (!behaviour::LoadFootstepPlan(sc.footsteps_file, cmd.plan, error)) throw std::runtime_error(error);
+  }
+  return cmd;
+}
+
+}  // namespace
 
 void UseWholeBodyController(SimulationOptions& options, const std::string& controller_yaml) {
   using Controller = central::WholeBodyRobotController<DefaultModel>;
@@ -17,6 +50,9 @@ void UseWholeBodyController(SimulationOptions& options, const std::string& contr
     setup.use_input_base = context.cheater;
     auto c = std::make_unique<Controller>(setup, context.can_index);
     if (!c->ConfigOk()) throw std::runtime_error(std::string("whole-body controller: ") + c->ConfigError());
+    if (context.scenario != nullptr && context.scenario->walk && !c->Walk(WalkCommandOf(*context.scenario))) {
+      throw std::runtime_error("whole-body controller: the walk command was refused");
+    }
     return std::unique_ptr<central::RobotController>(std::move(c));
   };
   // The hooks below get the controller the factory built: the cast is to its own type.
@@ -25,6 +61,51 @@ void UseWholeBodyController(SimulationOptions& options, const std::string& contr
     auto& wbc = static_cast<Controller&>(c);
     wbc.SetPosture(posture);
     wbc.SetSupportFractionLeft(support_left);
+  };
+  options.controller_trace = [](central::RobotController& c, std::vector<std::pair<std::string, double>>& out) {
+    const auto& wbc = static_cast<Controller&>(c);
+    const bool walking = wbc.Mode() == central::BehaviourMode::kWalk;
+    const auto& w = wbc.WalkRefs();
+    const auto& st = wbc.StandRefs();
+    const auto& o = wbc.LastOutputs();
+    // The DCM reference and estimate, the VRP, the CoM reference, as the behaviour running has them.
+    const Eigen::Vector3d xi_ref = walking ? w.dcm.xi : st.dcm.xi;
+    const Eigen::Vector3d xi = walking ? w.momentum.xi : st.momentum.xi;
+    const Eigen::Vector3d vrp = walking ? w.momentum.p_WVrp : st.momentum.p_WVrp;
+    const Eigen::Vector3d vrp_ref = walking ? w.dcm.p_WVrp : st.dcm.p_WVrp;
+    const Eigen::Vector3d com_ref = walking ? w.p_WCom : st.p_WCom;
+    out.push_back({"mode", walking ? 1.0 : 0.0});
+    out.push_back({"phase", static_cast<double>(w.phase)});
+    out.push_back({"step", static_cast<double>(w.step)});
+    out.push_back({"swing_foot", static_cast<double>(w.swing_foot)});
+    out.push_back({"xi_ref_x", xi_ref.x()});
+    out.push_back({"xi_ref_y", xi_ref.y()});
+    out.push_back({"xi_x", xi.x()});
+    out.push_back({"xi_y", xi.y()});
+    out.push_back({"vrp_ref_x", vrp_ref.x()});
+    out.push_back({"vrp_ref_y", vrp_ref.y()});
+    out.push_back({"vrp_x", vrp.x()});
+    out.push_back({"vrp_y", vrp.y()});
+    out.push_back({"com_ref_x", com_ref.x()});
+    out.push_back({"com_ref_y", com_ref.y()});
+    out.push_back({"com_ref_z", com_ref.z()});
+    const auto& q = wbc.LastConfiguration();
+    out.push_back({"base_est_x", q(0)});
+    out.push_back({"base_est_y", q(1)});
+    out.push_back({"base_est_z", q(2)});
+    for (int s = 0; s < 2; ++s) {
+      const char* side = s == 0 ? "l" : "r";
+      const auto su = static_cast<std::size_t>(s);
+      out.push_back({std::string(side) + "_ramp", o.ramp[su]});
+      out.push_back({std::string(side) + "_fz_cmd", o.wrench_W[su](2)});
+      out.push_back({std::string(side) + "_machine_ramp", w.contacts[su].ramp});
+      out.push_back({std::string(side) + "_cop_x", o.cop[su].x()});
+      out.push_back({std::string(side) + "_cop_y", o.cop[su].y()});
+    }
+    out.push_back({"swing_x", w.swing.p_W.x()});
+    out.push_back({"swing_y", w.swing.p_W.y()});
+    out.push_back({"swing_z", w.swing.p_W.z()});
+    out.push_back({"qp_status", static_cast<double>(o.status)});
   };
   options.controller_statistics = [](central::RobotController& c, std::vector<std::pair<std::string, double>>& out) {
     const central::WholeBodyRobotStatistics& s = static_cast<Controller&>(c).Statistics();
@@ -37,6 +118,16 @@ void UseWholeBodyController(SimulationOptions& options, const std::string& contr
                    solved > 0 ? static_cast<double>(s.total_iterations) / static_cast<double>(solved) : 0.0});
     out.push_back({"faulted_joint_ticks", static_cast<double>(s.faulted_joint_ticks)});
     out.push_back({"estimator_rejections", static_cast<double>(s.estimator_rejections)});
+    const auto& wbc = static_cast<Controller&>(c);
+    if (s.walk_ticks > 0) {
+      out.push_back({"walks_finished", static_cast<double>(wbc.WalksFinished())});
+      out.push_back({"walks_refused", static_cast<double>(wbc.WalksRefused())});
+      out.push_back({"walk_steps_started", static_cast<double>(s.walk_steps_started)});
+      out.push_back({"walk_heel_strikes", static_cast<double>(s.walk_heel_strikes)});
+      out.push_back({"walk_touchdowns_missed", static_cast<double>(s.walk_touchdowns_missed)});
+      out.push_back({"walk_dcm_error_max_m", s.walk_dcm_error_max_m});
+      out.push_back({"walk_dcm_error_rms_m", std::sqrt(s.walk_dcm_error_sq_sum / static_cast<double>(s.walk_ticks))});
+    }
   };
 }
 

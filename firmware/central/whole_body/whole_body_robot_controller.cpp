@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 #include "boards/default_robot/generated/default_robot_model.hpp"
 #include "codegen/fixed/centroidal.hpp"
@@ -18,6 +19,14 @@ template <class Model>
 int FrameIndex(const char* name) {
   for (int f = 0; f < Model::kNumFrames; ++f) {
     if (std::strcmp(Model::kFrames[static_cast<std::size_t>(f)].name, name) == 0) return f;
+  }
+  return -1;
+}
+
+template <class Model>
+int JointIndex(const char* name) {
+  for (int j = 0; j < Model::kNumJoints; ++j) {
+    if (std::strcmp(Model::kJoints[static_cast<std::size_t>(j)].name, name) == 0) return j;
   }
   return -1;
 }
@@ -64,7 +73,8 @@ WholeBodyRobotController<Model>::WholeBodyRobotController(const WholeBodyRobotSe
       wbc_(std::make_unique<Wbc>(BalanceConfig(setup))),
       estimator_(std::make_unique<Estimator>(setup.estimator)),
       output_(std::make_unique<output::JointSetpointStage<Model>>(setup.joint_output, setup.controller.dt)),
-      data_(std::make_unique<model::Data<Model, double>>()) {
+      data_(std::make_unique<model::Data<Model, double>>()),
+      walking_(std::make_unique<behaviour::WalkingController>()) {
   left_sole_ = FrameIndex<Model>("l_sole");
   right_sole_ = FrameIndex<Model>("r_sole");
   task_com_ = wbc_->FindTask("com");
@@ -74,6 +84,16 @@ WholeBodyRobotController<Model>::WholeBodyRobotController(const WholeBodyRobotSe
   task_linear_momentum_ = wbc_->FindTask("linear_momentum");
   task_angular_momentum_ = wbc_->FindTask("angular_momentum");
   dcm_balance_ = setup_.dcm_balance && task_linear_momentum_ >= 0;
+  // Walking: the swing-foot pose tasks (enabled only on the swinging sole)
+  // and the joints the step machine's toe-off check reads.
+  task_swing_[0] = wbc_->FindTask("l_swing");
+  task_swing_[1] = wbc_->FindTask("r_swing");
+  contact_[0] = wbc_->FindContact("l_sole");
+  contact_[1] = wbc_->FindContact("r_sole");
+  knee_joint_[0] = JointIndex<Model>("l_knee_pitch");
+  knee_joint_[1] = JointIndex<Model>("r_knee_pitch");
+  ankle_joint_[0] = JointIndex<Model>("l_ankle_pitch");
+  ankle_joint_[1] = JointIndex<Model>("r_ankle_pitch");
   if (!wbc_->ConfigOk()) {
     config_error_ = wbc_->ConfigError();
   } else if (!output_->configured()) {
@@ -163,10 +183,11 @@ bool WholeBodyRobotController<Model>::UpdateBase(const RobotInput& input) {
     model::FramePose(*data_, right_sole_, R, p_r);
     if (!estimator_->Initialize(-0.5 * (p_l + p_r), imu, q_j_)) return false;
   }
-  // Standing: both feet are in contact (the step behaviours will say otherwise).
+  // The feet the behaviour has on the ground (standing: both; walking: the
+  // step machine's, the swinging foot's leg kinematics do not say where the base is).
   typename Estimator::ContactInput contacts{};
-  contacts.in_contact[0] = true;
-  contacts.in_contact[1] = true;
+  contacts.in_contact[0] = foot_in_contact_[0];
+  contacts.in_contact[1] = foot_in_contact_[1];
   const estimation::EstimatorStatus status = estimator_->Update(imu, q_j_, qd_j_, contacts);
   if (status != estimation::EstimatorStatus::kOk) ++stats_.estimator_rejections;
   if (status == estimation::EstimatorStatus::kNotInitialized) return false;
@@ -176,8 +197,8 @@ bool WholeBodyRobotController<Model>::UpdateBase(const RobotInput& input) {
 }
 
 template <class Model>
-void WholeBodyRobotController<Model>::MeasureForStand() {
-  // CoM, its velocity and the angular momentum about it from the centroidal
+void WholeBodyRobotController<Model>::MeasureAtStart() {
+  // Once, before the first QP tick (no model terms yet): CoM, its velocity and the angular momentum about it from the centroidal
   // momentum h_G = A v = [m v_com; k].
   model::JacobianMatrix<Model, double> A;
   Eigen::Vector3d com;
@@ -201,6 +222,29 @@ void WholeBodyRobotController<Model>::MeasureForStand() {
 }
 
 template <class Model>
+void WholeBodyRobotController<Model>::MeasureForStand() {
+  // Every tick, from the terms the controller's model update just computed
+  // (UpdateModel: A, h_G = A v, the CoM, the sole poses): the same
+  // quantities as MeasureAtStart without computing them a second time.
+  const auto& terms = wbc_->terms();
+  behaviour::StandMeasurement& m = stand_measured_;
+  m.p_WCom = terms.p_WCom;
+  m.v_WCom = terms.momentum.template head<3>() / Model::kTotalMass;
+  m.k_WCom = terms.momentum.template tail<3>();
+  const int soles[2] = {left_sole_, right_sole_};
+  for (int s = 0; s < 2; ++s) {
+    for (int k = 0; k < terms.num_frames; ++k) {
+      const auto& f = terms.frames[static_cast<std::size_t>(k)];
+      if (f.frame != soles[s]) continue;
+      m.sole[static_cast<std::size_t>(s)].p_W = f.p_WF;
+      m.sole[static_cast<std::size_t>(s)].q_W = Eigen::Quaterniond(f.R_WF);
+      break;
+    }
+    m.sole_force_z_N[static_cast<std::size_t>(s)] = wbc_->outputs().wrench_W[static_cast<std::size_t>(s)](2);
+  }
+}
+
+template <class Model>
 void WholeBodyRobotController<Model>::StartReferences() {
   model::ForwardKinematics(*data_, q_);
   Eigen::Matrix3d R_l, R_r;
@@ -219,7 +263,7 @@ void WholeBodyRobotController<Model>::StartReferences() {
     R_torso_ = YawOnly(R_WT);
   }
   if (dcm_balance_) {
-    MeasureForStand();
+    MeasureAtStart();
     behaviour::StandConfig config = setup_.stand;
     config.mass_kg = Model::kTotalMass;
     config.com_height_m = com.z() - 0.5 * (p_l.z() + p_r.z());
@@ -267,6 +311,171 @@ void WholeBodyRobotController<Model>::SetReferences() {
 }
 
 template <class Model>
+bool WholeBodyRobotController<Model>::Walk(const WalkCommand& command) {
+  if (mode_ != BehaviourMode::kStand || walk_requested_) return false;
+  if (!std::isfinite(command.start_after_s) || !std::isfinite(command.distance)) return false;
+  walk_command_ = command;
+  walk_requested_ = true;
+  walk_start_tick_ = ticks_started_ + static_cast<uint64_t>(std::max(0.0, command.start_after_s) / setup_.controller.dt);
+  return true;
+}
+
+template <class Model>
+void WholeBodyRobotController<Model>::MeasureForWalk(const RobotInput& input) {
+  MeasureForStand();  // CoM, momentum, soles from the model update
+  behaviour::WalkingMeasurement& m = walk_measured_;
+  m.p_WCom = stand_measured_.p_WCom;
+  m.v_WCom = stand_measured_.v_WCom;
+  m.k_WCom = stand_measured_.k_WCom;
+  m.sole = stand_measured_.sole;
+  for (int s = 0; s < 2; ++s) {
+    const auto su = static_cast<std::size_t>(s);
+    // Heel strike from the sole's own force sensor (normal force on the
+    // foot, sole frame); a missing or non-finite sample counts as "not
+    // loaded" in the step machine, never as a touchdown.
+    const hal::WrenchSample& w = input.sole_wrench[su];
+    m.sole_force_z_N[su] = w.valid ? static_cast<double>(w.force_S_N[2]) : std::numeric_limits<double>::quiet_NaN();
+    m.knee_pitch_rad[su] = knee_joint_[s] >= 0 ? q_j_(knee_joint_[s]) : 0.0;
+    m.ankle_pitch_rad[su] = ankle_joint_[s] >= 0 ? q_j_(ankle_joint_[s]) : 0.0;
+    m.toe_pitch_rad[su] = 0.0;
+  }
+}
+
+template <class Model>
+bool WholeBodyRobotController<Model>::StartWalk(const RobotInput& input) {
+  walk_requested_ = false;
+  MeasureForWalk(input);
+  behaviour::StanceFeet start;
+  start.sole = walk_measured_.sole;
+  behaviour::FootstepPlan& plan = walk_plan_;
+  plan = behaviour::FootstepPlan{};
+  bool built = true;
+  switch (walk_command_.kind) {
+    case WalkCommand::Kind::kPlan: {
+      // Footholds given in the frame of the middle of the feet.
+      const behaviour::SolePose mid = behaviour::MidFeet(start.sole[0], start.sole[1]);
+      const Eigen::Matrix3d R_WM = Eigen::AngleAxisd(behaviour::Yaw(mid.q_W), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      plan = walk_command_.plan;
+      for (int i = 0; i < plan.num_steps; ++i) {
+        behaviour::Footstep& st = plan.steps[static_cast<std::size_t>(i)];
+        st.target.p_W = mid.p_W + R_WM * st.target.p_W;
+        st.target.q_W = Eigen::Quaterniond(R_WM) * st.target.q_W;
+      }
+      break;
+    }
+    case WalkCommand::Kind::kStraight:
+      built = behaviour::WalkStraight(start, walk_command_.steps, walk_command_.distance, walk_command_.timing, plan);
+      break;
+    case WalkCommand::Kind::kSideways:
+      built = behaviour::WalkSideways(start, walk_command_.steps, walk_command_.distance, walk_command_.timing, plan);
+      break;
+    case WalkCommand::Kind::kTurn:
+      built = behaviour::TurnInPlace(start, walk_command_.distance, walk_command_.max_turn_step_rad,
+                                     walk_command_.timing, plan);
+      break;
+  }
+  behaviour::WalkingConfig config = setup_.walking;
+  config.mass_kg = Model::kTotalMass;
+  config.com_height_m = walk_measured_.p_WCom.z() - 0.5 * (start.sole[0].p_W.z() + start.sole[1].p_W.z());
+  // The contact modes of toe-off need toe contact points the controller's
+  // contacts do not have: the feet stay flat.
+  config.machine.enable_toe_off = false;
+  if (!built || walking_->Start(plan, walk_measured_, config) != behaviour::WalkingStatus::kOk) {
+    ++walks_refused_;
+    return false;
+  }
+  mode_ = BehaviourMode::kWalk;
+  if (task_split_ >= 0) wbc_->SetTaskEnabled(task_split_, false);  // the step plan moves the weight
+  return true;
+}
+
+template <class Model>
+void WholeBodyRobotController<Model>::EndWalk() {
+  mode_ = BehaviourMode::kStand;
+  for (int s = 0; s < 2; ++s) {
+    if (task_swing_[s] >= 0) wbc_->SetTaskEnabled(task_swing_[s], false);
+    if (contact_[s] >= 0) wbc_->SetContactActive(contact_[s], true);
+    foot_in_contact_[static_cast<std::size_t>(s)] = true;
+  }
+  if (task_split_ >= 0) wbc_->SetTaskEnabled(task_split_, true);
+  setup_.support_fraction_left = 0.5;
+  com_offset_.setZero();
+  // Stand again over the feet where they are now.
+  StartReferences();
+}
+
+template <class Model>
+void WholeBodyRobotController<Model>::ApplyContacts(const std::array<behaviour::FootContact, 2>& contacts,
+                                                    behaviour::Foot swing_next, bool double_support) {
+  for (int s = 0; s < 2; ++s) {
+    const behaviour::FootContact& c = contacts[static_cast<std::size_t>(s)];
+    const bool swinging = c.mode == behaviour::ContactMode::kSwing;
+    // The WBC ramps a contact's force bounds itself (ramp_time): it is
+    // released as soon as the step machine starts unloading the trailing
+    // foot (its ramp reaches zero after the WBC's), and created at heel strike.
+    const bool unloading = double_support && s == behaviour::Index(swing_next) && c.ramp < 1.0;
+    if (contact_[s] >= 0) wbc_->SetContactActive(contact_[s], !swinging && !unloading);
+    foot_in_contact_[static_cast<std::size_t>(s)] = !swinging;
+  }
+}
+
+template <class Model>
+void WholeBodyRobotController<Model>::SetWalkReferences(const RobotInput& input) {
+  MeasureForWalk(input);
+  behaviour::WalkingReferences& r = walk_refs_;
+  if (!walking_->Tick(walk_measured_, setup_.controller.dt, r) || !r.valid) {
+    // A failed replan or a bad measurement: stand where the feet are.
+    ++walks_refused_;
+    EndWalk();
+    SetReferences();
+    return;
+  }
+  ++stats_.walk_ticks;
+  if (r.events & behaviour::kLiftOff) ++stats_.walk_steps_started;
+  if (r.events & (behaviour::kHeelStrikeEarly | behaviour::kHeelStrikeOnTime | behaviour::kHeelStrikeLate)) {
+    ++stats_.walk_heel_strikes;
+  }
+  if (r.events & behaviour::kTouchdownMissed) ++stats_.walk_touchdowns_missed;
+  const double dcm_error = (r.momentum.xi - r.dcm.xi).template head<2>().norm();
+  stats_.walk_dcm_error_max_m = std::max(stats_.walk_dcm_error_max_m, dcm_error);
+  stats_.walk_dcm_error_sq_sum += dcm_error * dcm_error;
+  wbc_->SetMomentumReference(task_linear_momentum_, Model::kTotalMass * walk_measured_.v_WCom, r.momentum.l_dot_W);
+  if (task_angular_momentum_ >= 0) {
+    wbc_->SetMomentumReference(task_angular_momentum_, Eigen::Vector3d::Zero(), r.momentum.k_dot_W);
+  }
+  // The com task keeps only its height row: the plan's CoM height.
+  wbc_->SetComReference(task_com_, r.p_WCom, r.v_WCom);
+  if (task_torso_ >= 0) {
+    typename Wbc::Vector6 w = Wbc::Vector6::Zero(), w_dot = Wbc::Vector6::Zero();
+    w.template tail<3>() = r.pelvis.w;
+    w_dot.template tail<3>() = r.pelvis.w_dot;
+    wbc_->SetFrameReference(task_torso_, r.pelvis.R, Eigen::Vector3d::Zero(), w, w_dot);
+  }
+  if (task_posture_ >= 0) {
+    JointVector q_d;
+    for (int k = 0; k < kNj; ++k) q_d(k) = setup_.posture_rad[static_cast<std::size_t>(k)];
+    wbc_->SetPostureReference(task_posture_, q_d);
+  }
+  const bool single_support = r.phase == behaviour::StepPhase::kSingleSupport;
+  for (int s = 0; s < 2; ++s) {
+    if (task_swing_[s] < 0) continue;
+    const bool swinging = single_support && r.swing_active && behaviour::Index(r.swing_foot) == s;
+    wbc_->SetTaskEnabled(task_swing_[s], swinging);
+    if (swinging) {
+      typename Wbc::Vector6 v = Wbc::Vector6::Zero(), a = Wbc::Vector6::Zero();
+      v << r.swing.v_W, r.swing.w_W;
+      a << r.swing.a_W, r.swing.w_dot_W;
+      wbc_->SetFrameReference(task_swing_[s], r.swing.R_W, r.swing.p_W, v, a);
+    }
+  }
+  ApplyContacts(r.contacts, r.swing_foot, r.phase == behaviour::StepPhase::kDoubleSupport);
+  if (r.phase == behaviour::StepPhase::kDone) {
+    ++walks_finished_;
+    EndWalk();
+  }
+}
+
+template <class Model>
 void WholeBodyRobotController<Model>::Emit(std::vector<hal::JointCommand>& commands, bool safe) {
   if (safe) {
     output_->SafeCommands(model_commands_);
@@ -308,8 +517,22 @@ void WholeBodyRobotController<Model>::Compute(const RobotInput& input, std::vect
     started_ = true;
   }
   wbc_->SetState(q_, v_);
-  SetReferences();
-  const auto& out = wbc_->Solve();
+  // The controller's stages one by one: the references are set between the
+  // model update and the QP, from the model terms the update computed (CoM,
+  // centroidal momentum, sole poses), so A and the kinematics are computed
+  // once per tick.
+  if (wbc_->PrepareTick()) {
+    wbc_->UpdateModel();
+    if (mode_ == BehaviourMode::kStand && walk_requested_ && ticks_started_ >= walk_start_tick_) StartWalk(input);
+    if (mode_ == BehaviourMode::kWalk) {
+      SetWalkReferences(input);
+    } else {
+      SetReferences();
+    }
+    wbc_->FinishTick(wbc_->SolveProblem());
+  }
+  ++ticks_started_;
+  const auto& out = wbc_->outputs();
   stats_.total_iterations += static_cast<uint64_t>(out.iterations);
   stats_.max_iterations = std::max(stats_.max_iterations, out.iterations);
   if (out.safe_output) ++stats_.qp_failures;

@@ -29,7 +29,9 @@
 #include <memory>
 #include <vector>
 
+#include "control/behaviour/footstep_plan.hpp"
 #include "control/behaviour/stand_behaviour.hpp"
+#include "control/behaviour/walking_controller.hpp"
 #include "control/estimation/floating_base_estimator.hpp"
 #include "control/output/joint_setpoints.hpp"
 #include "control/wbc/whole_body_controller.hpp"
@@ -54,7 +56,27 @@ struct WholeBodyRobotSetup {
   /// only holds the height. Off: the "com" task's PD alone balances.
   bool dcm_balance = true;
   behaviour::StandConfig stand{};
+  /// Walking (Hopkins IV-B): the step behaviour's configuration; mass and
+  /// CoM height are the model's.
+  behaviour::WalkingConfig walking{};
 };
+
+/// What the walk mode walks: a footstep plan whose footholds are given in
+/// the frame of the middle of the feet at the walk's start (x forward along
+/// the feet's heading, z up), or one of the generated plans.
+struct WalkCommand {
+  enum class Kind : std::uint8_t { kPlan, kStraight, kSideways, kTurn };
+  Kind kind = Kind::kStraight;
+  behaviour::FootstepPlan plan{};  ///< kPlan
+  int steps = 0;                   ///< kStraight: steps; kSideways: pairs
+  double distance = 0.0;           ///< stride (m), side step (m) or turn angle (rad)
+  double max_turn_step_rad = 0.4;  ///< kTurn
+  behaviour::GaitTiming timing{};
+  double start_after_s = 1.0;      ///< standing time from the pipeline's start before the walk
+};
+
+/// The behaviour the pipeline runs.
+enum class BehaviourMode : std::uint8_t { kStand, kWalk };
 
 struct WholeBodyRobotStatistics {
   uint64_t ticks = 0;
@@ -64,6 +86,13 @@ struct WholeBodyRobotStatistics {
   uint64_t estimator_rejections = 0;
   int max_iterations = 0;
   uint64_t total_iterations = 0;
+  // Walk mode.
+  uint64_t walk_ticks = 0;
+  uint64_t walk_steps_started = 0;      ///< lift-offs
+  uint64_t walk_heel_strikes = 0;       ///< early, on time or late
+  uint64_t walk_touchdowns_missed = 0;
+  double walk_dcm_error_max_m = 0.0;    ///< |xi_xy - xi_ref_xy|, the estimate against the plan
+  double walk_dcm_error_sq_sum = 0.0;
 };
 
 template <class Model>
@@ -89,6 +118,15 @@ class WholeBodyRobotController final : public RobotController {
   void SetSupportFractionLeft(double fraction);
   /// Offset of the balance point from the middle of the feet, world x y.
   void SetComOffset(double dx_m, double dy_m);
+  /// Switches to the walk mode at the next tick (from standing only): the
+  /// plan is built from the measured feet then. False while walking.
+  bool Walk(const WalkCommand& command);
+  BehaviourMode Mode() const { return mode_; }
+  /// The walking references of the last tick (valid in the walk mode).
+  const behaviour::WalkingReferences& WalkRefs() const { return walk_refs_; }
+  /// Walks finished / refused (bad plan, planner failure) since the start.
+  uint64_t WalksFinished() const { return walks_finished_; }
+  uint64_t WalksRefused() const { return walks_refused_; }
 
   const typename Wbc::Outputs& LastOutputs() const { return wbc_->outputs(); }
   const WholeBodyRobotStatistics& Statistics() const { return stats_; }
@@ -104,6 +142,12 @@ class WholeBodyRobotController final : public RobotController {
   bool UpdateBase(const RobotInput& input);
   void StartReferences();
   void SetReferences();
+  void SetWalkReferences(const RobotInput& input);
+  bool StartWalk(const RobotInput& input);
+  void EndWalk();
+  void MeasureForWalk(const RobotInput& input);
+  void ApplyContacts(const std::array<behaviour::FootContact, 2>& contacts, behaviour::Foot swing_next,
+                     bool double_support);
   void Emit(std::vector<hal::JointCommand>& commands, bool safe);
 
   WholeBodyRobotSetup<Model> setup_;
@@ -120,6 +164,21 @@ class WholeBodyRobotController final : public RobotController {
   behaviour::StandReferences stand_refs_{};
   behaviour::StandMeasurement stand_measured_{};
   void MeasureForStand();
+  void MeasureAtStart();
+  // Walking.
+  BehaviourMode mode_ = BehaviourMode::kStand;
+  bool walk_requested_ = false;
+  WalkCommand walk_command_{};
+  behaviour::FootstepPlan walk_plan_{};
+  std::unique_ptr<behaviour::WalkingController> walking_;  // ~360 KiB: allocated once, in the constructor
+  behaviour::WalkingMeasurement walk_measured_{};
+  behaviour::WalkingReferences walk_refs_{};
+  std::array<bool, 2> foot_in_contact_{true, true};
+  int task_swing_[2] = {-1, -1};
+  int contact_[2] = {-1, -1};
+  int knee_joint_[2] = {-1, -1}, ankle_joint_[2] = {-1, -1};
+  uint64_t walks_finished_ = 0, walks_refused_ = 0;
+  uint64_t ticks_started_ = 0, walk_start_tick_ = 0;
   int left_sole_ = -1, right_sole_ = -1;
   JointVector q_j_ = JointVector::Zero(), qd_j_ = JointVector::Zero();
   std::array<bool, kNj> faulted_{};
