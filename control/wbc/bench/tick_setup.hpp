@@ -4,8 +4,8 @@
 // formulation with 3-D corner forces (Feng), the reduced one with friction
 // pyramids (Hopkins).
 #include "boards/default_robot/generated/default_robot_model.hpp"
+#include "control/wbc/default_robot_controller.hpp"
 #include "control/wbc/test/standing_setup.hpp"
-#include "control/wbc/whole_body_controller.hpp"
 
 namespace wbc::whole_body::bench {
 

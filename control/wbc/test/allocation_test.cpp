@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "boards/default_robot/generated/default_robot_model.hpp"
+#include "control/wbc/default_robot_controller.hpp"
 #include "control/wbc/test/standing_setup.hpp"
-#include "control/wbc/whole_body_controller.hpp"
 #include "tests/harness/allocation_counter.hpp"
 
 namespace wbc::whole_body {

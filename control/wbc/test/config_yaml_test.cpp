@@ -6,8 +6,8 @@
 
 #include "boards/default_robot/generated/default_robot_model.hpp"
 #include "control/wbc/controller_config_yaml.hpp"
+#include "control/wbc/default_robot_controller.hpp"
 #include "control/wbc/test/standing_setup.hpp"
-#include "control/wbc/whole_body_controller.hpp"
 
 namespace wbc::whole_body {
 namespace {

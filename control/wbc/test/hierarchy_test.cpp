@@ -7,8 +7,8 @@
 #include <memory>
 
 #include "boards/default_robot/generated/default_robot_model.hpp"
+#include "control/wbc/default_robot_controller.hpp"
 #include "control/wbc/test/standing_setup.hpp"
-#include "control/wbc/whole_body_controller.hpp"
 
 namespace wbc::whole_body {
 namespace {

@@ -1,0 +1,98 @@
+#pragma once
+// Priorities of the whole-body controller: one weighted QP, or the strict
+// cascade of QPs (one per level), each level's optimum kept for the levels
+// below it as an equality or a slack-bounded inequality (Ivaldi's stack of
+// tasks; LQP's hierarchy).
+#include <algorithm>
+#include <cmath>
+
+#include "control/wbc/whole_body_controller.hpp"
+
+namespace wbc::whole_body {
+
+template <class Model, int kMaxContactsT>
+bool WholeBodyController<Model, kMaxContactsT>::SolveProblem() {
+  hierarchy_rows_used_ = 0;
+  qp_options_.max_iterations = config_.max_qp_iterations;
+  qp_options_.warm_start = config_.warm_start;
+  if (config_.priorities == Priorities::kWeighted) {
+    BuildConstraints();
+    BuildCost(-1);
+    if (!RunQp(/*clear_warm=*/false)) return false;
+    return true;
+  }
+  // Strict: levels 0..L-1 in order, each a QP whose cost is its own tasks
+  // (plus the regularisation), constrained by the optimum of every level above.
+  int last_level = -1;
+  for (int i = 0; i < config_.num_tasks; ++i) {
+    const TaskConfig& t = config_.tasks[static_cast<std::size_t>(i)];
+    if (t.enabled && !IsRegularization(t.type) && t.level > last_level) last_level = t.level;
+  }
+  BuildConstraints();
+  if (last_level < 0) {
+    BuildCost(-1);
+    return RunQp(false);
+  }
+  for (int level = 0; level <= last_level; ++level) {
+    if (!LevelHasTasks(level)) continue;
+    BuildCost(level);
+    // The warm-start memory belongs to the previous level's problem.
+    if (!RunQp(/*clear_warm=*/true)) return false;
+    if (level < last_level) KeepLevelOptimum(level);
+  }
+  return true;
+}
+
+template <class Model, int kMaxContactsT>
+bool WholeBodyController<Model, kMaxContactsT>::LevelHasTasks(int level) const {
+  for (int i = 0; i < config_.num_tasks; ++i) {
+    const TaskConfig& t = config_.tasks[static_cast<std::size_t>(i)];
+    if (t.enabled && t.weight > 0.0 && !IsRegularization(t.type) && t.level == level) return true;
+  }
+  return false;
+}
+
+template <class Model, int kMaxContactsT>
+bool WholeBodyController<Model, kMaxContactsT>::RunQp(bool clear_warm) {
+  if (clear_warm) workspace_.ClearWarmStart();
+  const qp::Status s = workspace_.Solve(problem_, qp_options_, solution_);
+  outputs_.qp_status = s;
+  outputs_.iterations += solution_.iterations;
+  ++outputs_.levels;
+  return s == qp::Status::kOptimal;
+}
+
+template <class Model, int kMaxContactsT>
+void WholeBodyController<Model, kMaxContactsT>::KeepLevelOptimum(int level) {
+  const auto x = solution_.x.head(nx_);
+  for (int i = 0; i < config_.num_tasks; ++i) {
+    const TaskConfig& t = config_.tasks[static_cast<std::size_t>(i)];
+    if (!t.enabled || !(t.weight > 0.0) || IsRegularization(t.type) || t.level != level) continue;
+    const int r = TaskRowsX(i);
+    for (int k = 0; k < r; ++k) {
+      const double achieved = rows_x_.row(k).head(nx_).dot(x);
+      if (config_.strict_mode == StrictMode::kEquality) {
+        if (problem_.num_eq >= kMaxEq || hierarchy_rows_used_ >= kMaxHierarchyRows) {
+          outputs_.hierarchy_truncated = true;
+          continue;
+        }
+        problem_.A_eq.row(problem_.num_eq).head(nx_) = rows_x_.row(k).head(nx_);
+        problem_.b_eq(problem_.num_eq) = achieved;
+        ++problem_.num_eq;
+        ++hierarchy_rows_used_;
+      } else {
+        if (problem_.num_ineq >= kMaxIneq) {
+          outputs_.hierarchy_truncated = true;
+          continue;
+        }
+        const double slack = std::abs(achieved - b_x_(k)) + config_.slack_tolerance;
+        problem_.C.row(problem_.num_ineq).head(nx_) = rows_x_.row(k).head(nx_);
+        problem_.c_lower(problem_.num_ineq) = b_x_(k) - slack;
+        problem_.c_upper(problem_.num_ineq) = b_x_(k) + slack;
+        ++problem_.num_ineq;
+      }
+    }
+  }
+}
+
+}  // namespace wbc::whole_body

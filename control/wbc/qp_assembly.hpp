@@ -1,0 +1,168 @@
+#pragma once
+// QP assembly of the whole-body controller: the constraints (equations of
+// motion in either formulation, hard contacts, joint position/velocity and
+// torque limits, friction/CoP/normal force) and the least-squares cost of
+// the weighted tasks, folded into the solver's factor row block by row block.
+#include <algorithm>
+#include <cmath>
+
+#include "control/wbc/whole_body_controller.hpp"
+
+namespace wbc::whole_body {
+
+template <class Model, int kMaxContactsT>
+void WholeBodyController<Model, kMaxContactsT>::BuildOnly() {
+  BuildConstraints();
+  BuildCost(-1);
+}
+
+template <class Model, int kMaxContactsT>
+void WholeBodyController<Model, kMaxContactsT>::RowsToX(int r, bool touches_tau) {
+  const int nz = ctx_.Nz();
+  const int nrho = ctx_.num_rho;
+  if (!Reduced()) {
+    rows_x_.topLeftCorner(r, nz) = rows_z_.topLeftCorner(r, nz);
+    b_x_.head(r) = b_z_.head(r);
+    return;
+  }
+  rows_x_.topLeftCorner(r, kNv) = rows_z_.topLeftCorner(r, kNv);
+  rows_x_.block(0, kNv, r, nrho) = rows_z_.block(0, kNv + kNj, r, nrho);
+  b_x_.head(r) = b_z_.head(r);
+  if (!touches_tau) return;
+  // Coefficient-wise products (lazyProduct): a blocked GEMM here would put
+  // its ~50 KiB packing buffers on the stack.
+  const auto a_tau = rows_z_.block(0, kNv, r, kNj);
+  rows_x_.topLeftCorner(r, kNv) += a_tau.lazyProduct(terms_.M.template bottomRows<kNj>());
+  rows_x_.block(0, kNv, r, nrho) -= a_tau.lazyProduct(G_.block(kB, 0, kNj, nrho));
+  b_x_.head(r).noalias() -= a_tau * terms_.h.template tail<kNj>();
+}
+
+template <class Model, int kMaxContactsT>
+int WholeBodyController<Model, kMaxContactsT>::TaskRowsX(int i) {
+  const auto iu = static_cast<std::size_t>(i);
+  bool touches_tau = false;
+  const int r = BuildTaskRows(config_.tasks[iu], refs_[iu], ctx_, task_slot_[iu], rows_z_, b_z_, touches_tau);
+  if (r > 0) RowsToX(r, touches_tau);
+  return r;
+}
+
+template <class Model, int kMaxContactsT>
+void WholeBodyController<Model, kMaxContactsT>::BuildConstraints() {
+  const int n = nx_;
+  const int nrho = ctx_.num_rho;
+  problem_.Reset(n, 0, 0);
+  int eq = 0, ineq = 0;
+  const int rho_x = Reduced() ? kNv : kNv + kNj;  // first ρ column in X
+  auto& A = problem_.A_eq;
+  if (!Reduced()) {
+    // Feng III, Eq. 2: [M, -S, -Jᵀβ] X = -h.
+    A.block(0, 0, kNv, kNv) = terms_.M;
+    A.block(kB, kNv, kNj, kNj) = -Eigen::Matrix<double, kNj, kNj>::Identity();
+    A.block(0, rho_x, kNv, nrho) = -G_.leftCols(nrho);
+    problem_.b_eq.head(kNv) = -terms_.h;
+    eq = kNv;
+  } else {
+    // Hopkins (13): A q̈ + Ȧv = Σ W_c ρ + w_g, w_g = [m g; 0].
+    A.block(0, 0, 6, kNv) = terms_.A;
+    A.block(0, rho_x, 6, nrho) = -W_com_.leftCols(nrho);
+    problem_.b_eq.head(6) = -terms_.A_dot_v;
+    problem_.b_eq(2) -= Model::kTotalMass * model::kStandardGravity;
+    eq = 6;
+  }
+  // Hard contacts: J_c q̈ + J̇_c v = 0 (LQP (3), Feng III-A.1 as a constraint).
+  for (int c = 0; c < kMaxContacts; ++c) {
+    const auto cu = static_cast<std::size_t>(c);
+    if (!ctx_.active[cu] || !config_.contacts[cu].hard_no_acceleration) continue;
+    const FrameTerms<Model>& f = terms_.frames[static_cast<std::size_t>(ctx_.frame_slot[cu])];
+    A.block(eq, 0, 6, kNv) = f.J;
+    problem_.b_eq.segment(eq, 6) = -f.bias;
+    eq += 6;
+  }
+  // Joint acceleration bounds: position limits through the horizon T,
+  // q_min <= q + T q̇ + T² q̈ <= q_max (Hopkins (14)), and velocity limits
+  // over one period, |q̇ + dt q̈| <= q̇_max.
+  const double T = config_.position_limit_horizon;
+  for (int j = 0; j < kNj; ++j) {
+    const model::JointData& jd = Model::kJoints[static_cast<std::size_t>(j)];
+    const double qj = q_(kNq - kNj + j), vj = v_(kB + j);
+    double plo = -kInf, phi = kInf, vlo = -kInf, vhi = kInf;
+    if (config_.position_limits && jd.lower <= jd.upper) {
+      plo = (jd.lower - qj - T * vj) / (T * T);
+      phi = (jd.upper - qj - T * vj) / (T * T);
+    }
+    if (config_.velocity_limits && jd.velocity_limit > 0.0) {
+      const double vmax = jd.velocity_limit * config_.velocity_limit_scale;
+      vlo = (-vmax - vj) / config_.dt;
+      vhi = (vmax - vj) / config_.dt;
+    }
+    double lo = std::max(plo, vlo), hi = std::min(phi, vhi);
+    // Outside a limit already (the two bounds disagree): the position bound
+    // alone, which decelerates back into the range.
+    if (lo > hi) {
+      lo = plo;
+      hi = phi;
+    }
+    problem_.x_lower(kB + j) = lo;
+    problem_.x_upper(kB + j) = hi;
+  }
+  // Torque limits: bounds on τ (kFull) or rows τ(X) (kReduced).
+  if (config_.torque_limits) {
+    for (int j = 0; j < kNj; ++j) {
+      const double tmax = Model::kJoints[static_cast<std::size_t>(j)].torque_limit * config_.torque_limit_scale;
+      if (!(tmax > 0.0)) continue;
+      if (!Reduced()) {
+        problem_.x_lower(kNv + j) = -tmax;
+        problem_.x_upper(kNv + j) = tmax;
+      } else {
+        problem_.C.block(ineq, 0, 1, kNv) = terms_.M.row(kB + j);
+        problem_.C.block(ineq, rho_x, 1, nrho) = -G_.block(kB + j, 0, 1, nrho);
+        problem_.c_lower(ineq) = -tmax - terms_.h(kB + j);
+        problem_.c_upper(ineq) = tmax - terms_.h(kB + j);
+        ++ineq;
+      }
+    }
+  }
+  // Contacts: friction, CoP, normal force within the ramped bound.
+  for (int c = 0; c < kMaxContacts; ++c) {
+    const auto cu = static_cast<std::size_t>(c);
+    if (!ctx_.active[cu]) continue;
+    const ContactConfig& k = config_.contacts[cu];
+    const double fz_max = ramp_[cu] * k.max_normal_force;
+    const double fz_min = std::min(k.min_normal_force, fz_max);
+    const int col = ctx_.rho_column[cu] - kNv - kNj + rho_x;
+    ineq += WriteContactConstraints(k, fz_min, fz_max, col, ineq, problem_.C, problem_.c_lower,
+                                    problem_.c_upper, problem_.x_lower, problem_.x_upper);
+  }
+  problem_.num_eq = eq;
+  problem_.num_ineq = ineq;
+}
+
+template <class Model, int kMaxContactsT>
+void WholeBodyController<Model, kMaxContactsT>::BuildCost(int level) {
+  qp::BeginLeastSquaresCost(problem_);
+  for (int pass = 0; pass < 2; ++pass) {
+    for (int i = 0; i < config_.num_tasks; ++i) {
+      const TaskConfig& t = config_.tasks[static_cast<std::size_t>(i)];
+      if (!t.enabled || !(t.weight > 0.0)) continue;
+      const bool reg = IsRegularization(t.type);
+      if ((pass == 0) != reg) continue;
+      if (level >= 0 && !reg && t.level != level) continue;
+      const int r = TaskRowsX(i);
+      if (r > 0) {
+        qp::AddLeastSquaresTask(problem_, rows_x_.topLeftCorner(r, nx_), b_x_.head(r), t.weight, fold_scratch_);
+      }
+    }
+  }
+  for (int c = 0; c < kMaxContacts; ++c) {
+    const auto cu = static_cast<std::size_t>(c);
+    if (!ctx_.active[cu] || config_.contacts[cu].hard_no_acceleration) continue;
+    const FrameTerms<Model>& f = terms_.frames[static_cast<std::size_t>(ctx_.frame_slot[cu])];
+    rows_x_.topLeftCorner(6, nx_).setZero();
+    rows_x_.topLeftCorner(6, kNv) = f.J;
+    b_x_.head(6) = -f.bias;
+    qp::AddLeastSquaresTask(problem_, rows_x_.topLeftCorner(6, nx_), b_x_.head(6),
+                            config_.contacts[cu].no_acceleration_weight, fold_scratch_);
+  }
+}
+
+}  // namespace wbc::whole_body
