@@ -21,6 +21,13 @@ endif()
 
 option(WBC_BUILD_TESTS "Build tests" ON)
 option(WBC_BUILD_BENCHMARKS "Build benchmarks (host only)" ${WBC_HOST_TOOLS})
+# The sanitizer build (preset host-asan) looks for memory and UB errors in
+# the project's code paths. The tests that repeat one code path on each robot
+# of ../shared/robots (generated model vs generic, the controller on each
+# robot) then run on the default robot only: the same templates, compiled
+# again per robot at ~3x the normal compile time, find nothing new. The host
+# preset runs them on every robot.
+option(WBC_SANITIZED_BUILD "Sanitizer build: per-robot test copies on the default robot only" OFF)
 
 find_path(WBC_EIGEN3_INCLUDE_DIR Eigen/Core
   PATHS /usr/include/eigen3

@@ -84,11 +84,13 @@ function(wbc_codegen_model_test robot urdf config)
     WBC_ROBOT_HEADER="${robot}/${robot}_model.hpp" WBC_ROBOT_NAMESPACE=${robot}
     WBC_ROBOT_URDF="${urdf}" WBC_ROBOT_CONFIG="${config}")
 endfunction()
-foreach(urdf IN LISTS WBC_SHARED_URDFS)
-  get_filename_component(robot "${urdf}" NAME_WE)
-  string(MAKE_C_IDENTIFIER "${robot}" robot)
-  wbc_codegen_model_test(${robot} "${urdf}" "")
-endforeach()
+if(NOT WBC_SANITIZED_BUILD)  # WbcPlatform.cmake says why
+  foreach(urdf IN LISTS WBC_SHARED_URDFS)
+    get_filename_component(robot "${urdf}" NAME_WE)
+    string(MAKE_C_IDENTIFIER "${robot}" robot)
+    wbc_codegen_model_test(${robot} "${urdf}" "")
+  endforeach()
+endif()
 
 # The default robot: the generated-vs-generic test on its configuration, the
 # proof that the checked-in sources equal fresh output, and the proof that the

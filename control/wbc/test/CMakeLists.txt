@@ -16,7 +16,7 @@ endif()
 
 # Robots of ../shared/robots: models generated at build time by wbc-codegen
 # (as codegen/CMakeLists.txt does), with the sole frames of data/<robot>.yaml.
-if(WBC_HOST_TOOLS)  # wbc-codegen is defined later (codegen/), resolved at generate time
+if(WBC_HOST_TOOLS AND NOT WBC_SANITIZED_BUILD)  # WbcPlatform.cmake says why; wbc-codegen is defined later (codegen/), resolved at generate time
   set(wbc_robots_dir "${PROJECT_SOURCE_DIR}/../shared/robots")
   foreach(robot unitree_h1 jvrc1)
     set(urdf "${wbc_robots_dir}/${robot}/${robot}.urdf")
