@@ -105,6 +105,15 @@ void UseWholeBodyController(SimulationOptions& options, const std::string& contr
     out.push_back({"swing_x", w.swing.p_W.x()});
     out.push_back({"swing_y", w.swing.p_W.y()});
     out.push_back({"swing_z", w.swing.p_W.z()});
+    const auto& m = wbc.WalkMeasured();
+    for (int s = 0; s < 2; ++s) {
+      const char* side = s == 0 ? "l" : "r";
+      const auto su = static_cast<std::size_t>(s);
+      out.push_back({std::string(side) + "_sole_x", m.sole[su].p_W.x()});
+      out.push_back({std::string(side) + "_sole_y", m.sole[su].p_W.y()});
+      out.push_back({std::string(side) + "_sole_z", m.sole[su].p_W.z()});
+      out.push_back({std::string(side) + "_fz_sensor", m.sole_force_z_N[su]});
+    }
     out.push_back({"qp_status", static_cast<double>(o.status)});
   };
   options.controller_statistics = [](central::RobotController& c, std::vector<std::pair<std::string, double>>& out) {

@@ -39,8 +39,8 @@ controller:
     # Walking (firmware/central/whole_body, walk mode): the swinging sole's
     # pose along the swing trajectory; the pipeline enables the task of the
     # swinging foot in single support only.
-    - {name: l_swing, type: frame_pose, frame: l_sole, weight: 10, kp: 100, kd: 20, enabled: false}
-    - {name: r_swing, type: frame_pose, frame: r_sole, weight: 10, kp: 100, kd: 20, enabled: false}
+    - {name: l_swing, type: frame_pose, frame: l_sole, weight: 100, kp: 400, kd: 40, enabled: false}
+    - {name: r_swing, type: frame_pose, frame: r_sole, weight: 100, kp: 400, kd: 40, enabled: false}
     - {name: l_cop, type: cop, contact: l_sole, weight: 0.001, enabled: false}
     - {name: r_cop, type: cop, contact: r_sole, weight: 0.001, enabled: false}
     # Balance by the time-varying DCM (firmware/central/whole_body): the DCM

@@ -124,6 +124,8 @@ class WholeBodyRobotController final : public RobotController {
   BehaviourMode Mode() const { return mode_; }
   /// The walking references of the last tick (valid in the walk mode).
   const behaviour::WalkingReferences& WalkRefs() const { return walk_refs_; }
+  /// What the walk mode measured at the last tick (CoM, soles from the model, sole forces).
+  const behaviour::WalkingMeasurement& WalkMeasured() const { return walk_measured_; }
   /// Walks finished / refused (bad plan, planner failure) since the start.
   uint64_t WalksFinished() const { return walks_finished_; }
   uint64_t WalksRefused() const { return walks_refused_; }
