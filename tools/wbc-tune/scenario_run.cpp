@@ -1,0 +1,157 @@
+#include "tools/wbc-tune/scenario_run.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <stdexcept>
+
+#include "firmware/protocol/can_config_yaml.hpp"
+#include "host_sim/simulation.hpp"
+#include "host_sim/whole_body_factory.hpp"
+
+namespace wbc::tune {
+
+struct RobotContext::Data {
+  codegen::RobotModel model;
+  protocol::CanConfig can;
+  sim::SimSettings settings;
+};
+
+RobotContext::RobotContext(const std::string& robot_yaml) : data_(std::make_unique<Data>()) {
+  const std::filesystem::path dir = std::filesystem::path(robot_yaml).parent_path();
+  const std::string urdf = (dir / (dir.filename().string() + ".urdf")).string();
+  data_->model = sim::LoadRobotModel(urdf, robot_yaml);
+  std::string error;
+  if (!protocol::LoadCanConfig(robot_yaml, data_->can, error)) throw std::runtime_error(error);
+  data_->settings = sim::LoadSimSettings(robot_yaml);
+}
+
+RobotContext::~RobotContext() = default;
+
+namespace {
+
+sim::Scenario BuildScenario(const ScenarioRun& run) {
+  sim::Scenario s = sim::LoadScenario(run.path);
+  if (run.duration_s > 0) s.duration_s = run.duration_s;
+  if (run.seed >= 0) s.seed = static_cast<uint64_t>(run.seed);
+  if (run.step_length_m >= 0) s.step_length_m = run.step_length_m;
+  if (run.step_duration_s >= 0) s.step_duration_s = run.step_duration_s;
+  if (run.push_force_N >= 0 || run.push_time_s >= 0) {
+    // As wbc-sim --push-force / --push-time: the first push, or one forward at the pelvis.
+    if (s.pushes.empty()) s.pushes.push_back(sim::Push{"pelvis", 2.0, 0.1, Eigen::Vector3d(1, 0, 0)});
+    sim::Push& p = s.pushes.front();
+    Eigen::Vector3d dir = p.force_N.norm() > 0 ? p.force_N.normalized() : Eigen::Vector3d::UnitX();
+    if (run.push_force_N >= 0) p.force_N = dir * run.push_force_N;
+    if (run.push_time_s >= 0) p.time_s = run.push_time_s;
+  }
+  return s;
+}
+
+}  // namespace
+
+void CheckScenario(const TuningSpec& spec, const ScenarioRun& run) {
+  try {
+    const sim::Scenario s = BuildScenario(run);
+    if (s.duration_s <= 0) throw std::runtime_error("duration must be > 0");
+  } catch (const std::exception& e) {
+    throw TuningError(spec.file + ":" + std::to_string(run.line) + ": scenario " + run.name + ": " + e.what());
+  }
+}
+
+Metrics RunScenario(const RobotContext& robot, const ScenarioRun& run, const std::string& controller_yaml_path) {
+  using Model = sim::DefaultModel;
+  const RobotContext::Data& d = robot.data();
+  const sim::Scenario scenario = BuildScenario(run);
+  sim::SimulationOptions options;
+  options.capture = false;
+  options.quiet = true;
+  sim::UseWholeBodyController(options, controller_yaml_path);
+  // The posture reference the scenario's keyframes set, seen through the
+  // seam's hooks: what joint_rms measures the joints against.
+  auto reference = std::make_shared<std::array<double, Model::kNumJoints>>();
+  auto factory = options.controller_factory;
+  options.controller_factory = [factory, reference](const sim::ControllerContext& context) {
+    *reference = context.standing_posture;
+    return factory(context);
+  };
+  auto keyframe = options.controller_keyframe;
+  options.controller_keyframe = [keyframe, reference](central::RobotController& c,
+                                                      const std::array<double, Model::kNumJoints>& posture,
+                                                      double support_left) {
+    *reference = posture;
+    keyframe(c, posture, support_left);
+  };
+  sim::Simulation simulation(d.model, d.can, d.settings, scenario, options);
+  sim::OdeWorld& world = simulation.World();
+  const int soles[2] = {d.model.FindFrame("l_sole"), d.model.FindFrame("r_sole")};
+  Eigen::Vector2d lo[2], hi[2];
+  for (int s = 0; s < 2; ++s) {
+    lo[s] = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
+    hi[s] = -lo[s];
+    if (soles[s] < 0) continue;
+    for (const Eigen::Vector3d& p : d.model.frames[static_cast<size_t>(soles[s])].contact_points) {
+      lo[s] = lo[s].cwiseMin(p.head<2>());
+      hi[s] = hi[s].cwiseMax(p.head<2>());
+    }
+  }
+  double joint_sq = 0.0, margin_sum = 0.0;
+  uint64_t joint_samples = 0, margin_samples = 0;
+  double next_sample_s = 0.0;
+  constexpr double kSamplePeriodS = 0.01;
+  while (simulation.Step()) {
+    const double t = simulation.TimeS();
+    if (t + 1e-12 < next_sample_s) continue;
+    next_sample_s += kSamplePeriodS;
+    if (simulation.Summary().fell) break;  // the fall term says the rest
+    for (int k = 0; k < Model::kNumJoints; ++k) {
+      const double e = world.JointPosition(k) - (*reference)[static_cast<size_t>(k)];
+      joint_sq += e * e;
+    }
+    ++joint_samples;
+    // CoP margin: distance of each loaded foot's CoP to the nearest edge of
+    // its contact-point rectangle, the smaller of the two feet.
+    double margin = std::numeric_limits<double>::infinity();
+    for (int s = 0; s < 2; ++s) {
+      if (soles[s] < 0 || !(lo[s].x() < hi[s].x())) continue;
+      const sim::FootContact c = world.FootWrench(soles[s]);
+      if (c.force_W.z() < 20.0) continue;
+      const codegen::Frame& f = d.model.frames[static_cast<size_t>(soles[s])];
+      Eigen::Matrix3d R_WB;
+      Eigen::Vector3d p_WB;
+      world.BodyPose(f.body, R_WB, p_WB);
+      const Eigen::Matrix3d R_WS = R_WB * f.X_BF.R;
+      // Torque about the sole origin: CoP offset on the ground plane.
+      const Eigen::Vector3d cop_offset_W(-c.torque_W.y() / c.force_W.z(), c.torque_W.x() / c.force_W.z(), 0.0);
+      const Eigen::Vector3d cop_S = R_WS.transpose() * cop_offset_W;
+      const double m = std::min({cop_S.x() - lo[s].x(), hi[s].x() - cop_S.x(), cop_S.y() - lo[s].y(),
+                                 hi[s].y() - cop_S.y()});
+      margin = std::min(margin, m);
+    }
+    if (std::isfinite(margin)) {
+      margin_sum += margin;
+      ++margin_samples;
+    }
+  }
+  const sim::SimulationSummary& summary = simulation.Finish();
+  Metrics m{};
+  auto set = [&](const char* name, double v) { m[static_cast<size_t>(MetricIndex(name))] = v; };
+  set("joint_rms", joint_samples > 0 ? std::sqrt(joint_sq / static_cast<double>(joint_samples * Model::kNumJoints)) : 0.0);
+  set("com_rms", summary.com_error_rms_m);
+  set("com_max", summary.com_error_max_m);
+  set("cop_rms", summary.cop_error_rms_m);
+  set("dcm_rms", summary.dcm_error_rms_m);
+  set("dcm_max", summary.dcm_error_max_m);
+  const double duration = scenario.duration_s;
+  set("fall", summary.fell ? 1.0 + std::clamp((duration - summary.fall_time_s) / duration, 0.0, 1.0) : 0.0);
+  set("cop_margin", margin_samples > 0 ? margin_sum / static_cast<double>(margin_samples) : 0.0);
+  double ticks = 0.0, failures = 0.0;
+  for (const auto& [name, value] : summary.controller_statistics) {
+    if (name == "ticks") ticks = value;
+    if (name == "qp_failures") failures = value;
+  }
+  set("qp_failures", ticks > 0 ? failures / ticks : 0.0);
+  return m;
+}
+
+}  // namespace wbc::tune
