@@ -6,12 +6,16 @@
 if(WBC_BAREMETAL)
   return()
 endif()
-add_library(wbc_control_teleop STATIC sha256.cpp motion_message.cpp channel.cpp synthetic_motion.cpp)
+add_library(wbc_control_teleop STATIC sha256.cpp motion_message.cpp channel.cpp synthetic_motion.cpp retargeting.cpp
+                                      step_retargeting.cpp zmp_correction.cpp teleop_state_machine.cpp
+                                      teleop_session.cpp)
 add_library(wbc::control_teleop ALIAS wbc_control_teleop)
 target_include_directories(wbc_control_teleop PUBLIC "${PROJECT_SOURCE_DIR}")
-target_link_libraries(wbc_control_teleop PUBLIC wbc::eigen wbc::control_qp PRIVATE wbc::warnings)
+target_link_libraries(wbc_control_teleop PUBLIC wbc::eigen wbc::control_qp wbc::control_behaviour PRIVATE wbc::warnings)
 
 wbc_add_gtest(teleop_channel_test SOURCES test/channel_test.cpp
+              LIBS wbc::control_teleop wbc::allocation_counter)
+wbc_add_gtest(teleop_retarget_test SOURCES test/retarget_test.cpp
               LIBS wbc::control_teleop wbc::allocation_counter)
 
 if(WBC_HOST_TOOLS)
