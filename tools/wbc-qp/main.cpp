@@ -14,7 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "control/qp/dual_active_set.hpp"
+#include "control/qp/solver_instances.hpp"
 #include "tools/wbc-qp/qp_file.hpp"
 
 namespace {

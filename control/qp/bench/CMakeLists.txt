@@ -1,1 +1,1 @@
-wbc_add_benchmark(control_qp_bench SOURCES dual_active_set_bench.cpp LIBS wbc::control_qp)
+wbc_add_benchmark(control_qp_bench SOURCES dual_active_set_bench.cpp LIBS wbc::control_qp_instances)

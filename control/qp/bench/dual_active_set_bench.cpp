@@ -15,7 +15,7 @@
 #include <random>
 #include <vector>
 
-#include "control/qp/dual_active_set.hpp"
+#include "control/qp/solver_instances.hpp"
 #include "control/qp/test/random_qp.hpp"
 
 namespace {

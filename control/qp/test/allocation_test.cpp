@@ -7,7 +7,7 @@
 #include <memory>
 #include <random>
 
-#include "control/qp/dual_active_set.hpp"
+#include "control/qp/solver_instances.hpp"
 #include "control/qp/test/random_qp.hpp"
 #include "tests/harness/allocation_counter.hpp"
 

@@ -11,7 +11,7 @@
 #include <random>
 #include <vector>
 
-#include "control/qp/dual_active_set.hpp"
+#include "control/qp/solver_instances.hpp"
 #include "tests/harness/test_scale.hpp"
 
 namespace wbc::qp {

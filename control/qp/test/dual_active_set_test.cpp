@@ -2,7 +2,7 @@
 // every "optimal" answer passes an independent KKT check, every problem made
 // infeasible is reported infeasible, and the status and result are honest on
 // the edge cases (semidefinite H, bad input, iteration cap).
-#include "control/qp/dual_active_set.hpp"
+#include "control/qp/solver_instances.hpp"
 
 #include <gtest/gtest.h>
 

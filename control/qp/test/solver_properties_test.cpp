@@ -9,7 +9,7 @@
 #include <memory>
 #include <random>
 
-#include "control/qp/dual_active_set.hpp"
+#include "control/qp/solver_instances.hpp"
 #include "control/qp/kkt_residuals.hpp"
 #include "control/qp/least_squares_cost.hpp"
 #include "control/qp/test/random_qp.hpp"

@@ -8,7 +8,7 @@
 #include <limits>
 #include <sstream>
 
-#include "control/qp/dual_active_set.hpp"
+#include "control/qp/solver_instances.hpp"
 
 namespace wbc::qp_tool {
 namespace {

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "control/qp/dual_active_set.hpp"
+#include "control/qp/solver_instances.hpp"
 #include "control/qp/kkt_residuals.hpp"
 #include "tools/wbc-qp/qps_reader.hpp"
 
