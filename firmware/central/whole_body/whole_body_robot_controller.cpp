@@ -130,6 +130,18 @@ void WholeBodyRobotController<Model>::SetComOffset(double dx_m, double dy_m) {
 }
 
 template <class Model>
+void WholeBodyRobotController<Model>::SetComHeightOffset(double dz_m) {
+  if (std::isfinite(dz_m)) com_height_offset_ = std::clamp(dz_m, -0.25, 0.05);
+}
+
+template <class Model>
+bool WholeBodyRobotController<Model>::SetTaskActivation(const char* task, bool enabled, double weight, int level) {
+  const int t = task != nullptr ? wbc_->FindTask(task) : -1;
+  if (t < 0 || !std::isfinite(weight) || weight < 0.0) return false;
+  return wbc_->SetTaskEnabled(t, enabled) && wbc_->SetTaskWeight(t, weight) && wbc_->SetTaskLevel(t, level);
+}
+
+template <class Model>
 bool WholeBodyRobotController<Model>::ReadJoints(const RobotInput& input) {
   const std::vector<JointSnapshot>& joints = *input.joints;
   bool all_heard = true;
@@ -279,7 +291,8 @@ void WholeBodyRobotController<Model>::SetReferences() {
   // what lets the feet carry that split with their CoPs inside the soles.
   const double f = setup_.support_fraction_left;
   const Eigen::Vector3d between = f * p_W_left_sole_ + (1.0 - f) * p_W_right_sole_;
-  const Eigen::Vector3d com_d(between.x() + com_offset_.x(), between.y() + com_offset_.y(), com_height_);
+  const Eigen::Vector3d com_d(between.x() + com_offset_.x(), between.y() + com_offset_.y(),
+                              com_height_ + com_height_offset_);
   wbc_->SetComReference(task_com_, com_d);
   if (dcm_balance_) {
     MeasureForStand();

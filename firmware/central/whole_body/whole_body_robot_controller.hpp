@@ -118,6 +118,12 @@ class WholeBodyRobotController final : public RobotController {
   void SetSupportFractionLeft(double fraction);
   /// Offset of the balance point from the middle of the feet, world x y.
   void SetComOffset(double dx_m, double dy_m);
+  /// Teleoperation (control/teleop): offset of the commanded CoM height from
+  /// the standing one, clamped to [-0.25, 0.05] m (the retargeted waist height).
+  void SetComHeightOffset(double dz_m);
+  /// A whole-body task by name, at run time (the teleoperation state
+  /// machine's task sets); false for an unknown task or a refused value.
+  bool SetTaskActivation(const char* task, bool enabled, double weight, int level);
   /// Switches to the walk mode at the next tick (from standing only): the
   /// plan is built from the measured feet then. False while walking.
   bool Walk(const WalkCommand& command);
@@ -189,6 +195,7 @@ class WholeBodyRobotController final : public RobotController {
   bool started_ = false;
   Eigen::Vector3d p_W_left_sole_ = Eigen::Vector3d::Zero(), p_W_right_sole_ = Eigen::Vector3d::Zero();
   double com_height_ = 0.0;
+  double com_height_offset_ = 0.0;
   Eigen::Vector2d com_offset_ = Eigen::Vector2d::Zero();
   Eigen::Matrix3d R_torso_ = Eigen::Matrix3d::Identity();
   std::array<hal::JointCommand, kNj> model_commands_{};
