@@ -2,8 +2,8 @@
 // formulation, cold (no warm start) and warm: time per tick, QP iterations,
 // and the shares of model update / QP build / solve (counters). Also writes
 // the tick's QPs in the wbc-qp dense text format (tools/wbc-qp) for the
-// solver's benchmark: $WBC_QP_DUMP_DIR (default: the working directory),
-// files wbc_tick_full.qp and wbc_tick_reduced.qp.
+// solver's benchmark when $WBC_QP_DUMP_DIR names a folder: files
+// wbc_tick_full.qp and wbc_tick_reduced.qp there (nothing is written without it).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -106,9 +106,9 @@ void BM_Tick(benchmark::State& state, Formulation formulation, bool warm) {
   state.counters["n"] = ctrl->NumVariables();
   const char* dir = std::getenv("WBC_QP_DUMP_DIR");
   const std::string name = formulation == Formulation::kFull ? "wbc_tick_full" : "wbc_tick_reduced";
-  if (warm) {
+  if (warm && dir != nullptr && dir[0] != '\0') {
     Tick(*ctrl, q, i);
-    WriteDense(*ctrl, std::string(dir ? dir : ".") + "/" + name + ".qp", name.c_str());
+    WriteDense(*ctrl, std::string(dir) + "/" + name + ".qp", name.c_str());
   }
 }
 
