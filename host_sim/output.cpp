@@ -106,7 +106,17 @@ void WriteSummaryJson(const std::string& path, const SimulationSummary& s) {
     for (const auto& [name, value] : s.controller_statistics) qp[name] = value;
     j["qp"] = qp;
   }
+  if (!s.teleop_statistics.empty()) {
+    nlohmann::json teleop = nlohmann::json::object();
+    for (const auto& [name, value] : s.teleop_statistics) teleop[name] = value;
+    j["teleop"] = teleop;
+  }
   j["base_height_min_m"] = s.base_height_min_m;
+  j["cop_margin_min_m"] = s.cop_margin_min_m;
+  j["cop_tracking_error_m"] = {{"max", s.cop_tracking_error_max_m}, {"rms", s.cop_tracking_error_rms_m},
+                               {"reference", "the controller's commanded CoP, both relative to the middle of the soles"}};
+  j["feet_travel_m"] = {s.feet_travel_m[0], s.feet_travel_m[1]};
+  j["heading_change_deg"] = s.heading_change_rad * 180.0 / M_PI;
   nlohmann::json buses = nlohmann::json::object();
   for (size_t b = 0; b < s.bus_names.size(); ++b) buses[s.bus_names[b]] = s.bus_load[b];
   j["bus_load"] = buses;
@@ -127,6 +137,7 @@ void PrintSummary(std::FILE* out, const SimulationSummary& s) {
   std::fprintf(out, "wbc-sim: scenario %s, %.2f s simulated, controller %s\n", s.scenario.c_str(), s.simulated_s,
                s.controller.c_str());
   for (const auto& [name, value] : s.controller_statistics) std::fprintf(out, "  %s: %g\n", name.c_str(), value);
+  for (const auto& [name, value] : s.teleop_statistics) std::fprintf(out, "  teleop %s: %g\n", name.c_str(), value);
   if (s.placeholder) std::fprintf(out, "  PLACEHOLDER scenario: %s\n", s.placeholder_reason.c_str());
   if (s.fell) {
     std::fprintf(out, "  FELL at %.3f s (%s)\n", s.fall_time_s, s.fall_reason.c_str());
@@ -137,6 +148,10 @@ void PrintSummary(std::FILE* out, const SimulationSummary& s) {
                "CoP-CoM: max %.4f m, rms %.4f m\n",
                s.com_error_max_m, s.com_error_rms_m, s.dcm_error_max_m, s.dcm_error_rms_m, s.cop_error_max_m,
                s.cop_error_rms_m);
+  std::fprintf(out, "  CoP margin to the support polygon: min %.4f m; CoP tracking (commanded vs measured): max %.4f m, "
+               "rms %.4f m; feet moved (%.3f, %.3f) m, heading %+.1f deg\n",
+               s.cop_margin_min_m, s.cop_tracking_error_max_m, s.cop_tracking_error_rms_m, s.feet_travel_m[0],
+               s.feet_travel_m[1], s.heading_change_rad * 180.0 / M_PI);
   std::fprintf(out, "  bus load:");
   for (size_t b = 0; b < s.bus_names.size(); ++b) std::fprintf(out, " %s %.0f%%", s.bus_names[b].c_str(), 100 * s.bus_load[b]);
   std::fprintf(out, "\n  central cycles %llu, deadline misses: compute %llu, bus commands %llu, joint replies %llu; "

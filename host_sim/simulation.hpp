@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <string>
 #include <utility>
@@ -70,6 +71,9 @@ struct SimulationOptions {
   std::function<void(central::RobotController&, const std::array<double, DefaultModel::kNumJoints>& posture,
                      double support_fraction_left)>
       controller_keyframe;
+  /// Called at Finish with the factory's controller: name/value pairs for
+  /// summary.json's "teleop" object (host_sim/teleop_hook.hpp).
+  std::function<void(central::RobotController&, std::vector<std::pair<std::string, double>>&)> teleop_statistics;
 };
 
 struct FaultRecord {
@@ -93,6 +97,7 @@ struct SimulationSummary {
   std::string scenario;
   std::string controller;
   std::vector<std::pair<std::string, double>> controller_statistics;
+  std::vector<std::pair<std::string, double>> teleop_statistics;  ///< empty: no teleoperation
   bool placeholder = false;
   std::string placeholder_reason;
   double duration_s = 0.0;
@@ -104,6 +109,14 @@ struct SimulationSummary {
   double cop_error_max_m = 0.0, cop_error_rms_m = 0.0;  ///< |CoP - CoM_xy| while in contact
   double dcm_error_max_m = 0.0, dcm_error_rms_m = 0.0;  ///< |DCM_xy - CoM_xy at t = 0.5 s|
   double base_height_min_m = 0.0;
+  /// Smallest signed distance of the measured CoP to the support polygon of
+  /// the loaded feet (> 0 inside) after t = 0.5 s, until a fall.
+  double cop_margin_min_m = std::numeric_limits<double>::infinity();
+  /// |commanded - measured CoP| (both relative to the middle of the soles),
+  /// when the controller reports its commanded CoP (cop_cmd_rel_x/y in its trace).
+  double cop_tracking_error_max_m = 0.0, cop_tracking_error_rms_m = 0.0;
+  std::array<double, 2> feet_travel_m{};  ///< mid-feet displacement, world xy, since the start
+  double heading_change_rad = 0.0;        ///< mean sole heading change since the start
   std::vector<std::string> bus_names;
   std::vector<double> bus_load;
   uint64_t central_cycles = 0;
@@ -207,6 +220,11 @@ class Simulation {
   bool com_ref_set_ = false;
   double com_err_sq_ = 0.0, cop_err_sq_ = 0.0, dcm_err_sq_ = 0.0;
   uint64_t com_samples_ = 0, cop_samples_ = 0;
+  double cop_tracking_sq_ = 0.0;
+  uint64_t cop_tracking_samples_ = 0;
+  Eigen::Vector2d feet_start_ = Eigen::Vector2d::Zero();
+  double heading_start_ = 0.0;
+  bool feet_start_set_ = false;
   std::FILE* csv_ = nullptr;
   std::FILE* controller_csv_ = nullptr;
   std::vector<std::pair<std::string, double>> controller_row_;

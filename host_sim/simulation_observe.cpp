@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "host_sim/simulation.hpp"
+#include "host_sim/support_polygon.hpp"
 
 namespace wbc::sim {
 
@@ -25,6 +26,8 @@ void Simulation::Observe() {
   // CoP of both feet together on the plane of the soles.
   Eigen::Vector3d force = Eigen::Vector3d::Zero(), torque = Eigen::Vector3d::Zero();
   Eigen::Vector3d feet[2];
+  double yaw_feet[2] = {0.0, 0.0};
+  std::vector<Eigen::Vector2d> support;  // contact points of the loaded feet, world xy
   for (int s = 0; s < 2; ++s) {
     const codegen::Frame& f = model_.frames[static_cast<size_t>(sole_frames_[s])];
     Eigen::Matrix3d Rf;
@@ -34,6 +37,10 @@ void Simulation::Observe() {
     const FootContact c = world_->FootWrench(sole_frames_[s]);
     force += c.force_W;
     torque += c.torque_W + feet[s].cross(c.force_W);
+    if (c.force_W.z() > 20.0) {
+      for (const Eigen::Vector3d& p_F : f.contact_points) support.push_back((pf + Rf * (f.X_BF.p + f.X_BF.R * p_F)).head<2>());
+    }
+    yaw_feet[s] = std::atan2(Rf(1, 0), Rf(0, 0));
   }
   const double z0 = 0.5 * (feet[0].z() + feet[1].z());
   Eigen::Vector2d cop = Eigen::Vector2d::Zero();
@@ -62,6 +69,11 @@ void Simulation::Observe() {
     const double ed = (dcm - com_ref_).norm();
     summary_.dcm_error_max_m = std::max(summary_.dcm_error_max_m, ed);
     dcm_err_sq_ += ed * ed;
+    if (cop_valid && support.size() >= 3) {
+      // How far inside the support polygon the measured CoP stays.
+      const double margin = SignedDistanceToPolygon(ConvexHull(support), cop);
+      if (std::isfinite(margin)) summary_.cop_margin_min_m = std::min(summary_.cop_margin_min_m, margin);
+    }
     if (cop_valid) {
       const double ec = (cop - com.head<2>()).norm();
       summary_.cop_error_max_m = std::max(summary_.cop_error_max_m, ec);
@@ -71,6 +83,32 @@ void Simulation::Observe() {
   }
   controller_row_.clear();
   if (options_.controller_trace && custom_controller_) options_.controller_trace(*custom_controller_, controller_row_);
+  // The feet's travel (mid-feet displacement and heading change since the start).
+  const Eigen::Vector2d mid_feet = 0.5 * (feet[0] + feet[1]).head<2>();
+  const double heading = std::atan2(std::sin(yaw_feet[0]) + std::sin(yaw_feet[1]), std::cos(yaw_feet[0]) + std::cos(yaw_feet[1]));
+  if (!feet_start_set_) {
+    feet_start_ = mid_feet;
+    heading_start_ = heading;
+    feet_start_set_ = true;
+  }
+  summary_.feet_travel_m = {mid_feet.x() - feet_start_.x(), mid_feet.y() - feet_start_.y()};
+  summary_.heading_change_rad = std::remainder(heading - heading_start_, 2.0 * M_PI);
+  // CoP tracking (Feng Fig. 4): the CoP the controller commanded (its contact
+  // wrenches, relative to the middle of its soles) against the measured one
+  // (relative to the middle of the simulated soles), while both feet carry it.
+  double cop_cmd[2] = {0.0, 0.0};
+  int found = 0;
+  for (const auto& [name, value] : controller_row_) {
+    if (name == "cop_cmd_rel_x") cop_cmd[0] = value, ++found;
+    if (name == "cop_cmd_rel_y") cop_cmd[1] = value, ++found;
+  }
+  if (found == 2 && cop_valid && std::isfinite(cop_cmd[0]) && std::isfinite(cop_cmd[1]) && com_ref_set_ &&
+      !summary_.fell) {
+    const double e = (cop - mid_feet - Eigen::Vector2d(cop_cmd[0], cop_cmd[1])).norm();
+    summary_.cop_tracking_error_max_m = std::max(summary_.cop_tracking_error_max_m, e);
+    cop_tracking_sq_ += e * e;
+    ++cop_tracking_samples_;
+  }
   trace_.push_back({t, com, cop, cop_valid, dcm, feet[0], feet[1], controller_row_});
   if (!controller_row_.empty() && !options_.out_dir.empty()) {
     if (controller_csv_ == nullptr) {
@@ -110,6 +148,9 @@ const SimulationSummary& Simulation::Finish() {
   summary_.com_error_rms_m = com_samples_ > 0 ? std::sqrt(com_err_sq_ / static_cast<double>(com_samples_)) : 0.0;
   summary_.dcm_error_rms_m = com_samples_ > 0 ? std::sqrt(dcm_err_sq_ / static_cast<double>(com_samples_)) : 0.0;
   summary_.cop_error_rms_m = cop_samples_ > 0 ? std::sqrt(cop_err_sq_ / static_cast<double>(cop_samples_)) : 0.0;
+  summary_.cop_tracking_error_rms_m =
+      cop_tracking_samples_ > 0 ? std::sqrt(cop_tracking_sq_ / static_cast<double>(cop_tracking_samples_)) : 0.0;
+  if (!std::isfinite(summary_.cop_margin_min_m)) summary_.cop_margin_min_m = 0.0;
   for (auto& bus : buses_) {
     summary_.bus_load.push_back(bus->Load().Load());
     summary_.frames_on_bus += bus->Load().frames;
@@ -121,6 +162,9 @@ const SimulationSummary& Simulation::Finish() {
   summary_.reply_deadline_misses = cycle_->Monitor().MissedReplies();
   if (options_.controller_statistics && custom_controller_) {
     options_.controller_statistics(*custom_controller_, summary_.controller_statistics);
+  }
+  if (options_.teleop_statistics && custom_controller_) {
+    options_.teleop_statistics(*custom_controller_, summary_.teleop_statistics);
   }
   for (const VirtualBoard& b : boards_) {
     summary_.commands_rejected_boards += b.board.Counters().rejected.Rejected();

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "control/behaviour/footstep_plan_yaml.hpp"
@@ -113,6 +114,28 @@ void UseWholeBodyController(SimulationOptions& options, const std::string& contr
       out.push_back({std::string(side) + "_sole_y", m.sole[su].p_W.y()});
       out.push_back({std::string(side) + "_sole_z", m.sole[su].p_W.z()});
       out.push_back({std::string(side) + "_fz_sensor", m.sole_force_z_N[su]});
+    }
+    // The net CoP of the commanded contact wrenches (world axes at the sole
+    // origins), on the plane of the soles, relative to their middle.
+    {
+      const auto& sm = wbc.StandMeasured();
+      Eigen::Vector3d force = Eigen::Vector3d::Zero(), torque = Eigen::Vector3d::Zero();
+      for (int s = 0; s < 2; ++s) {
+        const auto su = static_cast<std::size_t>(s);
+        if (!o.active[su]) continue;
+        const Eigen::Vector3d p = sm.sole[su].p_W;
+        force += o.wrench_W[su].head<3>();
+        torque += o.wrench_W[su].tail<3>() + p.cross(o.wrench_W[su].head<3>());
+      }
+      const Eigen::Vector3d mid = 0.5 * (sm.sole[0].p_W + sm.sole[1].p_W);
+      double x = std::numeric_limits<double>::quiet_NaN(), y = x;
+      if (force.z() > 20.0) {
+        const Eigen::Vector3d tau = torque - Eigen::Vector3d(0, 0, mid.z()).cross(force);
+        x = -tau.y() / force.z() - mid.x();
+        y = tau.x() / force.z() - mid.y();
+      }
+      out.push_back({"cop_cmd_rel_x", x});
+      out.push_back({"cop_cmd_rel_y", y});
     }
     out.push_back({"qp_status", static_cast<double>(o.status)});
   };

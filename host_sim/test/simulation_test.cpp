@@ -6,11 +6,13 @@
 //  - the sole F/T and IMU samples the central receives are physically right.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "host_sim/simulation.hpp"
+#include "host_sim/support_polygon.hpp"
 #include "host_sim/test/default_robot_inputs.hpp"
 
 namespace wbc::sim {
@@ -155,6 +157,24 @@ TEST(SimRun, AnotherControllerPlugsIntoTheSeam) {
   EXPECT_EQ(summary.controller_statistics[1].second, 1.0);
   EXPECT_EQ(summary.controller_statistics[2].second, 1.0);
   EXPECT_TRUE(summary.fell);  // damping alone cannot hold a standing robot
+}
+
+TEST(SimRun, SupportPolygonMarginIsSignedDistance) {
+  // Two 0.24 x 0.12 feet 0.2 m apart (centres at y = +-0.1): the hull is 0.24 x 0.32.
+  std::vector<Eigen::Vector2d> points;
+  for (double y : {0.1, -0.1}) {
+    for (double dx : {-0.12, 0.12}) {
+      for (double dy : {-0.06, 0.06}) points.push_back({dx, y + dy});
+    }
+  }
+  points.push_back({0.0, 0.0});  // an interior point is dropped
+  const auto hull = ConvexHull(points);
+  ASSERT_EQ(hull.size(), 4u);
+  EXPECT_NEAR(SignedDistanceToPolygon(hull, {0.0, 0.0}), 0.12, 1e-12);       // nearest edges: the toes and heels
+  EXPECT_NEAR(SignedDistanceToPolygon(hull, {0.10, 0.15}), 0.01, 1e-12);
+  EXPECT_NEAR(SignedDistanceToPolygon(hull, {0.0, 0.20}), -0.04, 1e-12);     // outside the left foot's edge
+  EXPECT_NEAR(SignedDistanceToPolygon(hull, {0.15, 0.19}), -std::hypot(0.03, 0.03), 1e-12);  // beyond a corner
+  EXPECT_TRUE(std::isnan(SignedDistanceToPolygon({{0, 0}, {1, 0}}, {0, 0})));  // degenerate
 }
 
 TEST(SimRun, EveryScenarioFileLoads) {

@@ -5,6 +5,7 @@
 //  - a scenario's keyframes reach it: the weight shift moves the CoM toward
 //    the loaded foot and back, without a QP failure;
 //  - two runs are byte-identical;
+//  - walks a few steps (walk mode: heel strikes, distance, DCM error, CoP inside the support);
 //  - a bad controller file stops before the run with the file named.
 #include <gtest/gtest.h>
 
@@ -14,6 +15,7 @@
 
 #include "host_sim/test/default_robot_inputs.hpp"
 #include "host_sim/whole_body_factory.hpp"
+#include "tests/harness/test_scale.hpp"
 
 namespace wbc::sim {
 namespace {
@@ -85,6 +87,41 @@ TEST(SimWholeBody, RunsAreByteIdentical) {
   }
   ASSERT_GT(logs[0].size(), 1000u);
   EXPECT_TRUE(logs[0] == logs[1]);
+}
+
+// Walking in the pipeline (issue 8): a few steps of 0.175 m at 1.5 s per step
+// on flat ground, every joint board and the estimator in the loop. The long
+// gaits (THOR's 10 steps, 0.3 m strides, turning, backwards, sideways) are
+// scenarios run from the CLI (docs/balance-walking.md).
+TEST(SimWholeBody, WalksAFewSteps) {
+  const auto& in = DefaultRobot();
+  SimulationOptions options;
+  UseWholeBodyController(options, kRobotDir + "controller.yaml");
+  Scenario sc = NamedScenario("walk", 0.0);
+  sc.steps = wbc::testing::CasesForThisBuild(3, 2, 2);
+  sc.step_length_m = 0.175;
+  sc.step_duration_s = 1.5;
+  sc.swing_apex_m = 0.05;
+  sc.walk_start_s = 0.5;
+  // start, the first transfer (stretched to 1 s), the first swing, the other steps, the final transfer.
+  sc.duration_s = 0.5 + 1.0 + 1.2 + 1.5 * (sc.steps - 1) + 1.5 + 0.3;
+  Simulation sim(in.model, in.can, in.settings, sc, options);
+  sim.Run();
+  const SimulationSummary& s = sim.Finish();
+  EXPECT_FALSE(s.fell) << "fell at " << s.fall_time_s << " s: " << s.fall_reason;
+  EXPECT_EQ(Statistic(s, "qp_failures"), 0.0);
+  EXPECT_EQ(Statistic(s, "walk_heel_strikes"), sc.steps);
+  EXPECT_EQ(Statistic(s, "walks_finished"), 1.0);
+  // The last step lands beside the other foot: the feet move (steps - 1) strides.
+  EXPECT_NEAR(s.feet_travel_m[0], 0.175 * (sc.steps - 1), 0.03);
+  EXPECT_NEAR(s.feet_travel_m[1], 0.0, 0.03);
+  EXPECT_LT(Statistic(s, "walk_dcm_error_max_m"), 0.05);
+  // The measured CoP stays on the feet (the contact points' hull; ODE's contacts sit on the
+  // sole boxes, within millimetres of it): a CoP or polygon computed off the feet fails this.
+  EXPECT_GT(s.cop_margin_min_m, -0.005);
+  std::printf("walk %d steps: feet moved %.3f m, DCM error max %.4f m rms %.4f m, CoP margin min %.4f m\n", sc.steps,
+              s.feet_travel_m[0], Statistic(s, "walk_dcm_error_max_m"), Statistic(s, "walk_dcm_error_rms_m"),
+              s.cop_margin_min_m);
 }
 
 TEST(SimWholeBody, BadControllerFileNamesTheFile) {

@@ -357,6 +357,10 @@ void WholeBodyRobotController<Model>::MeasureForWalk(const RobotInput& input) {
 template <class Model>
 bool WholeBodyRobotController<Model>::StartWalk(const RobotInput& input) {
   walk_requested_ = false;
+  if (!dcm_balance_) {  // walking needs the momentum-rate tasks
+    ++walks_refused_;
+    return false;
+  }
   MeasureForWalk(input);
   behaviour::StanceFeet start;
   start.sole = walk_measured_.sole;

@@ -143,6 +143,8 @@ class WholeBodyRobotController final : public RobotController {
   const model::ConfigVector<Model, double>& LastConfiguration() const { return q_; }
   /// The balance references of the last tick (valid only with dcm_balance).
   const behaviour::StandReferences& StandRefs() const { return stand_refs_; }
+  /// The CoM, momentum and sole poses of the last tick (from the model update).
+  const behaviour::StandMeasurement& StandMeasured() const { return stand_measured_; }
   bool DcmBalance() const { return dcm_balance_; }
 
  private:

@@ -240,6 +240,85 @@ TEST(WholeBodyRobotController, NonFiniteInputNeverReachesACommand) {
   EXPECT_GE(controller.Statistics().estimator_rejections, 1u);
 }
 
+// The stand setup with the tasks the walk mode drives: momentum rates and the swing soles.
+WholeBodyRobotSetup<Model> WalkSetup() {
+  auto setup = StandSetup();
+  whole_body::ControllerConfig& c = setup.controller;
+  auto task = [&c](const char* name, whole_body::TaskType type, double weight, double kp, double kd, bool enabled) {
+    whole_body::TaskConfig& t = c.tasks[static_cast<size_t>(c.num_tasks++)];
+    CopyName(t.name, name);
+    t.type = type;
+    t.weight = weight;
+    t.kp.fill(kp);
+    t.kd.fill(kd);
+    t.enabled = enabled;
+    return &t;
+  };
+  task("linear_momentum", whole_body::TaskType::kLinearMomentumRate, 0.03, 0, 0, false);
+  task("angular_momentum", whole_body::TaskType::kAngularMomentumRate, 1e-3, 0, 1, false);
+  task("l_swing", whole_body::TaskType::kFramePose, 100, 400, 40, false)->frame = Model::kFrame_l_sole;
+  task("r_swing", whole_body::TaskType::kFramePose, 100, 400, 40, false)->frame = Model::kFrame_r_sole;
+  return setup;
+}
+
+TEST(WholeBodyRobotController, WalkModeStartsStepsAndRefusesWithoutMomentumTasks) {
+  const auto setup = WalkSetup();
+  Controller controller(setup, IdentityOrder());
+  ASSERT_TRUE(controller.ConfigOk()) << controller.ConfigError();
+  WalkCommand walk;
+  walk.kind = WalkCommand::Kind::kStraight;
+  walk.steps = 2;
+  walk.distance = 0.1;
+  walk.start_after_s = 0.01;
+  ASSERT_TRUE(controller.Walk(walk));
+  EXPECT_FALSE(controller.Walk(walk));  // one walk at a time
+  StandingInput in(setup);
+  std::vector<hal::JointCommand> commands(kNj);
+  for (int i = 0; i < 20; ++i) controller.Compute(in.input, commands);
+  EXPECT_EQ(controller.Mode(), BehaviourMode::kWalk);
+  EXPECT_EQ(controller.WalkRefs().phase, behaviour::StepPhase::kDoubleSupport);
+  EXPECT_TRUE(AllFinite(commands));
+  // Without the momentum-rate tasks there is no DCM balance, hence no walk.
+  Controller stand_only(StandSetup(), IdentityOrder());
+  ASSERT_TRUE(stand_only.Walk(walk));
+  for (int i = 0; i < 20; ++i) stand_only.Compute(in.input, commands);
+  EXPECT_EQ(stand_only.Mode(), BehaviourMode::kStand);
+  EXPECT_EQ(stand_only.WalksRefused(), 1u);
+  // A non-finite command is refused outright.
+  WalkCommand bad = walk;
+  bad.distance = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(Controller(setup, IdentityOrder()).Walk(bad));
+}
+
+TEST(WholeBodyRobotController, WalkTickDoesNotAllocate) {
+  // Through double support, lift-off, single support and (the soles read
+  // loaded all along) the heel strike and the replan of the next step.
+  const auto setup = WalkSetup();
+  Controller controller(setup, IdentityOrder());
+  WalkCommand walk;
+  walk.steps = 2;
+  walk.distance = 0.1;
+  walk.start_after_s = 0.002;
+  walk.timing.transfer_duration_s = 0.1;
+  walk.timing.swing_duration_s = 0.2;
+  ASSERT_TRUE(controller.Walk(walk));
+  StandingInput in(setup);
+  std::vector<hal::JointCommand> commands(kNj);
+  for (int i = 0; i < 5; ++i) controller.Compute(in.input, commands);
+  ASSERT_EQ(controller.Mode(), BehaviourMode::kWalk);
+  const int ticks = 1400;  // 1 s first transfer (stretched from standing), 0.1 s to the heel strike, 0.1 s DS
+  uint64_t lift_offs = 0;
+  wbc::testing::AllocationCounter counter;
+  for (int i = 0; i < ticks; ++i) {
+    controller.Compute(in.input, commands);
+    if (controller.WalkRefs().events & behaviour::kLiftOff) ++lift_offs;
+  }
+  EXPECT_EQ(counter.Count(), 0u);
+  EXPECT_GE(controller.Statistics().walk_steps_started, 1u);
+  EXPECT_GE(controller.Statistics().walk_heel_strikes, 1u);
+  EXPECT_TRUE(AllFinite(commands));
+}
+
 TEST(WholeBodyRobotController, ComputeDoesNotAllocate) {
   const auto setup = StandSetup();
   Controller controller(setup, IdentityOrder());
