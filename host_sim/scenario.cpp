@@ -180,6 +180,19 @@ Scenario LoadScenario(const std::string& path) {
         sc.faults.push_back(spec);
       }
     }
+    if (const YAML::Node st = root["stance"]) {
+      for (const YAML::Node& c : st) {
+        StanceChange change;
+        Read(c, "time", change.time_s);
+        std::string support = "double";
+        Read(c, "support", support);
+        if (support == "double") change.support = 0;
+        else if (support == "left") change.support = 1;
+        else if (support == "right") change.support = 2;
+        else throw std::runtime_error(Where(path, c) + "stance support: double, left or right, not '" + support + "'");
+        sc.stance.push_back(change);
+      }
+    }
     if (const YAML::Node w = root["walk"]) {
       sc.walk = true;
       Read(w, "type", sc.walk_type);

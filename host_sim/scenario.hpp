@@ -65,6 +65,13 @@ struct PostureKeyframe {
 
 enum class FaultType { kBoardSilent, kDropFrames, kCorruptFrames, kSensorNaN, kStuckEncoder, kBusOff };
 
+/// A support change of the standing robot (whole-body pipeline): at time_s
+/// the weight moves onto one foot and the other lifts, or back to both.
+struct StanceChange {
+  double time_s = 0.0;
+  int support = 0;  ///< 0: double, 1: left foot, 2: right foot (behaviour::Support)
+};
+
 struct FaultSpec {
   FaultType type = FaultType::kBoardSilent;
   double time_s = 0.0;
@@ -89,6 +96,7 @@ struct Scenario {
   std::vector<Push> pushes;
   std::vector<PostureKeyframe> keyframes;
   std::vector<FaultSpec> faults;
+  std::vector<StanceChange> stance;
   // walk: (whole-body pipeline, walk mode) what the robot walks.
   bool walk = false;
   std::string walk_type = "straight";  ///< straight | sideways | turn | plan

@@ -377,6 +377,12 @@ void Simulation::PublishSensors() {
 }
 
 void Simulation::ApplyKeyframes(double t) {
+  while (next_stance_ < scenario_.stance.size() && t >= scenario_.stance[next_stance_].time_s) {
+    if (options_.controller_support && custom_controller_) {
+      options_.controller_support(*custom_controller_, scenario_.stance[next_stance_].support);
+    }
+    ++next_stance_;
+  }
   if (!controller_ && !options_.controller_keyframe) return;  // keyframes cannot reach this controller
   while (next_keyframe_ < scenario_.keyframes.size() && t >= scenario_.keyframes[next_keyframe_].time_s) {
     const PostureKeyframe& key = scenario_.keyframes[next_keyframe_];

@@ -61,6 +61,9 @@ struct SimulationOptions {
   /// Called at Finish with the factory's controller: name/value pairs for
   /// summary.json's "qp" object (solve statistics, iterations).
   std::function<void(central::RobotController&, std::vector<std::pair<std::string, double>>&)> controller_statistics;
+  /// Called at a scenario's stance change (0 double, 1 left, 2 right) with
+  /// the factory's controller; empty: stance changes do not reach it.
+  std::function<void(central::RobotController&, int support)> controller_support;
   /// Called at every log row with the factory's controller: name/value pairs
   /// of its internal references (DCM, VRP, step phase, ...), written to
   /// out_dir/controller.csv (the names of the first call are the header).
@@ -202,6 +205,7 @@ class Simulation {
   GaussianNoise noise_;
   std::vector<ActiveFault> faults_;
   size_t next_keyframe_ = 0;
+  size_t next_stance_ = 0;
   std::array<double, DefaultModel::kNumJoints> ramp_from_{}, ramp_to_{};
   std::array<double, DefaultModel::kNumJoints> posture_now_{};  ///< the posture the keyframes last set
   double ramp_start_s_ = 0.0, ramp_end_s_ = 0.0;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 
@@ -62,6 +63,13 @@ void UseWholeBodyController(SimulationOptions& options, const std::string& contr
     auto& wbc = static_cast<Controller&>(c);
     wbc.SetPosture(posture);
     wbc.SetSupportFractionLeft(support_left);
+  };
+  options.controller_support = [](central::RobotController& c, int support) {
+    const auto target = support == 1 ? behaviour::Support::kLeft
+                        : support == 2 ? behaviour::Support::kRight : behaviour::Support::kDouble;
+    if (!static_cast<Controller&>(c).RequestSupport(target)) {
+      std::fprintf(stderr, "wbc-sim: the stance change was refused (a change still running, or walking)\n");
+    }
   };
   options.controller_trace = [](central::RobotController& c, std::vector<std::pair<std::string, double>>& out) {
     const auto& wbc = static_cast<Controller&>(c);

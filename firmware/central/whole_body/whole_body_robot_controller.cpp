@@ -252,7 +252,11 @@ void WholeBodyRobotController<Model>::MeasureForStand() {
       m.sole[static_cast<std::size_t>(s)].q_W = Eigen::Quaterniond(f.R_WF);
       break;
     }
-    m.sole_force_z_N[static_cast<std::size_t>(s)] = wbc_->outputs().wrench_W[static_cast<std::size_t>(s)](2);
+    // The controller's own last normal force on a supporting foot; a lifted
+    // foot (released contact) is landed by its sole sensor.
+    const bool released = contact_[s] >= 0 && !wbc_->outputs().active[static_cast<std::size_t>(contact_[s])];
+    m.sole_force_z_N[static_cast<std::size_t>(s)] = released ? sole_force_sensor_N_[static_cast<std::size_t>(s)]
+                                                              : wbc_->outputs().wrench_W[static_cast<std::size_t>(s)](2);
   }
 }
 
@@ -310,6 +314,7 @@ void WholeBodyRobotController<Model>::SetReferences() {
       if (task_angular_momentum_ >= 0) {
         wbc_->SetMomentumReference(task_angular_momentum_, Eigen::Vector3d::Zero(), stand_refs_.momentum.k_dot_W);
       }
+      ApplyStandSupport();
     }
   }
   if (task_torso_ >= 0) {
@@ -324,8 +329,46 @@ void WholeBodyRobotController<Model>::SetReferences() {
 }
 
 template <class Model>
+bool WholeBodyRobotController<Model>::RequestSupport(behaviour::Support support) {
+  if (mode_ != BehaviourMode::kStand || !dcm_balance_ || !started_) return false;
+  return stand_.RequestSupport(support);
+}
+
+template <class Model>
+void WholeBodyRobotController<Model>::ApplyStandSupport() {
+  // Single support (StandBehaviour): the free foot's contact is released
+  // while it unloads (the WBC ramps it down) and created again when it has
+  // landed; its sole follows the lift/lower trajectory through its swing task.
+  const behaviour::StandState state = stand_.State();
+  const bool steady_double = state == behaviour::StandState::kSteady && stand_.CurrentSupport() == behaviour::Support::kDouble;
+  for (int s = 0; s < 2; ++s) {
+    const behaviour::FootContact& c = stand_refs_.contacts[static_cast<std::size_t>(s)];
+    const bool free = behaviour::Index(stand_refs_.free_foot) == s && !steady_double;
+    const bool swinging = c.mode == behaviour::ContactMode::kSwing;
+    const bool unloading = free && state == behaviour::StandState::kUnloading;
+    if (contact_[s] >= 0) wbc_->SetContactActive(contact_[s], !swinging && !unloading);
+    foot_in_contact_[static_cast<std::size_t>(s)] = !swinging;
+    if (task_swing_[s] < 0) continue;
+    const bool track = free && stand_refs_.free_foot_active;
+    wbc_->SetTaskEnabled(task_swing_[s], track);
+    if (track) {
+      const behaviour::SwingState& f = stand_refs_.free_foot_ref;
+      typename Wbc::Vector6 v = Wbc::Vector6::Zero(), a = Wbc::Vector6::Zero();
+      v << f.v_W, f.w_W;
+      a << f.a_W, f.w_dot_W;
+      wbc_->SetFrameReference(task_swing_[s], f.R_W, f.p_W, v, a);
+    }
+  }
+  // The weight split would pull weight back onto the free foot.
+  if (task_split_ >= 0) wbc_->SetTaskEnabled(task_split_, steady_double);
+}
+
+template <class Model>
 bool WholeBodyRobotController<Model>::Walk(const WalkCommand& command) {
   if (mode_ != BehaviourMode::kStand || walk_requested_) return false;
+  if (stand_.State() != behaviour::StandState::kSteady || stand_.CurrentSupport() != behaviour::Support::kDouble) {
+    if (started_) return false;  // walks start from double support
+  }
   if (!std::isfinite(command.start_after_s) || !std::isfinite(command.distance)) return false;
   walk_command_ = command;
   walk_requested_ = true;
@@ -532,6 +575,11 @@ void WholeBodyRobotController<Model>::Compute(const RobotInput& input, std::vect
     StartReferences();
     output_->Reset(q_j_, qd_j_);
     started_ = true;
+  }
+  for (int s = 0; s < 2; ++s) {
+    const hal::WrenchSample& w = input.sole_wrench[static_cast<std::size_t>(s)];
+    sole_force_sensor_N_[static_cast<std::size_t>(s)] =
+        w.valid ? static_cast<double>(w.force_S_N[2]) : std::numeric_limits<double>::quiet_NaN();
   }
   wbc_->SetState(q_, v_);
   // The controller's stages one by one: the references are set between the

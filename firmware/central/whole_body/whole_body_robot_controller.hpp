@@ -127,6 +127,10 @@ class WholeBodyRobotController final : public RobotController {
   /// Switches to the walk mode at the next tick (from standing only): the
   /// plan is built from the measured feet then. False while walking.
   bool Walk(const WalkCommand& command);
+  /// Standing: move to single support on one foot (the other lifts) or back
+  /// to double support (StandBehaviour, Hopkins IV-A). False while walking,
+  /// without the DCM balance, or while a support change runs.
+  bool RequestSupport(behaviour::Support support);
   BehaviourMode Mode() const { return mode_; }
   /// The walking references of the last tick (valid in the walk mode).
   const behaviour::WalkingReferences& WalkRefs() const { return walk_refs_; }
@@ -175,6 +179,8 @@ class WholeBodyRobotController final : public RobotController {
   behaviour::StandMeasurement stand_measured_{};
   void MeasureForStand();
   void MeasureAtStart();
+  void ApplyStandSupport();
+  std::array<double, 2> sole_force_sensor_N_{};  // this tick's sole sensors' normal forces (NaN: invalid)
   // Walking.
   BehaviourMode mode_ = BehaviourMode::kStand;
   bool walk_requested_ = false;
