@@ -19,8 +19,9 @@ wbc_add_gtest(teleop_retarget_test SOURCES test/retarget_test.cpp
               LIBS wbc::control_teleop wbc::allocation_counter)
 
 if(WBC_HOST_TOOLS)
-  add_library(wbc_teleop_files STATIC motion_file.cpp)
+  find_package(yaml-cpp REQUIRED)
+  add_library(wbc_teleop_files STATIC motion_file.cpp teleop_config_yaml.cpp)
   add_library(wbc::teleop_files ALIAS wbc_teleop_files)
-  target_link_libraries(wbc_teleop_files PUBLIC wbc::control_teleop PRIVATE wbc::warnings)
+  target_link_libraries(wbc_teleop_files PUBLIC wbc::control_teleop PRIVATE yaml-cpp wbc::warnings)
   wbc_add_gtest(teleop_motion_test SOURCES test/motion_test.cpp LIBS wbc::teleop_files)
 endif()

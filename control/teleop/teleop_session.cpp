@@ -33,7 +33,12 @@ void TeleopSession::Restart(const RobotFeedback& robot) {
   for (int j = 0; j < config_.retarget.num_robot_joints; ++j) start.posture_rad[j] = last_.posture_rad[j];
   retargeter_.Start(channel_.Latest(), start);
   steps_.Start(channel_.Latest());
-  zmp_.Reset(robot.p_W_mid_soles + last_.com_offset_W);
+  if (!anchored_) {
+    anchor_mid_ = robot.p_W_mid_soles;
+    anchor_yaw_ = robot.feet_yaw_rad;
+    anchored_ = true;
+  }
+  zmp_.Reset(anchor_mid_ + last_.com_offset_W);
   need_restart_ = false;
   ++stats_.restarts;
 }
@@ -74,10 +79,10 @@ void TeleopSession::Tick(double now_s, double dt, const RobotFeedback& robot, Te
       out.mapped[j] = retarget_.mapped[j];
     }
     out.base_height_offset_m = retarget_.base_height_offset_m;
-    const double c = std::cos(robot.feet_yaw_rad), s = std::sin(robot.feet_yaw_rad);
+    const double c = std::cos(anchor_yaw_), s = std::sin(anchor_yaw_);
     const Eigen::Vector2d offset_W(c * retarget_.com_offset_m.x() - s * retarget_.com_offset_m.y(),
                                    s * retarget_.com_offset_m.x() + c * retarget_.com_offset_m.y());
-    out.com_desired_W = robot.p_W_mid_soles + offset_W;
+    out.com_desired_W = anchor_mid_ + offset_W;
   } else {
     // Stale: blend to the safe posture, the CoM back between the feet.
     if (!was_holding_) {
@@ -93,7 +98,7 @@ void TeleopSession::Tick(double now_s, double dt, const RobotFeedback& robot, Te
       out.posture_rad[j] = (1.0 - hold_alpha_) * held_posture_[j] + hold_alpha_ * robot_.posture_rad[j];
     }
     out.base_height_offset_m = (1.0 - hold_alpha_) * held_height_;
-    out.com_desired_W = robot.p_W_mid_soles + (1.0 - hold_alpha_) * held_offset_;
+    out.com_desired_W = anchor_mid_ + (1.0 - hold_alpha_) * held_offset_;
   }
   // The walker owns the CoM and the feet while it walks.
   if (robot.walker == WalkerPhase::kStanding) {
@@ -105,12 +110,19 @@ void TeleopSession::Tick(double now_s, double dt, const RobotFeedback& robot, Te
         config_.zmp_correction) {
       p_cmd = out.zmp.p_com;
     } else if (config_.zmp_correction) {
-      p_cmd = robot.p_W_mid_soles + last_.com_offset_W;  // no correction possible: hold the last command
+      p_cmd = anchor_mid_ + last_.com_offset_W;  // no correction possible: hold the last command
     }
-    out.com_offset_W = p_cmd - robot.p_W_mid_soles;
+    out.com_offset_W = p_cmd - anchor_mid_;
   } else {
-    zmp_.Reset(robot.p_W_mid_soles);
+    // Walking: the walker owns the CoM; the next standing re-anchors.
+    anchored_ = false;
     out.com_offset_W.setZero();
+  }
+  if (!anchored_ && robot.walker == WalkerPhase::kStanding) {
+    anchor_mid_ = robot.p_W_mid_soles;
+    anchor_yaw_ = robot.feet_yaw_rad;
+    anchored_ = true;
+    zmp_.Reset(anchor_mid_);
   }
   if (fresh && steps_.WalkReady() && robot.walker == WalkerPhase::kStanding) out.walk_ready = true;
   last_ = out;

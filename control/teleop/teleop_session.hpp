@@ -106,6 +106,12 @@ class TeleopSession {
   RetargetOutput retarget_{};
   std::array<double, kMaxRobotJoints> held_posture_{};
   Eigen::Vector2d held_offset_ = Eigen::Vector2d::Zero();
+  /// The middle of the feet and their heading, taken when standing starts:
+  /// the frame of the CoM command (the measured feet carry estimator noise,
+  /// which the LIPM's second difference would amplify into the ZMP).
+  Eigen::Vector2d anchor_mid_ = Eigen::Vector2d::Zero();
+  double anchor_yaw_ = 0.0;
+  bool anchored_ = false;
   double held_height_ = 0.0;
   double hold_alpha_ = 0.0;
   bool was_holding_ = false;

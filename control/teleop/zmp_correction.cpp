@@ -51,9 +51,23 @@ bool BuildSupportPolygon(const Eigen::Vector2d* points, int num_points, SupportP
   return true;
 }
 
+namespace {
+/// The point of the polygon shrunk by `margin` nearest to p (a few projection rounds; exact for boxes).
+Eigen::Vector2d ProjectInside(const SupportPolygon& polygon, double margin, Eigen::Vector2d p) {
+  for (int round = 0; round < 8 && polygon.Depth(p) < margin - 1e-12; ++round) {
+    for (int i = 0; i < polygon.count; ++i) {
+      const double excess = polygon.normal[i].dot(p) - (polygon.offset[i] - margin);
+      if (excess > 0.0) p -= excess * polygon.normal[i];
+    }
+  }
+  return p;
+}
+}  // namespace
+
 void ZmpCorrection::Reset(const Eigen::Vector2d& p_com) {
   p_ = p_com;
   v_.setZero();
+  v_ff_.setZero();
   p_des_prev_ = p_com;
   v_des_prev_.setZero();
   started_ = true;
@@ -74,7 +88,8 @@ bool ZmpCorrection::Solve(const Eigen::Vector2d& a, double k, double tau, const 
       // n' (p + tau (a - k z)) <= bound, divided by tau k.
       const int r = polygon.count + i;
       problem_.C.row(r).head<2>() = -polygon.normal[i].transpose();
-      problem_.c_upper(r) = (bound - polygon.normal[i].dot(p_ + tau * a)) / (tau * k);
+      const double xi_bound = polygon.offset[i] - std::max(config_.com_margin_m, config_.margin_m);
+      problem_.c_upper(r) = (xi_bound - polygon.normal[i].dot(p_ + tau * a)) / (tau * k);
     }
   }
   const qp::Status status = workspace_.Solve(problem_, options_, solution_);
@@ -98,8 +113,10 @@ bool ZmpCorrection::Update(const Eigen::Vector2d& p_des, const SupportPolygon& p
     out.v_com = v_;
     return false;
   }
-  // The uncorrected command's LIPM ZMP, from its finite differences.
-  const Eigen::Vector2d v_des_ff = (p_des - p_des_prev_) / dt;
+  // The uncorrected command's velocity (low-passed) and LIPM ZMP.
+  const double blend = std::min(1.0, dt / std::max(config_.velocity_filter_s, dt));
+  v_ff_ += blend * ((p_des - p_des_prev_) / dt - v_ff_);
+  const Eigen::Vector2d v_des_ff = v_ff_;
   out.p_zmp_desired = p_des - (v_des_ff - v_des_prev_) / (dt * omega2);
   if (!polygon.Contains(out.p_zmp_desired)) ++stats_.desired_zmp_outside;
   p_des_prev_ = p_des;
@@ -108,15 +125,27 @@ bool ZmpCorrection::Update(const Eigen::Vector2d& p_des, const SupportPolygon& p
   Eigen::Vector2d v_des = v_des_ff + (p_des - p_) / config_.tracking_time_s;
   const double speed = v_des.norm();
   if (speed > config_.max_com_speed_mps) v_des *= config_.max_com_speed_mps / speed;
-  const Eigen::Vector2d a = v_ + k * p_;  // v_next = a - k z
-  const Eigen::Vector2d target_zmp = (a - v_des) / k;
-  Eigen::Vector2d zmp = target_zmp;
   out.capture_point_dropped = false;
-  bool solved = Solve(a, k, tau, polygon, config_.capture_point_constraint, target_zmp, zmp);
-  if (!solved && config_.capture_point_constraint) {
+  const double xi_margin = std::max(config_.com_margin_m, config_.margin_m);
+  if (config_.capture_point_constraint && polygon.Depth(p_ + v_ / omega) < xi_margin - 1e-9) {
+    // Not viable: move the commanded state back (CoM inside, xi on the edge).
     out.capture_point_dropped = true;
     ++stats_.capture_point_dropped;
-    solved = Solve(a, k, tau, polygon, false, target_zmp, zmp);
+    p_ = ProjectInside(polygon, xi_margin, p_);
+    v_ = omega * (ProjectInside(polygon, xi_margin, p_ + v_ / omega) - p_);
+  }
+  Eigen::Vector2d a = v_ + k * p_;  // v_next = a - k z
+  Eigen::Vector2d target_zmp = (a - v_des) / k;
+  Eigen::Vector2d zmp = target_zmp;
+  bool solved = Solve(a, k, tau, polygon, config_.capture_point_constraint, target_zmp, zmp);
+  if (!solved && config_.capture_point_constraint) {
+    // The discrete step missed by rounding: stop the commanded CoM, solve again.
+    out.capture_point_dropped = true;
+    ++stats_.capture_point_dropped;
+    v_.setZero();
+    a = k * p_;
+    target_zmp = (a - v_des) / k;
+    solved = Solve(a, k, tau, polygon, true, target_zmp, zmp);
   }
   if (!solved) {
     ++stats_.qp_failures;

@@ -15,9 +15,13 @@
 //    corrected CoM does not drift from the operator's once the constraint
 //    lets go (tracking velocities alone integrates the clipped part away);
 //  * the LIPM's capture point xi = p_com + v / omega after the step is kept
-//    inside the polygon too (when feasible): a ZMP inside the polygon is not
-//    enough to stop a CoM that already moves out fast, and the pendulum
-//    would diverge; with xi inside, ZMP = xi is always a way back.
+//    inside the polygon too: a ZMP inside the polygon is not enough to stop
+//    a CoM that already moves out fast, and the pendulum would diverge; with
+//    xi inside, ZMP = xi is always a way back. Should the state ever have
+//    its capture point outside (a new polygon, a reset), the commanded
+//    state is projected back (the velocity set so xi is on the polygon's
+//    nearest point inside the margin, the CoM clamped inside): it is a
+//    reference, not a body, so it may be moved.
 // The polygon is shrunk by margin_m. h is the robot's measured CoM height
 // when given (the slides update it every step), else the configured one.
 //
@@ -50,9 +54,16 @@ bool BuildSupportPolygon(const Eigen::Vector2d* points, int num_points, SupportP
 struct ZmpCorrectionConfig {
   double gravity_mps2 = 9.81;
   double com_height_m = 0.8;      ///< used while no measured height is given
-  double margin_m = 0.02;
+  double margin_m = 0.02;          ///< the ZMP stays this far inside the polygon
+  /// The capture point (so, at rest, the CoM) stays this far inside: more
+  /// than margin_m, so the ZMP can still get ahead of a CoM at its limit and
+  /// bring it back (with equal margins the pendulum is stuck there).
+  double com_margin_m = 0.05;
   double tracking_time_s = 0.15;
   double max_com_speed_mps = 0.5; ///< |v_des| bound
+  /// Low-pass time constant of the retargeted CoM's velocity: the stream is
+  /// sampled (100 Hz) and held, so raw per-tick differences are spikes.
+  double velocity_filter_s = 0.04;
   bool capture_point_constraint = true;
 };
 
@@ -69,7 +80,7 @@ struct ZmpCorrectionOutput {
 struct ZmpCorrectionStatistics {
   uint64_t updates = 0;
   uint64_t active = 0;
-  uint64_t capture_point_dropped = 0;
+  uint64_t capture_point_dropped = 0;  ///< infeasible: the commanded state was projected back
   uint64_t qp_failures = 0;           ///< the CoM was held (v = 0) instead
   uint64_t desired_zmp_outside = 0;   ///< ticks the uncorrected ZMP was outside the polygon
   double max_correction_m = 0.0;      ///< |p_com - p_des|
@@ -93,6 +104,7 @@ class ZmpCorrection {
   ZmpCorrectionConfig config_{};
   Eigen::Vector2d p_ = Eigen::Vector2d::Zero(), v_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d p_des_prev_ = Eigen::Vector2d::Zero(), v_des_prev_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d v_ff_ = Eigen::Vector2d::Zero();
   bool started_ = false;
   qp::Problem<Cap> problem_;
   qp::Workspace<Cap> workspace_;
