@@ -28,10 +28,10 @@ target_link_libraries(wbc-sim PRIVATE wbc::sim wbc::can_config_yaml wbc::warning
 target_compile_definitions(wbc-sim PRIVATE WBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # --controller whole_body: the whole-body pipeline behind the same seam, when it is built.
 if(TARGET wbc::central_whole_body_yaml)
-  add_library(wbc_sim_whole_body STATIC whole_body_factory.cpp)
+  add_library(wbc_sim_whole_body STATIC whole_body_factory.cpp teleop_hook.cpp)
   add_library(wbc::sim_whole_body ALIAS wbc_sim_whole_body)
   target_link_libraries(wbc_sim_whole_body PUBLIC wbc::sim PRIVATE wbc::central_whole_body_yaml wbc::footstep_plan_yaml
-                        wbc::warnings)
+                        wbc::teleop_files wbc::udp wbc::warnings)
   target_link_libraries(wbc-sim PRIVATE wbc::sim_whole_body)
   target_compile_definitions(wbc-sim PRIVATE WBC_SIM_HAS_WHOLE_BODY)
   wbc_add_gtest(sim_whole_body_test SOURCES test/whole_body_test.cpp LIBS wbc::sim_whole_body wbc::can_config_yaml)

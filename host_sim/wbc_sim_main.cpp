@@ -14,6 +14,7 @@
 
 #include "firmware/protocol/can_config_yaml.hpp"
 #ifdef WBC_SIM_HAS_WHOLE_BODY
+#include "host_sim/teleop_hook.hpp"
 #include "host_sim/whole_body_factory.hpp"
 #endif
 #include "host_sim/simulation.hpp"
@@ -33,6 +34,8 @@ void Usage() {
       "               [--walk straight|sideways|turn|plan] [--footsteps PLAN.yaml] [--steps N]\n"
       "               [--step-length M] [--step-duration S] [--apex M] [--turn-angle DEG] [--walk-start S]\n"
       "               [--controller posture_hold|whole_body] [--controller-config controller.yaml]\n"
+      "               [--motion FILE | --teleop-listen PORT] [--teleop-key KEY] [--teleop-config teleop.yaml]\n"
+      "               [--zmp-correction on|off] [--teleop-bad-input] [--teleop-stop T:D] [--teleop-start S]\n"
       "Scenarios: host_sim/scenarios/*.yaml. Options override the scenario's values.\n");
 }
 
@@ -66,6 +69,10 @@ int main(int argc, char** argv) {
   long long seed = -1;
   std::string push_direction, push_body, controller = "whole_body", controller_config;
   bool cheater = false, capture = true;
+  std::string teleop_motion, teleop_key, teleop_config, zmp_correction, teleop_stop;
+  int teleop_port = 0;
+  bool teleop_bad_input = false;
+  double teleop_start = -1;
   try {
     for (int i = 1; i < argc; ++i) {
       const std::string a = argv[i];
@@ -97,6 +104,14 @@ int main(int argc, char** argv) {
       else if (a == "--no-capture") capture = false;
       else if (a == "--controller") controller = next();
       else if (a == "--controller-config") controller_config = next();
+      else if (a == "--motion") teleop_motion = next();
+      else if (a == "--teleop-listen") teleop_port = std::stoi(next());
+      else if (a == "--teleop-key") teleop_key = next();
+      else if (a == "--teleop-config") teleop_config = next();
+      else if (a == "--zmp-correction") zmp_correction = next();
+      else if (a == "--teleop-bad-input") teleop_bad_input = true;
+      else if (a == "--teleop-stop") teleop_stop = next();
+      else if (a == "--teleop-start") teleop_start = std::stod(next());
       else if (a == "--help" || a == "-h") {
         Usage();
         return 0;
@@ -170,6 +185,29 @@ int main(int argc, char** argv) {
         controller_config = (std::filesystem::path(config).parent_path() / "controller.yaml").string();
       }
       sim::UseWholeBodyController(options, controller_config);
+      // Teleoperation (docs/teleoperation.md): a recorded or live operator stream in front of the pipeline.
+      if (!teleop_motion.empty() || teleop_port > 0 || scenario.name.rfind("teleop", 0) == 0) {
+        if (teleop_motion.empty() && teleop_port <= 0) {
+          throw std::runtime_error("scenario " + scenario.name + " needs --motion FILE or --teleop-listen PORT");
+        }
+        sim::TeleopRunOptions teleop;
+        teleop.motion_file = teleop_motion;
+        teleop.listen_port = teleop_port;
+        if (!teleop_key.empty()) teleop.key = teleop_key;
+        teleop.config_file = teleop_config.empty()
+                                 ? (std::filesystem::path(config).parent_path() / "teleop_controller.yaml").string()
+                                 : teleop_config;
+        if (!zmp_correction.empty()) {
+          if (zmp_correction != "on" && zmp_correction != "off") throw std::runtime_error("--zmp-correction: on or off");
+          teleop.zmp_correction = zmp_correction == "on" ? 1 : 0;
+        }
+        teleop.inject_bad_input = teleop_bad_input;
+        if (!teleop_stop.empty() && std::sscanf(teleop_stop.c_str(), "%lf:%lf", &teleop.stop_at_s, &teleop.stop_for_s) != 2) {
+          throw std::runtime_error("--teleop-stop: T:D (seconds), not '" + teleop_stop + "'");
+        }
+        if (teleop_start >= 0) teleop.start_delay_s = teleop_start;
+        sim::UseTeleop(options, teleop);
+      }
 #else
       throw std::runtime_error("--controller whole_body: this wbc-sim was built without the whole-body pipeline");
 #endif
