@@ -186,10 +186,10 @@ class TeleopRobotController final : public central::RobotController {
     }
   }
 
-  /// One of each kind of bad message, once a second from 1.5 s into the
+  /// One of each kind of bad message, every 0.25 s from 1.5 s into the
   /// stream: a wrong key, a replay, an out-of-range angle, a NaN, an oversized datagram.
   void InjectBad(const teleop::HumanMotionFrame& f, double rel, double t) {
-    const int kind = static_cast<int>(std::floor(rel - run_.start_delay_s - 1.5));
+    const int kind = static_cast<int>(std::floor((rel - run_.start_delay_s - 1.5) / 0.25));
     if (kind < 0 || kind >= 5 || injected_kinds_[static_cast<std::size_t>(kind)]) return;
     injected_kinds_[static_cast<std::size_t>(kind)] = true;
     ++injected_;

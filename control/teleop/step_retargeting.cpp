@@ -79,7 +79,7 @@ void StepRetargeter::Update(const HumanMotionFrame& human) {
     }
   }
   still_s_ = any_lifted ? 0.0 : still_s_ + dt;
-  if (!any_lifted && still_s_ >= config_.settle_s && count_ == 0) walking_ = false;
+  if (!any_lifted && still_s_ >= config_.settle_s && (count_ == 0 || consumed_)) walking_ = false;
 }
 
 bool StepRetargeter::BuildPlan(double half_width_m, behaviour::FootstepPlan& plan) const {

@@ -45,7 +45,8 @@ class StepRetargeter {
   void Start(const HumanMotionFrame& human);
   void Update(const HumanMotionFrame& human);
   bool WalkingDetected() const { return walking_; }
-  int StepsCounted() const { return count_; }
+  /// Steps counted and not yet handed to the walker.
+  int StepsCounted() const { return consumed_ ? 0 : count_; }
   const RetargetedStep& Step(int i) const { return steps_[static_cast<std::size_t>(i)]; }
   /// Steps counted and the operator standing still for settle_s.
   bool WalkReady() const { return count_ > 0 && !consumed_ && still_s_ >= config_.settle_s; }

@@ -63,6 +63,17 @@ void TeleopSession::Tick(double now_s, double dt, const RobotFeedback& robot, Te
     last_ = out;
     return;
   }
+  // Standing again after a walk: the CoM command's frame is the new feet.
+  if (anchored_ && robot.walker == WalkerPhase::kStanding && walked_) {
+    anchored_ = false;
+    walked_ = false;
+  }
+  if (!anchored_ && robot.walker == WalkerPhase::kStanding && retargeter_.Started()) {
+    anchor_mid_ = robot.p_W_mid_soles;
+    anchor_yaw_ = robot.feet_yaw_rad;
+    anchored_ = true;
+    zmp_.Reset(anchor_mid_);
+  }
   if (fresh) {
     if (need_restart_ || !retargeter_.Started()) Restart(robot);
     was_holding_ = false;
@@ -82,7 +93,9 @@ void TeleopSession::Tick(double now_s, double dt, const RobotFeedback& robot, Te
     const double c = std::cos(anchor_yaw_), s = std::sin(anchor_yaw_);
     const Eigen::Vector2d offset_W(c * retarget_.com_offset_m.x() - s * retarget_.com_offset_m.y(),
                                    s * retarget_.com_offset_m.x() + c * retarget_.com_offset_m.y());
-    out.com_desired_W = anchor_mid_ + offset_W;
+    // While the operator walks (and until the robot has walked the counted
+    // steps) the CoM stays between the feet, as the slides' double support.
+    out.com_desired_W = steps_.WalkingDetected() || steps_.StepsCounted() > 0 ? anchor_mid_ : anchor_mid_ + offset_W;
   } else {
     // Stale: blend to the safe posture, the CoM back between the feet.
     if (!was_holding_) {
@@ -115,14 +128,8 @@ void TeleopSession::Tick(double now_s, double dt, const RobotFeedback& robot, Te
     out.com_offset_W = p_cmd - anchor_mid_;
   } else {
     // Walking: the walker owns the CoM; the next standing re-anchors.
-    anchored_ = false;
+    walked_ = true;
     out.com_offset_W.setZero();
-  }
-  if (!anchored_ && robot.walker == WalkerPhase::kStanding) {
-    anchor_mid_ = robot.p_W_mid_soles;
-    anchor_yaw_ = robot.feet_yaw_rad;
-    anchored_ = true;
-    zmp_.Reset(anchor_mid_);
   }
   if (fresh && steps_.WalkReady() && robot.walker == WalkerPhase::kStanding) out.walk_ready = true;
   last_ = out;

@@ -112,6 +112,7 @@ class TeleopSession {
   Eigen::Vector2d anchor_mid_ = Eigen::Vector2d::Zero();
   double anchor_yaw_ = 0.0;
   bool anchored_ = false;
+  bool walked_ = false;
   double held_height_ = 0.0;
   double hold_alpha_ = 0.0;
   bool was_holding_ = false;

@@ -2,3 +2,24 @@
 # SyntheticMotion: wave, squat, arms_up, steps, reach_forward).
 add_executable(wbc-teleop-motion main.cpp)
 target_link_libraries(wbc-teleop-motion PRIVATE wbc::teleop_files wbc::warnings)
+
+# The simulator checks of docs/teleoperation.md, short: a forward reach whose
+# retargeted CoM goes past the toes. With the ZMP correction the robot stands
+# (and every bad message of --teleop-bad-input is dropped and counted, the
+# stream stop is counted, no non-finite command); without it, it falls.
+if(WBC_BUILD_TESTS AND TARGET wbc-sim AND TARGET wbc::central_whole_body_yaml)
+  set(teleop_reach_motion ${CMAKE_BINARY_DIR}/teleop_reach.motion)
+  add_test(NAME teleop_cli_reach_motion
+           COMMAND wbc-teleop-motion -o ${teleop_reach_motion} --sequence still:0.5,reach_forward:3.5:1:0.18)
+  set_tests_properties(teleop_cli_reach_motion PROPERTIES LABELS "unit" FIXTURES_SETUP teleop_reach_motion)
+  add_test(NAME teleop_cli_reach_zmp_on
+           COMMAND wbc-sim --scenario teleop_reach --motion ${teleop_reach_motion} --duration 5.5 --teleop-start 0.5
+                   --teleop-bad-input --teleop-stop 3.3:0.4 --no-capture --out ${CMAKE_BINARY_DIR}/teleop_cli_reach_on)
+  set_tests_properties(teleop_cli_reach_zmp_on PROPERTIES LABELS "unit" TIMEOUT 300 FIXTURES_REQUIRED teleop_reach_motion
+    PASS_REGULAR_EXPRESSION "dropped_wrong_size: 1\n.*dropped_bad_tag: 1\n.*dropped_replayed: 1\n.*\n.*dropped_non_finite: 1\n.*dropped_out_of_range: 1\n.*\n.*stream_timeouts: 2\n.*bad_injected: 5\n.*non_finite_commands: 0\n(.|\n)*stood: did not fall")
+  add_test(NAME teleop_cli_reach_zmp_off
+           COMMAND wbc-sim --scenario teleop_reach --motion ${teleop_reach_motion} --duration 5.5 --teleop-start 0.5
+                   --zmp-correction off --no-capture --out ${CMAKE_BINARY_DIR}/teleop_cli_reach_off)
+  set_tests_properties(teleop_cli_reach_zmp_off PROPERTIES LABELS "unit" TIMEOUT 300 FIXTURES_REQUIRED teleop_reach_motion
+                       PASS_REGULAR_EXPRESSION "FELL at")
+endif()
