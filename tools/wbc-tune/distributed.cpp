@@ -54,10 +54,12 @@ Distributed::~Distributed() {
 bool Distributed::AgreeSetup(bool ok) {
 #ifdef WBC_TUNE_HAS_MPI
   if (!mpi_) return ok;
-  int flag = ok ? 1 : 0;
-  MPI_Bcast(&flag, 1, MPI_INT, 0, MPI_COMM_WORLD);
-  if (rank_ == 0 && !ok) stopped_ = true;
-  return flag != 0 && ok;
+  // Every rank's verdict: one failed rank stops them all (none waits forever).
+  int mine = ok ? 1 : 0, all = 0;
+  MPI_Allreduce(&mine, &all, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+  if (all == 0) stopped_ = true;
+  if (all == 0 && ok && rank_ == 0) std::fprintf(stderr, "wbc-tune: another rank failed to set up (its stderr says why)\n");
+  return all != 0;
 #else
   return ok;
 #endif

@@ -162,7 +162,7 @@ int main(int argc, char** argv) {
     robot = std::make_unique<RobotContext>(spec.robot_yaml);
     evaluator = std::make_unique<Evaluator>(spec, *controller, *robot, scratch, jobs);
   } catch (const std::exception& e) {
-    if (root) std::fprintf(stderr, "wbc-tune: %s\n", e.what());
+    if (root || dist.UsesMpi()) std::fprintf(stderr, "wbc-tune: %s%s\n", dist.Rank() > 0 ? ("rank " + std::to_string(dist.Rank()) + ": ").c_str() : "", e.what());
     ok = false;
   }
   if (!dist.AgreeSetup(ok)) return 1;

@@ -37,6 +37,7 @@ sim::Scenario BuildScenario(const ScenarioRun& run) {
   if (run.seed >= 0) s.seed = static_cast<uint64_t>(run.seed);
   if (run.step_length_m >= 0) s.step_length_m = run.step_length_m;
   if (run.step_duration_s >= 0) s.step_duration_s = run.step_duration_s;
+  if (run.steps >= 0) s.steps = run.steps;
   if (run.push_force_N >= 0 || run.push_time_s >= 0) {
     // As wbc-sim --push-force / --push-time: the first push, or one forward at the pelvis.
     if (s.pushes.empty()) s.pushes.push_back(sim::Push{"pelvis", 2.0, 0.1, Eigen::Vector3d(1, 0, 0)});

@@ -117,7 +117,7 @@ ScenarioRun ParseScenario(const Context& c, const YAML::Node& n, const std::stri
   if (n.IsScalar()) {
     s.name = n.Scalar();
   } else {
-    c.CheckKeys(n, key, {"scenario", "duration", "seed", "push_force", "push_time", "step_length", "step_duration"});
+    c.CheckKeys(n, key, {"scenario", "duration", "seed", "push_force", "push_time", "step_length", "step_duration", "steps"});
     if (!n["scenario"]) c.Fail(n, key, "needs scenario: NAME|PATH");
     s.name = c.Text(n["scenario"], key + ".scenario");
     if (n["duration"]) s.duration_s = c.Number(n["duration"], key + ".duration");
@@ -126,6 +126,8 @@ ScenarioRun ParseScenario(const Context& c, const YAML::Node& n, const std::stri
     if (n["push_time"]) s.push_time_s = c.Number(n["push_time"], key + ".push_time");
     if (n["step_length"]) s.step_length_m = c.Number(n["step_length"], key + ".step_length");
     if (n["step_duration"]) s.step_duration_s = c.Number(n["step_duration"], key + ".step_duration");
+    if (n["steps"]) s.steps = static_cast<int>(c.Integer(n["steps"], key + ".steps"));
+    if (n["steps"] && s.steps < 1) c.Fail(n["steps"], key + ".steps", "must be >= 1");
     if (n["duration"] && s.duration_s <= 0) c.Fail(n["duration"], key + ".duration", "must be > 0");
     if (n["seed"] && s.seed < 0) c.Fail(n["seed"], key + ".seed", "must be >= 0");
     if (n["push_force"] && s.push_force_N < 0) c.Fail(n["push_force"], key + ".push_force", "must be >= 0");
@@ -177,6 +179,7 @@ std::string ScenarioRun::Label() const {
   if (push_time_s >= 0) add("push_time", push_time_s);
   if (step_length_m >= 0) add("step_length", step_length_m);
   if (step_duration_s >= 0) add("step_duration", step_duration_s);
+  if (steps >= 0) add("steps", steps);
   return label;
 }
 

@@ -38,7 +38,8 @@ struct ScenarioRun {
   long long seed = -1;
   double push_force_N = -1.0;  ///< scales the first push to this magnitude
   double push_time_s = -1.0;
-  double step_length_m = -1.0, step_duration_s = -1.0;
+  double step_length_m = -1.0, step_duration_s = -1.0;  ///< walk: stride and step time
+  int steps = -1;                                        ///< walk: number of steps
   int line = 0;
   std::string Label() const;   ///< name plus the overrides, for reports
 };

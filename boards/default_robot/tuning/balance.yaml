@@ -3,7 +3,7 @@
 # Learns the CoM, torso and posture tasks' weights and PD gains, and whether
 # the two CoP tasks are on, by NSGA-II over rollouts of the training motions
 # (squat, weight shift, a 120 N shove); the held-out motions and shoves
-# (reach, a 180 N shove from behind-ish, rough ground, a balance board) are
+# (reach, a 180 N shove, rough ground, a balance board, two walking steps) are
 # only run for the report, as in Penco et al. (Ivaldi 2019 slides): tune on
 # one set, check the chosen controller on motions it never saw.
 #
@@ -35,6 +35,8 @@ scenarios:
     - {scenario: push, duration: 3.5, push_force: 180}
     - {scenario: rough, duration: 3}
     - {scenario: balance_board, duration: 4}
+    # Walking at another stride and pace than walk.yaml's (0.175 m, 3.5 s).
+    - {scenario: walk, steps: 2, step_length: 0.12, step_duration: 3.0, duration: 8}
 objectives:
   # Tracking: the joints against the scenario's posture references (rad RMS)
   # plus the CoM's drift from where it stood (m RMS).
