@@ -55,13 +55,22 @@ if(WBC_BUILD_TESTS)
     set_tests_properties(sim_cli_push_whole_body PROPERTIES LABELS "unit" TIMEOUT 300
                          PASS_REGULAR_EXPRESSION "stood: did not fall.*\n.*CoM error")
     # Push recovery in double support with the DCM balance (issue 8): the
-    # largest 0.1 s shove at the torso survived is 221 N (22.1 N s, found by
+    # largest 0.1 s shove at the torso survived is 212.1 N (21.2 N s, found by
     # bisection, docs/balance-walking.md); this keeps a margin below it.
     # The interim posture-hold controller falls at 171 N.
     add_test(NAME sim_cli_push_recovery_whole_body
              COMMAND wbc-sim --scenario push --push-force 180 --duration 4 --no-capture
                      --out ${CMAKE_BINARY_DIR}/sim_cli_push_recovery)
     set_tests_properties(sim_cli_push_recovery_whole_body PROPERTIES LABELS "unit" TIMEOUT 300
+                         PASS_REGULAR_EXPRESSION "stood: did not fall")
+    # The same shove in single support (stand_single: on the left foot from
+    # 3.7 s): the largest survived is 200.0 N (bisection, docs/balance-walking.md);
+    # this keeps a margin below it.
+    add_test(NAME sim_cli_push_recovery_single_support
+             COMMAND wbc-sim --scenario stand_single --push-force 170 --push-direction 1,0,0 --push-body torso
+                     --push-time 4.5 --push-duration 0.1 --duration 7 --no-capture
+                     --out ${CMAKE_BINARY_DIR}/sim_cli_push_single)
+    set_tests_properties(sim_cli_push_recovery_single_support PROPERTIES LABELS "unit" TIMEOUT 300
                          PASS_REGULAR_EXPRESSION "stood: did not fall")
   endif()
 endif()

@@ -259,4 +259,109 @@ void WritePlots(const std::string& dir, const std::vector<TracePoint>& trace, do
   }
 }
 
+namespace {
+
+/// The value named `name` of a trace point's controller row (NaN when absent).
+double Traced(const TracePoint& p, const char* name) {
+  for (const auto& [k, v] : p.controller) {
+    if (k == name) return v;
+  }
+  return std::nan("");
+}
+
+/// Time plots of named series, one panel per entry of `panels`.
+void WriteTimePlot(const std::string& path, const std::vector<TracePoint>& trace,
+                   const std::vector<std::pair<std::string, std::vector<Series>>>& panels, const char* ylabel) {
+  std::ostringstream o;
+  const double height = 40.0 + 260.0 * static_cast<double>(panels.size());
+  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"760\" height=\"" << height
+    << "\" font-family=\"sans-serif\">\n<rect width=\"760\" height=\"" << height << "\" fill=\"white\"/>\n";
+  std::vector<double> ts;
+  for (const TracePoint& p : trace) ts.push_back(p.t);
+  const Axis at = Range(ts, 1e-3);
+  for (size_t k = 0; k < panels.size(); ++k) {
+    std::vector<double> ys;
+    for (const Series& s : panels[k].second) ys.insert(ys.end(), s.y.begin(), s.y.end());
+    const Axis ay = Range(ys, 0.02);
+    const double y0 = 40.0 + 260.0 * static_cast<double>(k), y1 = y0 + 200.0;
+    Frame(o, 80, y0, 720, y1, at, ay, "time (s)", ylabel, panels[k].first);
+    for (const Series& s : panels[k].second) o << Polyline(s, at, ay, 80, 720, y0, y1);
+    Legend(o, panels[k].second, 600, y0 + 14);
+  }
+  o << "</svg>\n";
+  std::ofstream(path) << o.str();
+}
+
+/// A series of the finite samples of f(p).
+template <class F>
+Series Sampled(const std::string& name, const std::string& colour, const std::vector<TracePoint>& trace, F f) {
+  Series s{name, colour, {}, {}};
+  for (const TracePoint& p : trace) {
+    const double v = f(p);
+    if (!std::isfinite(v)) continue;
+    s.x.push_back(p.t);
+    s.y.push_back(v);
+  }
+  return s;
+}
+
+}  // namespace
+
+void WriteControllerPlots(const std::string& dir, const std::vector<TracePoint>& trace) {
+  // Side view: the CoM and both soles, x against z (the papers' XZ plots).
+  {
+    std::ostringstream o;
+    Series com{"CoM", "#1f77b4", {}, {}}, left{"left sole", "#2ca02c", {}, {}}, right{"right sole", "#d62728", {}, {}};
+    std::vector<double> xs, zs;
+    for (const TracePoint& p : trace) {
+      com.x.push_back(p.com.x());
+      com.y.push_back(p.com.z());
+      left.x.push_back(p.l_foot.x());
+      left.y.push_back(p.l_foot.z());
+      right.x.push_back(p.r_foot.x());
+      right.y.push_back(p.r_foot.z());
+      xs.insert(xs.end(), {p.com.x(), p.l_foot.x(), p.r_foot.x()});
+      zs.insert(zs.end(), {p.com.z(), p.l_foot.z(), p.r_foot.z()});
+    }
+    const Axis ax = Range(xs, 0.2), az = Range(zs, 0.2);
+    o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"760\" height=\"420\" font-family=\"sans-serif\">\n"
+      << "<rect width=\"760\" height=\"420\" fill=\"white\"/>\n";
+    Frame(o, 80, 40, 720, 360, ax, az, "x (m), forward", "z (m)", "CoM and soles from the side");
+    o << Polyline(left, ax, az, 80, 720, 40, 360) << Polyline(right, ax, az, 80, 720, 40, 360)
+      << Polyline(com, ax, az, 80, 720, 40, 360);
+    Legend(o, {com, left, right}, 600, 60);
+    o << "</svg>\n";
+    std::ofstream(dir + "/com_feet_xz.svg") << o.str();
+  }
+  if (trace.empty() || trace.front().controller.empty()) return;
+  // DCM and VRP, reference against the controller's estimate / desired value
+  // (controller frame: the estimator's world).
+  std::vector<std::pair<std::string, std::vector<Series>>> panels;
+  for (int axis = 0; axis < 2; ++axis) {
+    const std::string a = axis == 0 ? "x" : "y";
+    const std::string xi_ref = "xi_ref_" + a, xi = "xi_" + a, vrp_ref = "vrp_ref_" + a, vrp = "vrp_" + a;
+    panels.push_back({std::string("DCM and VRP, ") + (axis == 0 ? "fore-aft" : "lateral"),
+                      {Sampled("DCM reference", "#2ca02c", trace, [&](const TracePoint& p) { return Traced(p, xi_ref.c_str()); }),
+                       Sampled("DCM estimate", "#1f77b4", trace, [&](const TracePoint& p) { return Traced(p, xi.c_str()); }),
+                       Sampled("VRP reference", "#ff7f0e", trace, [&](const TracePoint& p) { return Traced(p, vrp_ref.c_str()); }),
+                       Sampled("VRP desired", "#d62728", trace, [&](const TracePoint& p) { return Traced(p, vrp.c_str()); })}});
+  }
+  WriteTimePlot(dir + "/dcm_vrp.svg", trace, panels, "m");
+  // CoP: measured against commanded (both relative to the middle of the
+  // soles), and its margin to the support polygon (< 0: outside).
+  panels.clear();
+  for (int axis = 0; axis < 2; ++axis) {
+    const std::string cmd = axis == 0 ? "cop_cmd_rel_x" : "cop_cmd_rel_y";
+    panels.push_back(
+        {std::string("CoP relative to the middle of the soles, ") + (axis == 0 ? "fore-aft" : "lateral"),
+         {Sampled("commanded", "#ff7f0e", trace, [&](const TracePoint& p) { return Traced(p, cmd.c_str()); }),
+          Sampled("measured", "#1f77b4", trace, [&](const TracePoint& p) {
+            return p.cop_valid ? p.cop[axis] - 0.5 * (p.l_foot[axis] + p.r_foot[axis]) : std::nan("");
+          })}});
+  }
+  panels.push_back({"measured CoP's margin to the support polygon",
+                    {Sampled("margin", "#2ca02c", trace, [](const TracePoint& p) { return p.cop_margin; })}});
+  WriteTimePlot(dir + "/cop_support.svg", trace, panels, "m");
+}
+
 }  // namespace wbc::sim

@@ -154,6 +154,7 @@ Scenario LoadScenario(const std::string& path) {
         PostureKeyframe key;
         Read(k, "time", key.time_s);
         Read(k, "support_left", key.support_fraction_left);
+        Read(k, "com_height", key.com_height_offset_m);
         if (k["joints"]) {
           for (const auto& kv : k["joints"]) key.joints[kv.first.as<std::string>()] = kv.second.as<double>();
         }

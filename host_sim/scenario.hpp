@@ -61,6 +61,9 @@ struct PostureKeyframe {
   double time_s = 0.0;
   std::map<std::string, double> joints;  ///< absolute targets; unnamed joints keep the standing posture
   double support_fraction_left = 0.5;
+  /// CoM height reference, offset from the standing height (m, negative: lower),
+  /// whole-body pipeline only; a keyframe without it returns to 0.
+  double com_height_offset_m = 0.0;
 };
 
 enum class FaultType { kBoardSilent, kDropFrames, kCorruptFrames, kSensorNaN, kStuckEncoder, kBusOff };

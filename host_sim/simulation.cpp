@@ -406,6 +406,8 @@ void Simulation::ApplyKeyframes(double t) {
     ramp_end_s_ = std::min(ramp_end_s_, key.time_s + 2.0);
     support_from_ = support_left_;
     support_to_ = key.support_fraction_left;
+    com_height_from_ = com_height_now_;
+    com_height_to_ = key.com_height_offset_m;
     ramping_ = true;
     ++next_keyframe_;
   }
@@ -417,6 +419,10 @@ void Simulation::ApplyKeyframes(double t) {
     for (size_t k = 0; k < posture.size(); ++k) posture[k] = ramp_from_[k] + blend * (ramp_to_[k] - ramp_from_[k]);
     posture_now_ = posture;
     support_left_ = support_from_ + blend * (support_to_ - support_from_);
+    com_height_now_ = com_height_from_ + blend * (com_height_to_ - com_height_from_);
+    if (options_.controller_com_height && custom_controller_) {
+      options_.controller_com_height(*custom_controller_, com_height_now_);
+    }
     if (controller_) {
       controller_->SetPosture(posture);
       controller_->SetSupportFractionLeft(support_left_);

@@ -61,6 +61,9 @@ struct SimulationOptions {
   /// Called at Finish with the factory's controller: name/value pairs for
   /// summary.json's "qp" object (solve statistics, iterations).
   std::function<void(central::RobotController&, std::vector<std::pair<std::string, double>>&)> controller_statistics;
+  /// Called with the keyframes' CoM height offset (m from the standing
+  /// height, ramped like the posture) with the factory's controller.
+  std::function<void(central::RobotController&, double com_height_offset_m)> controller_com_height;
   /// Called at a scenario's stance change (0 double, 1 left, 2 right) with
   /// the factory's controller; empty: stance changes do not reach it.
   std::function<void(central::RobotController&, int support)> controller_support;
@@ -93,6 +96,7 @@ struct TracePoint {
   bool cop_valid;
   Eigen::Vector2d dcm;
   Eigen::Vector3d l_foot, r_foot;
+  double cop_margin;  ///< signed distance of the CoP to the support polygon (NaN: no support or no CoP)
   std::vector<std::pair<std::string, double>> controller;  ///< the controller's trace row (may be empty)
 };
 
@@ -210,6 +214,7 @@ class Simulation {
   std::array<double, DefaultModel::kNumJoints> posture_now_{};  ///< the posture the keyframes last set
   double ramp_start_s_ = 0.0, ramp_end_s_ = 0.0;
   double support_from_ = 0.5, support_to_ = 0.5, support_left_ = 0.5;
+  double com_height_from_ = 0.0, com_height_to_ = 0.0, com_height_now_ = 0.0;
   bool ramping_ = false;
   size_t monitor_events_seen_ = 0;
   int sole_frames_[2] = {-1, -1};
@@ -238,10 +243,15 @@ class Simulation {
 };
 
 void WriteSummaryJson(const std::string& path, const SimulationSummary& summary);
-/// com_cop.svg (CoM and CoP against time, x and y) and footprint.svg (top
-/// view: feet, CoM and CoP paths), in the style of the papers' figures.
+/// com_cop.svg (CoM and CoP against time, x and y), footprint.svg (top
+/// view: feet, CoM and CoP paths), com_feet_xz.svg (side view: CoM and soles),
+/// and, when the controller traces them, dcm_vrp.svg (DCM and VRP reference
+/// vs estimate/desired, Hopkins Fig. 6 style) and cop_support.svg (measured
+/// vs commanded CoP and the CoP's margin to the support polygon), in the
+/// style of the papers' figures.
 void WritePlots(const std::string& dir, const std::vector<TracePoint>& trace, double foot_length_m,
                 double foot_width_m);
+void WriteControllerPlots(const std::string& dir, const std::vector<TracePoint>& trace);
 void PrintSummary(std::FILE* out, const SimulationSummary& summary);
 
 /// Builds the robot model from the URDF and robot.yaml (codegen front end).

@@ -3,6 +3,7 @@
 // summary (summary.json, plots).
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "host_sim/simulation.hpp"
@@ -109,7 +110,9 @@ void Simulation::Observe() {
     cop_tracking_sq_ += e * e;
     ++cop_tracking_samples_;
   }
-  trace_.push_back({t, com, cop, cop_valid, dcm, feet[0], feet[1], controller_row_});
+  const double margin_now = cop_valid && support.size() >= 3 ? SignedDistanceToPolygon(ConvexHull(support), cop)
+                                                             : std::numeric_limits<double>::quiet_NaN();
+  trace_.push_back({t, com, cop, cop_valid, dcm, feet[0], feet[1], margin_now, controller_row_});
   if (!controller_row_.empty() && !options_.out_dir.empty()) {
     if (controller_csv_ == nullptr) {
       controller_csv_ = std::fopen((options_.out_dir + "/controller.csv").c_str(), "w");
@@ -182,6 +185,7 @@ const SimulationSummary& Simulation::Finish() {
   if (!options_.out_dir.empty()) {
     WriteSummaryJson(options_.out_dir + "/summary.json", summary_);
     WritePlots(options_.out_dir, trace_, 0.24, 0.12);
+    WriteControllerPlots(options_.out_dir, trace_);
   }
   return summary_;
 }

@@ -64,6 +64,9 @@ void UseWholeBodyController(SimulationOptions& options, const std::string& contr
     wbc.SetPosture(posture);
     wbc.SetSupportFractionLeft(support_left);
   };
+  options.controller_com_height = [](central::RobotController& c, double offset_m) {
+    static_cast<Controller&>(c).SetComHeightOffset(offset_m);
+  };
   options.controller_support = [](central::RobotController& c, int support) {
     const auto target = support == 1 ? behaviour::Support::kLeft
                         : support == 2 ? behaviour::Support::kRight : behaviour::Support::kDouble;
