@@ -1,6 +1,7 @@
 #include "tools/wbc-tune/controller_template.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -37,6 +38,11 @@ std::string Where(const TuningSpec& spec, const Parameter& p) {
 ControllerTemplate::ControllerTemplate(const TuningSpec& spec) : spec_(spec) {
   std::string text, error;
   if (!config::ReadTextFile(spec.controller_yaml, text, error)) throw TuningError(error);
+  uint64_t h = 0xcbf29ce484222325ull;
+  for (const unsigned char ch : text) h = (h ^ ch) * 0x100000001b3ull;
+  char hex[24];
+  std::snprintf(hex, sizeof(hex), "%016llx", static_cast<unsigned long long>(h));
+  fingerprint_ = hex;
   try {
     base_ = YAML::Load(text);
   } catch (const YAML::Exception& e) {

@@ -40,6 +40,9 @@ class ControllerTemplate {
   /// each through the project's loader (LoadWholeBodySetup); throws
   /// TuningError "file:line: path: ..." for the first refused one.
   void CheckAgainstLoader(const std::string& scratch_dir) const;
+  /// FNV-1a of the starting file's text (hex): a checkpoint records it, so
+  /// that a resume on an edited starting configuration is flagged.
+  const std::string& BaseFingerprint() const { return fingerprint_; }
 
  private:
   struct Target {
@@ -53,6 +56,7 @@ class ControllerTemplate {
   YAML::Node base_;
   std::vector<size_t> order_;  ///< decision component -> spec_.parameters index
   size_t integer_count_ = 0;
+  std::string fingerprint_;
 };
 
 /// Loads `yaml_text` (written to `path`) through LoadWholeBodySetup; the

@@ -209,6 +209,13 @@ int main(int argc, char** argv) {
     TuningState state;
     if (resume) {
       state = ReadCheckpoint(checkpoint, spec, controller->Dimension());
+      if (state.controller_fingerprint != controller->BaseFingerprint()) {
+        std::fprintf(stderr,
+                     "wbc-tune: warning: %s changed since the checkpoint was written (fingerprint %s, now %s): the "
+                     "population's values now apply to the edited file\n",
+                     spec.controller_yaml.c_str(), state.controller_fingerprint.c_str(), controller->BaseFingerprint().c_str());
+        state.controller_fingerprint = controller->BaseFingerprint();
+      }
       if (!quiet) std::printf("resuming at generation %d (%llu evaluations so far)\n", state.generation,
                               static_cast<unsigned long long>(state.evaluations));
     } else {

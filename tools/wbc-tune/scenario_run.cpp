@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <map>
 #include <stdexcept>
 
 #include "firmware/protocol/can_config_yaml.hpp"
@@ -31,8 +32,18 @@ RobotContext::~RobotContext() = default;
 
 namespace {
 
+/// Scenario files as CheckScenario read them (in the parent, before the
+/// workers fork): a file edited during a run does not change its rollouts.
+std::map<std::string, sim::Scenario>& LoadedScenarios() {
+  static std::map<std::string, sim::Scenario> loaded;
+  return loaded;
+}
+
 sim::Scenario BuildScenario(const ScenarioRun& run) {
-  sim::Scenario s = sim::LoadScenario(run.path);
+  auto& loaded = LoadedScenarios();
+  auto it = loaded.find(run.path);
+  if (it == loaded.end()) it = loaded.emplace(run.path, sim::LoadScenario(run.path)).first;
+  sim::Scenario s = it->second;
   if (run.duration_s > 0) s.duration_s = run.duration_s;
   if (run.seed >= 0) s.seed = static_cast<uint64_t>(run.seed);
   if (run.step_length_m >= 0) s.step_length_m = run.step_length_m;

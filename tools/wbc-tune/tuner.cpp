@@ -72,6 +72,7 @@ std::vector<size_t> ParetoFront(const std::vector<Individual>& population) {
 TuningState InitialState(const TuningSpec& spec, const ControllerTemplate& controller, const BatchObjectives& batch) {
   TuningState state;
   state.seed = spec.optimizer.seed;
+  state.controller_fingerprint = controller.BaseFingerprint();
   const std::vector<double> lb = controller.Lower(), ub = controller.Upper();
   const size_t dim = controller.Dimension(), nix = controller.IntegerDimension();
   std::mt19937_64 rng(spec.optimizer.seed);
@@ -159,6 +160,7 @@ void WriteCheckpoint(const std::string& path, const TuningSpec& spec, const Tuni
     out << "# wbc-tune checkpoint (docs/tuning.md): resume with wbc-tune --resume; values are hex floats\n";
     out << "format 1\n";
     out << "tuning_file " << spec.file << "\n";
+    out << "controller " << spec.controller_yaml << " " << state.controller_fingerprint << "\n";
     out << "parameters";
     for (const Parameter& p : spec.parameters) out << " " << p.path;
     out << "\nobjectives";
@@ -234,6 +236,9 @@ TuningState ReadCheckpoint(const std::string& path, const TuningSpec& spec, size
       }
       if (ind.x.size() != dimension || ind.f.size() != spec.objectives.size()) fail("individual of the wrong size");
       state.population.push_back(std::move(ind));
+    } else if (key == "controller") {
+      std::string file;
+      ls >> file >> state.controller_fingerprint;
     } else if (key != "tuning_file") {
       fail("unknown line '" + key + "'");
     }

@@ -27,6 +27,7 @@ struct TuningState {
   uint64_t evaluations = 0;
   std::vector<Individual> population;
   std::vector<double> default_f;  ///< the starting configuration's objectives (empty: not evaluated)
+  std::string controller_fingerprint;  ///< ControllerTemplate::BaseFingerprint() of the run
 };
 
 /// Objectives of a batch (flat decision vectors in, flat objectives out).

@@ -155,6 +155,7 @@ TEST(Checkpoint, RoundTripIsBitExactAndChecksTheFile) {
   s.generation = 3;
   s.evaluations = 32;
   s.default_f = {0.1, 1.0 / 3.0};
+  s.controller_fingerprint = ControllerTemplate(spec).BaseFingerprint();
   for (int i = 0; i < spec.optimizer.population; ++i) {
     s.population.push_back({{20.0 + i / 7.0, std::sqrt(2.0) * i / 8.0, static_cast<double>(i % 2)},
                             {std::exp(-i / 3.0), 1e-17 * i}});
@@ -165,6 +166,8 @@ TEST(Checkpoint, RoundTripIsBitExactAndChecksTheFile) {
   EXPECT_EQ(r.generation, 3);
   EXPECT_EQ(r.evaluations, 32u);
   EXPECT_EQ(r.default_f, s.default_f);
+  EXPECT_EQ(r.controller_fingerprint, s.controller_fingerprint);
+  EXPECT_EQ(r.controller_fingerprint.size(), 16u);
   ASSERT_EQ(r.population.size(), s.population.size());
   for (size_t i = 0; i < s.population.size(); ++i) {
     EXPECT_EQ(r.population[i].x, s.population[i].x);  // == on doubles: bit-exact
