@@ -6,6 +6,8 @@
 #include <fstream>
 #include <limits>
 
+#include <pagmo/utils/multi_objective.hpp>
+
 #include "tools/wbc-tune/controller_template.hpp"
 
 namespace wbc::tune {
@@ -126,9 +128,18 @@ size_t ChooseCompromise(const TuningState& state, const std::vector<size_t>& fro
       scale[o] = hi - lo;
     }
   }
-  size_t best = front.front();
+  // Prefer the members that dominate the starting configuration (there is
+  // one whenever the tuner improved on it in every objective at once).
+  std::vector<size_t> candidates;
+  if (state.default_f.size() == nobj) {
+    for (size_t i : front) {
+      if (pagmo::pareto_dominance(state.population[i].f, state.default_f)) candidates.push_back(i);
+    }
+  }
+  if (candidates.empty()) candidates = front;
+  size_t best = candidates.front();
   double best_score = std::numeric_limits<double>::infinity();
-  for (size_t i : front) {
+  for (size_t i : candidates) {
     double s = 0.0;
     for (size_t o = 0; o < nobj; ++o) s += state.population[i].f[o] / scale[o];
     if (s < best_score) best_score = s, best = i;

@@ -19,9 +19,10 @@ void WriteFrontCsv(const std::string& path, const TuningSpec& spec, const Contro
 /// joined) and the starting configuration (blue square) when evaluated.
 void WriteFrontSvg(const std::string& path, const TuningSpec& spec, const TuningState& state,
                    const std::vector<size_t>& front);
-/// The front member chosen for best.yaml: the smallest sum of objectives,
-/// each divided by the starting configuration's (by the front's spread when
-/// there is no default or it is 0).
+/// The front member chosen for best.yaml: among the members that dominate
+/// the starting configuration (all of the front when none does), the
+/// smallest sum of objectives, each divided by the starting configuration's
+/// (by the front's spread when there is no default or it is 0).
 size_t ChooseCompromise(const TuningState& state, const std::vector<size_t>& front);
 
 }  // namespace wbc::tune

@@ -9,9 +9,13 @@ if(WBC_BUILD_TESTS)
   # run, the same run interrupted after fewer generations and resumed, and
   # the same run over 2 MPI ranks must write byte-identical fronts and
   # checkpoints. Under the sanitizers one generation instead of two.
+  # The reference run also writes report.md and must beat the default on
+  # the training set (2 generations do on tiny.yaml; 1 is not asked to).
   set(gens 2)
+  set(report ON)
   if(CMAKE_CXX_FLAGS MATCHES "sanitize=address")
     set(gens 1)
+    set(report OFF)
   endif()
   math(EXPR resume_from "${gens} - 1")
   set(script ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake)
@@ -19,8 +23,12 @@ if(WBC_BUILD_TESTS)
   set(out ${CMAKE_BINARY_DIR}/wbc_tune_cli)
   add_test(NAME wbc_tune_cli_reference
            COMMAND ${CMAKE_COMMAND} -DTUNE=$<TARGET_FILE:wbc-tune> -DFILE=${file} -DOUT=${out}/reference
-                   -DGENS=${gens} -P ${script})
+                   -DGENS=${gens} -DREPORT=${report} -P ${script})
   set_tests_properties(wbc_tune_cli_reference PROPERTIES LABELS "unit" TIMEOUT 600 FIXTURES_SETUP wbc_tune_reference)
+  if(report)
+    set_tests_properties(wbc_tune_cli_reference PROPERTIES
+                         PASS_REGULAR_EXPRESSION "dominates the default on the training set")
+  endif()
   add_test(NAME wbc_tune_cli_resume
            COMMAND ${CMAKE_COMMAND} -DTUNE=$<TARGET_FILE:wbc-tune> -DFILE=${file} -DOUT=${out}/resume -DGENS=${gens}
                    -DRESUME_FROM=${resume_from} -DREF=${out}/reference -P ${script})

@@ -1,7 +1,7 @@
 # One wbc-tune command line of the ctest cases, and a byte comparison of its
 # front.csv and checkpoint.txt with a reference run's (REF, optional).
 #   -DTUNE=wbc-tune -DFILE=tiny.yaml -DOUT=dir -DGENS=n [-DRESUME_FROM=k]
-#   [-DMPIEXEC=mpirun -DRANKS=2] [-DREF=dir]
+#   [-DMPIEXEC=mpirun -DRANKS=2] [-DREF=dir] [-DREPORT=ON: write and check report.md]
 set(prefix)
 if(DEFINED RANKS)
   if(NOT MPIEXEC OR NOT EXISTS "${MPIEXEC}")
@@ -15,8 +15,12 @@ if(DEFINED RANKS)
   endif()
 endif()
 file(REMOVE_RECURSE "${OUT}")
+set(report --no-report)
+if(REPORT)
+  set(report)
+endif()
 function(run gens)
-  execute_process(COMMAND ${prefix} "${TUNE}" "${FILE}" --out "${OUT}" --jobs 2 --generations ${gens} --no-report ${ARGN}
+  execute_process(COMMAND ${prefix} "${TUNE}" "${FILE}" --out "${OUT}" --jobs 2 --generations ${gens} ${report} ${ARGN}
                   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   message("${out}${err}")
   if(NOT rc EQUAL 0)
@@ -34,6 +38,20 @@ foreach(f front.csv front.svg best_0.yaml checkpoint.txt)
     message(FATAL_ERROR "${OUT}/${f} was not written")
   endif()
 endforeach()
+if(REPORT)
+  # The generalisation report: the chosen configuration against the default
+  # on the training set (it must improve on it) and on the held-out set.
+  file(READ "${OUT}/report.md" md)
+  string(FIND "${md}" "## Held-out" held_out)
+  if(held_out LESS 0)
+    message(FATAL_ERROR "report.md has no held-out section")
+  endif()
+  string(SUBSTRING "${md}" 0 ${held_out} training)
+  if(NOT training MATCHES "The tuned configuration dominates the default")
+    message(FATAL_ERROR "the tuned configuration does not beat the default on the training set:\n${training}")
+  endif()
+  message("report: the tuned configuration dominates the default on the training set")
+endif()
 if(DEFINED REF)
   foreach(f front.csv checkpoint.txt best.yaml)
     execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files "${REF}/${f}" "${OUT}/${f}" RESULT_VARIABLE diff)
