@@ -29,8 +29,7 @@ std::string Scratch() {
   return dir;
 }
 
-/// tiny.yaml with `from` replaced by `to`, in a file beside the original's
-/// folder structure (so the relative controller path still resolves).
+/// tiny.yaml with `from` replaced by `to`, in the test's temporary folder.
 std::string Variant(const std::string& from, const std::string& to) {
   std::ifstream in(kTiny);
   std::stringstream buffer;
@@ -39,7 +38,11 @@ std::string Variant(const std::string& from, const std::string& to) {
   const size_t at = text.find(from);
   EXPECT_NE(at, std::string::npos) << from;
   if (at != std::string::npos) text.replace(at, from.size(), to);
-  const std::string path = std::string(WBC_TUNE_TEST_DIR) + "/.variant_" + std::to_string(::getpid()) + ".yaml";
+  // Outside the source tree: the starting configuration by absolute path (same line).
+  const std::string relative = "../../../boards/default_robot/controller.yaml";
+  const size_t c = text.find(relative);
+  if (c != std::string::npos) text.replace(c, relative.size(), kSource + "/boards/default_robot/controller.yaml");
+  const std::string path = Scratch() + "/variant.yaml";
   std::ofstream(path) << text;
   return path;
 }
