@@ -10,6 +10,7 @@
 //   // per tick:
 //   controller.SetState(q, v);                    // model conventions (codegen/CONVENTIONS.md)
 //   controller.SetContactActive(left, false);     // release / create: force ramps, never a jump
+//   controller.SetContactRamp(left, 0.4);         // or the caller's own ramp value in [0, 1]
 //   controller.SetFrameReference(hand, R_WD, p_WD, v_d, a_d);   // desired value, velocity, feed-forward
 //   controller.SetComReference(com, p, v, a);  SetPostureReference(...);  SetCopReference(...);
 //   controller.SetWeightDistribution(split, 0.7);  SetMomentumReference(...);
@@ -177,6 +178,21 @@ class WholeBodyController {
   bool SetContactActive(int contact, bool active) {
     if (contact < 0 || contact >= config_.num_contacts || contact >= kMaxContacts) return Reject();
     contact_target_[static_cast<std::size_t>(contact)] = active;
+    external_ramp_[static_cast<std::size_t>(contact)] = false;
+    return true;
+  }
+  /// The caller's own force ramp (e.g. a step state machine's), instead of
+  /// the built-in one: from the next tick the contact's normal force bound
+  /// is value x max_normal_force, value in [0, 1]; at 0 the contact takes
+  /// off. The caller owns continuity (a jump in value is a jump in the
+  /// bound). SetContactActive hands the contact back to the built-in ramp.
+  bool SetContactRamp(int contact, double value) {
+    if (contact < 0 || contact >= config_.num_contacts || contact >= kMaxContacts || !(value >= 0.0 && value <= 1.0))
+      return Reject();
+    const auto cu = static_cast<std::size_t>(contact);
+    external_ramp_[cu] = true;
+    ramp_[cu] = value;
+    contact_target_[cu] = value > 0.0;
     return true;
   }
   bool SetFrameReference(int task, const Eigen::Matrix3d& R_WD, const Eigen::Vector3d& p_WD,
@@ -337,6 +353,7 @@ class WholeBodyController {
   std::array<int, kMaxTasks> task_slot_{};
   std::array<bool, kMaxContacts> contact_target_{};
   std::array<double, kMaxContacts> ramp_{};
+  std::array<bool, kMaxContacts> external_ramp_{};  ///< ramp_ set by SetContactRamp
   int nx_ = 0;
   int layout_signature_ = -1;
   int hierarchy_rows_used_ = 0;

@@ -100,6 +100,8 @@ template <class Model, int kMaxContactsT>
 void WholeBodyController<Model, kMaxContactsT>::AdvanceRamps() {
   for (int c = 0; c < config_.num_contacts && c < kMaxContacts; ++c) {
     const auto cu = static_cast<std::size_t>(c);
+    outputs_.ramp[cu] = ramp_[cu];
+    if (external_ramp_[cu]) continue;
     const double T = config_.contacts[cu].ramp_time;
     const double step = T > 0.0 ? config_.dt / T : 1.0;
     const double target = contact_target_[cu] ? 1.0 : 0.0;

@@ -305,6 +305,45 @@ TEST(wbc_controller, ContactReleaseAndCreationRampTheForceWithoutAJump) {
   }
 }
 
+// A step state machine's own ramp drives the bound tick by tick; 0 takes
+// the contact off; SetContactActive gives it back to the built-in ramp.
+TEST(wbc_controller, CallersRampBoundsTheNormalForceAndTakesOffAtZero) {
+  ControllerConfig cfg = DefaultConfig(ContactModel::kSurface, Formulation::kFull);
+  cfg.contacts[0].ramp_time = 0.1;
+  cfg.contacts[0].max_normal_force = 800.0;
+  auto ctrl = std::make_unique<Controller>(cfg);
+  const auto q = StandingQ();
+  EXPECT_FALSE(ctrl->SetContactRamp(0, std::numeric_limits<double>::quiet_NaN()));
+  EXPECT_FALSE(ctrl->SetContactRamp(0, 1.5));
+  EXPECT_FALSE(ctrl->SetContactRamp(7, 0.5));
+  constexpr int kDown = 60;  // 1 -> 0 over 60 ticks (the built-in ramp would take 100)
+  for (int i = 0; i < 200; ++i) {
+    double value = -1.0;
+    if (i >= 10 && i <= 10 + kDown) value = 1.0 - static_cast<double>(i - 10) / kDown;
+    if (value >= 0.0) {
+      ASSERT_TRUE(ctrl->SetContactRamp(0, value));
+    }
+    if (i == 150) ctrl->SetContactActive(0, true);
+    ctrl->SetState(q, model::TangentVector<Model, double>::Zero());
+    const auto& o = ctrl->Solve();
+    ASSERT_EQ(o.status, SolveStatus::kOk) << i;
+    if (value >= 0.0) {
+      EXPECT_DOUBLE_EQ(o.ramp[0], value) << i;
+      EXPECT_LE(o.wrench_local[0](2), value * 800.0 + 1e-9) << i;
+    }
+    if (i > 10 + kDown && i < 150) {
+      EXPECT_FALSE(o.active[0]) << i;  // held off: the built-in ramp does not bring it back
+      EXPECT_EQ(o.wrench_local[0](2), 0.0);
+    }
+    if (i == 150 + 1) {
+      EXPECT_NEAR(o.ramp[0], 2 * cfg.dt / 0.1, 1e-12);  // the built-in ramp again
+    }
+    if (i == 199) {
+      EXPECT_GT(o.wrench_local[0](2), 100.0);
+    }
+  }
+}
+
 TEST(wbc_controller, NanStateGivesTheSafeOutputAndNeverNan) {
   auto ctrl = std::make_unique<Controller>(DefaultConfig(ContactModel::kSurface, Formulation::kFull));
   auto q = StandingQ();
