@@ -209,6 +209,11 @@ Scenario LoadScenario(const std::string& path) {
       Read(w, "start", sc.walk_start_s);
       Read(w, "footsteps", sc.footsteps_file);
       Read(w, "steps", sc.steps);
+      Read(w, "hold_plan_while_late", sc.hold_plan_while_late);
+      Read(w, "late_heel_strike_force", sc.late_heel_strike_force_N);
+      if (!(sc.late_heel_strike_force_N > 0.0)) {
+        throw std::runtime_error(Where(path, w) + "walk.late_heel_strike_force: a force above 0 N");
+      }
       if (sc.walk_type != "straight" && sc.walk_type != "sideways" && sc.walk_type != "turn" && sc.walk_type != "plan") {
         throw std::runtime_error(Where(path, w) + "walk.type: straight, sideways, turn or plan, not '" + sc.walk_type + "'");
       }

@@ -112,6 +112,10 @@ struct Scenario {
   double walk_start_s = 1.0;     ///< standing time before the first step
   std::string footsteps_file;    ///< plan: FootstepPlan YAML (footholds in the start mid-feet frame); empty: inline
   int steps = 0;
+  // The walk's late-touchdown handling (behaviour::WalkingConfig,
+  // StepMachineConfig; docs/balance-walking.md): off / 150 N by default.
+  bool hold_plan_while_late = false;      ///< the DCM plan waits for a late heel strike
+  double late_heel_strike_force_N = 150.0;  ///< heel-strike threshold past the nominal swing end
 };
 
 /// Reads the `rates:` and `sim:` sections (and can.board_period_us) of robot.yaml.

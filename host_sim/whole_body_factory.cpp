@@ -50,6 +50,10 @@ void UseWholeBodyController(SimulationOptions& options, const std::string& contr
   options.controller_factory = [setup](const ControllerContext& context) mutable {
     setup.posture_rad = context.standing_posture;
     setup.use_input_base = context.cheater;
+    if (context.scenario != nullptr && context.scenario->walk) {
+      setup.walking.hold_plan_while_late = context.scenario->hold_plan_while_late;
+      setup.walking.machine.late_heel_strike_force_N = context.scenario->late_heel_strike_force_N;
+    }
     auto c = std::make_unique<Controller>(setup, context.can_index);
     if (!c->ConfigOk()) throw std::runtime_error(std::string("whole-body controller: ") + c->ConfigError());
     if (context.scenario != nullptr && context.scenario->walk && !c->Walk(WalkCommandOf(*context.scenario))) {

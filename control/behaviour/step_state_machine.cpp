@@ -102,7 +102,12 @@ void StepStateMachine::Tick(const StepMachineInput& in, StepMachineOutput& out) 
     ramp_[0].Step(dt);
     ramp_[1].Step(dt);
     const double force = finite_or(in.sole_force_z_N[sw], 0.0);
-    const bool loaded = force >= config_.heel_strike_force_N;
+    // Past the nominal swing end the foot is expected down: a foot that
+    // landed on its heel or toe edge carries little force at first, so the
+    // lower threshold accepts it instead of leaving the stance foot alone
+    // while the plan has moved on.
+    const bool past_nominal = time_ > s.swing_duration_s;
+    const bool loaded = force >= (past_nominal ? config_.late_heel_strike_force_N : config_.heel_strike_force_N);
     if (loaded && time_ >= config_.heel_strike_earliest_fraction * s.swing_duration_s) {
       const double lateness = time_ - s.swing_duration_s;
       events |= lateness < -config_.on_time_tolerance_s  ? kHeelStrikeEarly

@@ -12,7 +12,9 @@
 // A heel strike is accepted once the swing is at least
 // heel_strike_earliest_fraction through (earlier loads are lift-off
 // transients); it is reported as early, on time or late against the
-// nominal swing duration, and a swing that is still unloaded
+// nominal swing duration (past that end the lower late_heel_strike_force_N
+// applies: a foot that landed on its heel or toe edge carries little force at
+// first), and a swing that is still unloaded
 // late_wait_s after its nominal end reports kTouchdownMissed (the machine
 // keeps waiting: the stance foot keeps balancing).
 //
@@ -65,6 +67,7 @@ enum StepEvent : std::uint32_t {
 
 struct StepMachineConfig {
   double heel_strike_force_N = 150.0;
+  double late_heel_strike_force_N = 150.0;  // the threshold once the swing is past its nominal duration (an edge landing)
   double heel_strike_earliest_fraction = 0.5;
   double on_time_tolerance_s = 0.02;
   double contact_ramp_s = 0.15;

@@ -161,7 +161,13 @@ bool WalkingController::Tick(const WalkingMeasurement& measured, double dt_s, Wa
   min.toe_pitch_rad = measured.toe_pitch_rad;
   StepMachineOutput mo;
   machine_.Tick(min, mo);
-  plan_time_s_ += dt_s;
+  // The plan's clock waits for a late heel strike: past the nominal swing
+  // end the time-indexed plan would already move the VRP towards a foot
+  // that is not down yet (the tracker then drives the CoP to the stance
+  // sole's inner edge). Held, the reference stays at the nominal touchdown
+  // and the tracker keeps the DCM over the stance foot until the machine
+  // sees the heel strike and replans (kStepStart).
+  if (!(config_.hold_plan_while_late && mo.phase == StepPhase::kSingleSupport && mo.late)) plan_time_s_ += dt_s;
   last_dt_s_ = dt_s;
 
   if ((mo.events & kStepStart) != 0u) {

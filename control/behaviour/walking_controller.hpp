@@ -48,6 +48,7 @@ struct WalkingConfig {
   double replan_blend_s = 0.2;      // 0: no blend
   double max_initial_cop_shift_m = 0.1;  // initial-condition shift of the first CoP point; 0: off
   double min_first_transfer_s = 1.0;     // the first double support from standing lasts at least this
+  bool hold_plan_while_late = false;     // the DCM plan's clock stops while a swing is past its nominal end
   double touchdown_speed_mps = 0.05;
   double max_extension_m = 0.05;
   bool swing_integrator = true;

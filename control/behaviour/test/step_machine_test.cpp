@@ -119,6 +119,30 @@ TEST(BehaviourStepMachine, EarlyAndLateHeelStrikes) {
   EXPECT_EQ(run.last.phase, StepPhase::kDone);
 }
 
+TEST(BehaviourStepMachine, PastTheNominalSwingEndALightEdgeLandingCounts) {
+  // The foot lands on its heel or toe edge 0.8 s into the 1.0 s swing and
+  // carries only 80 N: below heel_strike_force_N (150 N), so it is no heel
+  // strike before the nominal end; past it, late_heel_strike_force_N (60 N)
+  // accepts it. With both thresholds at 150 N it would never count.
+  auto force = [](double, const StepMachineOutput& o) { return o.phase_time_s >= 0.8 ? 80.0 : 0.0; };
+  StepMachineConfig config;
+  config.heel_strike_force_N = 150.0;
+  config.late_heel_strike_force_N = 60.0;
+  StepStateMachine m;
+  ASSERT_TRUE(m.Start(TwoSteps(), config));
+  const MachineRun run = Drive(m, 3.0, force, NoJoints);
+  ASSERT_GE(run.events.size(), 2u);
+  EXPECT_EQ(run.events[0].second, kLiftOff);
+  EXPECT_EQ(run.events[1].second, kHeelStrikeLate | kStepStart);
+  EXPECT_NEAR(run.events[1].first, 0.5 + 1.0, 5.0 * kDt);
+
+  config.late_heel_strike_force_N = 150.0;
+  StepStateMachine strict;
+  ASSERT_TRUE(strict.Start(TwoSteps(), config));
+  const MachineRun waited = Drive(strict, 3.0, force, NoJoints);
+  for (const auto& e : waited.events) EXPECT_EQ(e.second & (kHeelStrikeOnTime | kHeelStrikeLate), 0u);
+}
+
 TEST(BehaviourStepMachine, LoadsEarlyInTheSwingAreIgnoredAndAMissedTouchdownIsReported) {
   StepStateMachine m;
   StepMachineConfig config;
