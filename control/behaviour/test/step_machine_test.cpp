@@ -133,7 +133,8 @@ TEST(BehaviourStepMachine, PastTheNominalSwingEndALightEdgeLandingCounts) {
   const MachineRun run = Drive(m, 3.0, force, NoJoints);
   ASSERT_GE(run.events.size(), 2u);
   EXPECT_EQ(run.events[0].second, kLiftOff);
-  EXPECT_EQ(run.events[1].second, kHeelStrikeLate | kStepStart);
+  // Accepted at the first tick past the nominal end: within on_time_tolerance_s.
+  EXPECT_EQ(run.events[1].second, kHeelStrikeOnTime | kStepStart);
   EXPECT_NEAR(run.events[1].first, 0.5 + 1.0, 5.0 * kDt);
 
   config.late_heel_strike_force_N = 150.0;
