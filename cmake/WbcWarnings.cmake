@@ -3,7 +3,10 @@
 add_library(wbc_warnings INTERFACE)
 add_library(wbc::warnings ALIAS wbc_warnings)
 target_compile_options(wbc_warnings INTERFACE
-  $<$<COMPILE_LANGUAGE:C,CXX>:-Wall -Wextra -Wpedantic -Wconversion -Wshadow -Werror>)
+  $<$<COMPILE_LANGUAGE:C,CXX>:-Wall -Wextra -Wpedantic -Wconversion -Wshadow -Werror>
+  # Clang's -Wconversion also turns on -Wsign-conversion, which GCC keeps
+  # separate for C++: the same set of warnings under both compilers.
+  $<$<AND:$<COMPILE_LANGUAGE:C,CXX>,$<CXX_COMPILER_ID:Clang>>:-Wno-sign-conversion>)
 
 # Firmware code paths: no exceptions, no RTTI. Host tools may use both (they
 # parse files and report errors), so this is opt-in per target.

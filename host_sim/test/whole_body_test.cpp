@@ -1,7 +1,7 @@
 // The whole-body pipeline (estimator -> whole-body QP with the DCM balance ->
 // joint setpoints) in the simulator's seam, on the default robot with every
 // joint board and the central firmware in the loop:
-//  - stands 10 s on flat ground, every QP tick solved, the CoM still;
+//  - stands 10 s on flat ground (3 s under ASan), every QP tick solved, the CoM still;
 //  - a scenario's keyframes reach it: the weight shift moves the CoM toward
 //    the loaded foot and back, without a QP failure;
 //  - two runs are byte-identical;
@@ -39,15 +39,18 @@ std::string ReadFile(const std::string& path) {
   return ss.str();
 }
 
+// 10 s natively; 3 s under the sanitizers and qemu (10x slower there), which
+// still covers start-up, settling and steady standing.
 TEST(SimWholeBody, StandsTenSeconds) {
   const auto& in = DefaultRobot();
   SimulationOptions options;
   UseWholeBodyController(options, kRobotDir + "controller.yaml");
-  Simulation sim(in.model, in.can, in.settings, NamedScenario("stand", 10.0), options);
+  const int seconds = wbc::testing::CasesForThisBuild(10, 3, 3);
+  Simulation sim(in.model, in.can, in.settings, NamedScenario("stand", seconds), options);
   sim.Run();
   const SimulationSummary& s = sim.Finish();
   EXPECT_FALSE(s.fell) << "fell at " << s.fall_time_s << " s: " << s.fall_reason;
-  EXPECT_EQ(s.central_cycles, 10000u);
+  EXPECT_EQ(s.central_cycles, 1000u * static_cast<unsigned>(seconds));
   EXPECT_EQ(Statistic(s, "qp_failures"), 0.0);
   EXPECT_LE(Statistic(s, "waiting_ticks"), 5.0);  // until every joint has reported
   EXPECT_LT(s.com_error_max_m, 0.01);
@@ -103,8 +106,9 @@ TEST(SimWholeBody, WalksAFewSteps) {
   sc.step_duration_s = 1.5;
   sc.swing_apex_m = 0.05;
   sc.walk_start_s = 0.5;
-  // start, the first transfer (stretched to 1 s), the first swing, the other steps, the final transfer.
-  sc.duration_s = 0.5 + 1.0 + 1.2 + 1.5 * (sc.steps - 1) + 1.5 + 0.3;
+  // start, the first transfer (stretched to 1 s), the first swing, the other steps, the final
+  // transfer and 1 s to settle (0.3 s was too short for the walk of 2 steps to report finished).
+  sc.duration_s = 0.5 + 1.0 + 1.2 + 1.5 * (sc.steps - 1) + 1.5 + 1.0;
   Simulation sim(in.model, in.can, in.settings, sc, options);
   sim.Run();
   const SimulationSummary& s = sim.Finish();

@@ -3,16 +3,10 @@
 #include <cstdlib>
 #include <new>
 
-#if defined(__SANITIZE_ADDRESS__)
-#define WBC_HOOK_MALLOC 0
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define WBC_HOOK_MALLOC 0
-#endif
-#endif
-#ifndef WBC_HOOK_MALLOC
-#define WBC_HOOK_MALLOC 1
-#endif
+#include "tests/harness/sanitizer.hpp"
+
+// ASan owns malloc; only operator new is counted there.
+#define WBC_HOOK_MALLOC (!WBC_ADDRESS_SANITIZER)
 
 namespace {
 // Thread-local so a test's count is not disturbed by GoogleTest's or another

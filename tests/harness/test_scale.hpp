@@ -3,6 +3,8 @@
 // runs about 5x slower under the sanitizers and 20x slower under
 // qemu-aarch64; those builds exist to catch memory errors and target
 // differences, which a few cases find, so they run fewer, never none.
+#include "tests/harness/sanitizer.hpp"
+
 namespace wbc::testing {
 
 enum class TestBuild { kNative, kSanitized, kEmulated };
@@ -10,7 +12,7 @@ enum class TestBuild { kNative, kSanitized, kEmulated };
 constexpr TestBuild kThisBuild =
 #if defined(__aarch64__)
     TestBuild::kEmulated;
-#elif defined(__SANITIZE_ADDRESS__)
+#elif WBC_ADDRESS_SANITIZER
     TestBuild::kSanitized;
 #else
     TestBuild::kNative;

@@ -15,6 +15,7 @@
 #include "control/wbc/default_robot_controller.hpp"
 #include "control/wbc/test/standing_setup.hpp"
 #include "tests/harness/allocation_counter.hpp"
+#include "tests/harness/sanitizer.hpp"
 
 namespace wbc::whole_body {
 namespace {
@@ -154,7 +155,7 @@ TEST(wbc_realtime, MeasuredFootprintAndStackDepth) {
   // Nothing big on the stack: no matrix-sized temporaries (one 98 x 98 matrix
   // is 75 KiB). Sanitizer builds (-O1, redzones) have larger frames (42 KiB
   // measured): the bound there only catches such a temporary.
-#if defined(__SANITIZE_ADDRESS__)
+#if WBC_ADDRESS_SANITIZER
   EXPECT_LT(worst, 64u * 1024u);
 #else
   EXPECT_LT(worst, 16u * 1024u);
