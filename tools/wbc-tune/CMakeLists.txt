@@ -23,7 +23,7 @@ target_link_libraries(wbc_tune_config PUBLIC yaml-cpp PRIVATE wbc::central_whole
 add_library(wbc_tune STATIC scenario_run.cpp evaluator.cpp tuner.cpp report.cpp distributed.cpp)
 add_library(wbc::tune ALIAS wbc_tune)
 target_link_libraries(wbc_tune PUBLIC wbc::tune_config Pagmo::pagmo
-                      PRIVATE wbc::sim_whole_body wbc::can_config_yaml wbc::warnings)
+                      PRIVATE wbc::sim_whole_body wbc::teleop_files wbc::can_config_yaml wbc::warnings)
 if(MPI_C_FOUND)
   target_link_libraries(wbc_tune PRIVATE MPI::MPI_C)
   target_compile_definitions(wbc_tune PRIVATE WBC_TUNE_HAS_MPI)

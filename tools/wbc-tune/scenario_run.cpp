@@ -8,7 +8,9 @@
 #include <stdexcept>
 
 #include "firmware/protocol/can_config_yaml.hpp"
+#include "control/teleop/motion_file.hpp"
 #include "host_sim/simulation.hpp"
+#include "host_sim/teleop_hook.hpp"
 #include "host_sim/whole_body_factory.hpp"
 
 namespace wbc::tune {
@@ -17,6 +19,7 @@ struct RobotContext::Data {
   codegen::RobotModel model;
   protocol::CanConfig can;
   sim::SimSettings settings;
+  std::string teleop_config;  ///< teleop_controller.yaml beside robot.yaml, for motion runs
 };
 
 RobotContext::RobotContext(const std::string& robot_yaml) : data_(std::make_unique<Data>()) {
@@ -26,6 +29,7 @@ RobotContext::RobotContext(const std::string& robot_yaml) : data_(std::make_uniq
   std::string error;
   if (!protocol::LoadCanConfig(robot_yaml, data_->can, error)) throw std::runtime_error(error);
   data_->settings = sim::LoadSimSettings(robot_yaml);
+  data_->teleop_config = (dir / "teleop_controller.yaml").string();
 }
 
 RobotContext::~RobotContext() = default;
@@ -66,6 +70,11 @@ void CheckScenario(const TuningSpec& spec, const ScenarioRun& run) {
   try {
     const sim::Scenario s = BuildScenario(run);
     if (s.duration_s <= 0) throw std::runtime_error("duration must be > 0");
+    if (!run.motion.empty()) {
+      std::vector<teleop::HumanMotionFrame> frames;
+      std::string error;
+      if (!teleop::LoadMotionFile(run.motion, frames, error)) throw std::runtime_error(error);
+    }
   } catch (const std::exception& e) {
     throw TuningError(spec.file + ":" + std::to_string(run.line) + ": scenario " + run.name + ": " + e.what());
   }
@@ -79,6 +88,14 @@ Metrics RunScenario(const RobotContext& robot, const ScenarioRun& run, const std
   options.capture = false;
   options.quiet = true;
   sim::UseWholeBodyController(options, controller_yaml_path);
+  if (!run.motion.empty()) {
+    // The operator's recorded stream in front of the pipeline, as wbc-sim
+    // --motion does; joint_rms is then the retargeted upper body's tracking.
+    sim::TeleopRunOptions teleop;
+    teleop.motion_file = run.motion;
+    teleop.config_file = d.teleop_config;
+    sim::UseTeleop(options, teleop);
+  }
   // The posture reference the scenario's keyframes set, seen through the
   // seam's hooks: what joint_rms measures the joints against.
   auto reference = std::make_shared<std::array<double, Model::kNumJoints>>();
@@ -148,7 +165,18 @@ Metrics RunScenario(const RobotContext& robot, const ScenarioRun& run, const std
   const sim::SimulationSummary& summary = simulation.Finish();
   Metrics m{};
   auto set = [&](const char* name, double v) { m[static_cast<size_t>(MetricIndex(name))] = v; };
-  set("joint_rms", joint_samples > 0 ? std::sqrt(joint_sq / static_cast<double>(joint_samples * Model::kNumJoints)) : 0.0);
+  double joint_rms = joint_samples > 0 ? std::sqrt(joint_sq / static_cast<double>(joint_samples * Model::kNumJoints)) : 0.0;
+  bool teleop_reported = false;
+  for (const auto& [name, value] : summary.teleop_statistics) {
+    if (name == "tracking_upper_body_rms_rad") {
+      joint_rms = value;  // against the retargeted references
+      teleop_reported = true;
+    }
+  }
+  if (!run.motion.empty() && !teleop_reported) {
+    throw std::runtime_error("scenario " + run.name + ": the motion run reported no teleoperation statistics");
+  }
+  set("joint_rms", joint_rms);
   set("com_rms", summary.com_error_rms_m);
   set("com_max", summary.com_error_max_m);
   set("cop_rms", summary.cop_error_rms_m);

@@ -117,7 +117,8 @@ ScenarioRun ParseScenario(const Context& c, const YAML::Node& n, const std::stri
   if (n.IsScalar()) {
     s.name = n.Scalar();
   } else {
-    c.CheckKeys(n, key, {"scenario", "duration", "seed", "push_force", "push_time", "step_length", "step_duration", "steps"});
+    c.CheckKeys(n, key, {"scenario", "duration", "seed", "push_force", "push_time", "step_length", "step_duration", "steps",
+                         "motion"});
     if (!n["scenario"]) c.Fail(n, key, "needs scenario: NAME|PATH");
     s.name = c.Text(n["scenario"], key + ".scenario");
     if (n["duration"]) s.duration_s = c.Number(n["duration"], key + ".duration");
@@ -131,6 +132,14 @@ ScenarioRun ParseScenario(const Context& c, const YAML::Node& n, const std::stri
     if (n["duration"] && s.duration_s <= 0) c.Fail(n["duration"], key + ".duration", "must be > 0");
     if (n["seed"] && s.seed < 0) c.Fail(n["seed"], key + ".seed", "must be >= 0");
     if (n["push_force"] && s.push_force_N < 0) c.Fail(n["push_force"], key + ".push_force", "must be >= 0");
+    if (n["motion"]) {
+      const std::string m = c.Text(n["motion"], key + ".motion");
+      const fs::path mp = fs::path(m).is_absolute() ? fs::path(m) : fs::path(file_dir) / m;
+      if (!fs::exists(mp) || fs::is_directory(mp)) {
+        c.Fail(n["motion"], key + ".motion", "missing motion file " + mp.string() + " (make one with wbc-teleop-motion)");
+      }
+      s.motion = mp.lexically_normal().string();
+    }
   }
   const fs::path scenario_dir = fs::path(source_dir) / "host_sim" / "scenarios";
   const fs::path as_name = scenario_dir / (s.name + ".yaml");
@@ -180,6 +189,7 @@ std::string ScenarioRun::Label() const {
   if (step_length_m >= 0) add("step_length", step_length_m);
   if (step_duration_s >= 0) add("step_duration", step_duration_s);
   if (steps >= 0) add("steps", steps);
+  if (!motion.empty()) label += " motion=" + fs::path(motion).filename().string();
   return label;
 }
 

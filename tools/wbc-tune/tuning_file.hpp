@@ -40,6 +40,9 @@ struct ScenarioRun {
   double push_time_s = -1.0;
   double step_length_m = -1.0, step_duration_s = -1.0;  ///< walk: stride and step time
   int steps = -1;                                        ///< walk: number of steps
+  /// Teleoperation: a recorded operator motion (wbc-teleop-motion, docs/teleoperation.md)
+  /// replayed through the teleop pipeline, as `wbc-sim --motion FILE`; resolved path.
+  std::string motion;
   int line = 0;
   std::string Label() const;   ///< name plus the overrides, for reports
 };

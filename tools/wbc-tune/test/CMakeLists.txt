@@ -1,4 +1,4 @@
-wbc_add_gtest(wbc_tune_test SOURCES tuning_test.cpp LIBS wbc::tune)
+wbc_add_gtest(wbc_tune_test SOURCES tuning_test.cpp LIBS wbc::tune wbc::teleop_files)
 if(TARGET wbc_tune_test)
   target_compile_definitions(wbc_tune_test PRIVATE WBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                              WBC_TUNE_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

@@ -12,8 +12,11 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "control/teleop/motion_file.hpp"
+#include "control/teleop/synthetic_motion.hpp"
 #include "tools/wbc-tune/controller_template.hpp"
 #include "tools/wbc-tune/evaluator.hpp"
+#include "tools/wbc-tune/scenario_run.hpp"
 #include "tools/wbc-tune/tuner.hpp"
 #include "tools/wbc-tune/tuning_file.hpp"
 
@@ -101,6 +104,38 @@ TEST(TuningFile, MissingScenario) {
   const std::string e = ErrorOf(Variant("scenario: push,", "scenario: pussh,"));
   EXPECT_NE(e.find(".yaml:12: scenarios.training[0]: missing scenario 'pussh'"), std::string::npos) << e;
   EXPECT_NE(e.find("known: "), std::string::npos) << e;
+}
+
+// The slides tune over replays of teleoperated sequences: a run can name a
+// recorded operator motion; a missing file is refused with its line, and the
+// rollout goes through the teleop pipeline (RunScenario throws when the
+// teleop hook reported nothing).
+TEST(TuningFile, MotionRunsReplayTheOperatorThroughTheTeleopPipeline) {
+  const std::string e = ErrorOf(Variant("scenario: push,", "scenario: teleop, motion: nowhere.motion,"));
+  EXPECT_NE(e.find(".yaml:12: scenarios.training[0].motion: missing motion file"), std::string::npos) << e;
+
+  teleop::SyntheticMotion motion;
+  ASSERT_TRUE(motion.Add({teleop::MotionSegmentKind::kStill, 0.5, 1, 0.0}));
+  ASSERT_TRUE(motion.Add({teleop::MotionSegmentKind::kWave, 1.0, 1, 0.0}));
+  std::vector<teleop::HumanMotionFrame> frames;
+  for (int k = 0; k <= static_cast<int>(motion.Duration() * 100.0); ++k) {
+    frames.push_back(motion.Frame(k / 100.0));
+    frames.back().time_s = k / 100.0;
+  }
+  const std::string file = Scratch() + "/wave.motion";
+  std::string error;
+  ASSERT_TRUE(teleop::SaveMotionFile(file, frames, error)) << error;
+  ScenarioRun run;
+  run.name = "teleop";
+  run.path = kSource + "/host_sim/scenarios/teleop.yaml";
+  run.motion = file;
+  run.duration_s = 3.0;
+  const RobotContext robot(kSource + "/boards/default_robot/robot.yaml");
+  const Metrics m = RunScenario(robot, run, kSource + "/boards/default_robot/controller.yaml");
+  EXPECT_EQ(m[static_cast<size_t>(MetricIndex("fall"))], 0.0);
+  const double joint_rms = m[static_cast<size_t>(MetricIndex("joint_rms"))];
+  EXPECT_TRUE(std::isfinite(joint_rms) && joint_rms >= 0.0 && joint_rms < 0.5) << joint_rms;
+  std::filesystem::remove(file);
 }
 
 TEST(TuningFile, OtherMistakes) {
