@@ -26,7 +26,11 @@ option(WBC_BUILD_BENCHMARKS "Build benchmarks (host only)" ${WBC_HOST_TOOLS})
 # of ../shared/robots (generated model vs generic, the controller on each
 # robot) then run on the default robot only: the same templates, compiled
 # again per robot at ~3x the normal compile time, find nothing new. The host
-# preset runs them on every robot.
+# preset runs them on every robot. Also host-only: the oracle and random
+# property tests (generic model identities, MuJoCo, solver properties), the
+# probe's compile check and the executables' end-to-end CLI runs (wbc-sim,
+# teleop, wbc-tune), whose code paths the sanitized unit and simulation
+# tests already cover; they cost minutes under the sanitizers.
 option(WBC_SANITIZED_BUILD "Sanitizer build: per-robot test copies on the default robot only" OFF)
 
 find_path(WBC_EIGEN3_INCLUDE_DIR Eigen/Core

@@ -39,11 +39,13 @@ if(TARGET codegen_model_test)
     WBC_SHARED_ROBOTS_DIR="${WBC_SHARED_ROBOTS_DIR}" WBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 
-wbc_add_gtest(codegen_generic_test SOURCES generic/test/identities_test.cpp
-              LIBS wbc::codegen_generic)
-if(TARGET codegen_generic_test)
-  target_compile_definitions(codegen_generic_test PRIVATE
-    WBC_SHARED_ROBOTS_DIR="${WBC_SHARED_ROBOTS_DIR}" WBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(NOT WBC_SANITIZED_BUILD)  # WbcPlatform.cmake says why
+  wbc_add_gtest(codegen_generic_test SOURCES generic/test/identities_test.cpp
+                LIBS wbc::codegen_generic)
+  if(TARGET codegen_generic_test)
+    target_compile_definitions(codegen_generic_test PRIVATE
+      WBC_SHARED_ROBOTS_DIR="${WBC_SHARED_ROBOTS_DIR}" WBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  endif()
 endif()
 
 add_library(wbc_codegen_generator STATIC generator/emit_cpp.cpp generator/probe.cpp)
@@ -122,11 +124,13 @@ if(WBC_MUJOCO_LIBRARY AND WBC_MUJOCO_INCLUDE_DIR)
   target_include_directories(wbc_codegen_mujoco SYSTEM PUBLIC "${WBC_MUJOCO_INCLUDE_DIR}")
   target_link_libraries(wbc_codegen_mujoco PUBLIC ${WBC_MUJOCO_LIBRARY} wbc::codegen_model
                         PRIVATE tinyxml2::tinyxml2 wbc::warnings)
-  wbc_add_gtest(codegen_mujoco_oracle_test SOURCES test/mujoco_oracle_test.cpp
-                LIBS wbc::codegen_generic wbc_codegen_mujoco)
-  if(TARGET codegen_mujoco_oracle_test)
-    target_compile_definitions(codegen_mujoco_oracle_test PRIVATE
-      WBC_SHARED_ROBOTS_DIR="${WBC_SHARED_ROBOTS_DIR}" WBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  if(NOT WBC_SANITIZED_BUILD)  # WbcPlatform.cmake says why
+    wbc_add_gtest(codegen_mujoco_oracle_test SOURCES test/mujoco_oracle_test.cpp
+                  LIBS wbc::codegen_generic wbc_codegen_mujoco)
+    if(TARGET codegen_mujoco_oracle_test)
+      target_compile_definitions(codegen_mujoco_oracle_test PRIVATE
+        WBC_SHARED_ROBOTS_DIR="${WBC_SHARED_ROBOTS_DIR}" WBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    endif()
   endif()
 else()
   message(WARNING "libmujoco-dev not found: the MuJoCo oracle test is not built")
@@ -136,20 +140,22 @@ endif()
 # robot, so that a compile error (under the project's strict warnings) shows
 # in the build; and the verb end to end (generates, compiles with the host
 # compiler, runs), its JSON checked by test/check_probe.py.
-add_executable(codegen_probe_evaluator_default_robot generator/probe_main.cpp)
-target_link_libraries(codegen_probe_evaluator_default_robot PRIVATE wbc::default_robot_model wbc::warnings)
-target_compile_definitions(codegen_probe_evaluator_default_robot PRIVATE
-  WBC_PROBE_HEADER="boards/default_robot/generated/default_robot_model.hpp" WBC_PROBE_NAMESPACE=default_robot)
-set_target_properties(codegen_probe_evaluator_default_robot PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${WBC_TEST_OUTPUT_DIR}")
-if(WBC_BUILD_TESTS)
-  find_package(Python3 COMPONENTS Interpreter)
-  if(Python3_FOUND)
-    add_test(NAME codegen_probe_verb
-             COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/test/check_probe.py"
-                     $<TARGET_FILE:wbc-codegen> probe --urdf "${WBC_DEFAULT_ROBOT_DIR}/default_robot.urdf"
-                     --config "${WBC_DEFAULT_ROBOT_DIR}/robot.yaml"
-                     --states "${CMAKE_CURRENT_SOURCE_DIR}/test/probe_states.json")
-    set_tests_properties(codegen_probe_verb PROPERTIES LABELS "unit" TIMEOUT 300)
+if(NOT WBC_SANITIZED_BUILD)  # WbcPlatform.cmake says why
+  add_executable(codegen_probe_evaluator_default_robot generator/probe_main.cpp)
+  target_link_libraries(codegen_probe_evaluator_default_robot PRIVATE wbc::default_robot_model wbc::warnings)
+  target_compile_definitions(codegen_probe_evaluator_default_robot PRIVATE
+    WBC_PROBE_HEADER="boards/default_robot/generated/default_robot_model.hpp" WBC_PROBE_NAMESPACE=default_robot)
+  set_target_properties(codegen_probe_evaluator_default_robot PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${WBC_TEST_OUTPUT_DIR}")
+  if(WBC_BUILD_TESTS)
+    find_package(Python3 COMPONENTS Interpreter)
+    if(Python3_FOUND)
+      add_test(NAME codegen_probe_verb
+               COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/test/check_probe.py"
+                       $<TARGET_FILE:wbc-codegen> probe --urdf "${WBC_DEFAULT_ROBOT_DIR}/default_robot.urdf"
+                       --config "${WBC_DEFAULT_ROBOT_DIR}/robot.yaml"
+                       --states "${CMAKE_CURRENT_SOURCE_DIR}/test/probe_states.json")
+      set_tests_properties(codegen_probe_verb PROPERTIES LABELS "unit" TIMEOUT 300)
+    endif()
   endif()
 endif()
 
@@ -162,7 +168,7 @@ if(WBC_BUILD_BENCHMARKS AND TARGET wbc_codegen_mujoco)
     WBC_ROBOT_HEADER="boards/default_robot/generated/default_robot_model.hpp" WBC_ROBOT_NAMESPACE=default_robot
     WBC_ROBOT_URDF="${WBC_DEFAULT_ROBOT_DIR}/default_robot.urdf" WBC_ROBOT_CONFIG="${WBC_DEFAULT_ROBOT_DIR}/robot.yaml")
   set(atlas_urdf "${WBC_SHARED_ROBOTS_DIR}/atlas/atlas.urdf")
-  if(EXISTS "${atlas_urdf}")
+  if(EXISTS "${atlas_urdf}" AND NOT WBC_SANITIZED_BUILD)  # the sanitized build generates no shared robot
     wbc_add_benchmark(model_benchmark_atlas SOURCES bench/model_benchmark.cpp
                       "${WBC_CODEGEN_GENERATED_DIR}/atlas/atlas_model.hpp"
                       LIBS wbc::codegen_generic wbc_codegen_mujoco wbc::model_fixed)

@@ -48,7 +48,7 @@ if(WBC_BUILD_TESTS)
                    --out ${CMAKE_BINARY_DIR}/sim_cli_posture_hold)
   set_tests_properties(sim_cli_push_posture_hold PROPERTIES LABELS "unit" TIMEOUT 300
                        PASS_REGULAR_EXPRESSION "stood: did not fall")
-  if(TARGET wbc::central_whole_body_yaml)
+  if(TARGET wbc::central_whole_body_yaml AND NOT WBC_SANITIZED_BUILD)  # WbcPlatform.cmake says why
     add_test(NAME sim_cli_push_whole_body
              COMMAND wbc-sim --scenario push --duration 3 --controller whole_body --no-capture
                      --out ${CMAKE_BINARY_DIR}/sim_cli_whole_body)

@@ -7,7 +7,7 @@ target_link_libraries(wbc-teleop-motion PRIVATE wbc::teleop_files wbc::warnings)
 # retargeted CoM goes past the toes. With the ZMP correction the robot stands
 # (and every bad message of --teleop-bad-input is dropped and counted, the
 # stream stop is counted, no non-finite command); without it, it falls.
-if(WBC_BUILD_TESTS AND TARGET wbc-sim AND TARGET wbc::central_whole_body_yaml)
+if(WBC_BUILD_TESTS AND NOT WBC_SANITIZED_BUILD AND TARGET wbc-sim AND TARGET wbc::central_whole_body_yaml)  # WbcPlatform.cmake
   set(teleop_reach_motion ${CMAKE_BINARY_DIR}/teleop_reach.motion)
   add_test(NAME teleop_cli_reach_motion
            COMMAND wbc-teleop-motion -o ${teleop_reach_motion} --sequence still:0.5,reach_forward:3.5:1:0.18)

@@ -1,6 +1,8 @@
 wbc_add_gtest(control_qp_dual_active_set_test SOURCES dual_active_set_test.cpp LIBS wbc::control_qp_instances)
 wbc_add_gtest(control_qp_brute_force_test SOURCES brute_force_test.cpp LIBS wbc::control_qp_instances)
-wbc_add_gtest(control_qp_solver_properties_test SOURCES solver_properties_test.cpp LIBS wbc::control_qp_instances)
+if(NOT WBC_SANITIZED_BUILD)  # WbcPlatform.cmake says why
+  wbc_add_gtest(control_qp_solver_properties_test SOURCES solver_properties_test.cpp LIBS wbc::control_qp_instances)
+endif()
 wbc_add_selftest_image(control_qp_dual_active_set_selftest SOURCES dual_active_set_selftest.cpp
                        LIBS wbc::control_qp)
 if(NOT WBC_BAREMETAL)

@@ -4,19 +4,18 @@ if(TARGET wbc_tune_test)
                              WBC_TUNE_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 endif()
 
-if(WBC_BUILD_TESTS)
+if(WBC_BUILD_TESTS AND NOT WBC_SANITIZED_BUILD)
   # End to end on tiny.yaml (one 1 s rollout per evaluation): the reference
   # run, the same run interrupted after fewer generations and resumed, and
   # the same run over 2 MPI ranks must write byte-identical fronts and
-  # checkpoints. Under the sanitizers one generation instead of two.
-  # The reference run also writes report.md and must beat the default on
-  # the training set (2 generations do on tiny.yaml; 1 is not asked to).
+  # checkpoints. The reference run also writes report.md and must beat the
+  # default on the training set (2 generations do on tiny.yaml).
+  # Not in the sanitizer build: these cases check determinism and MPI
+  # semantics, not memory safety, and with rollouts ~10x slower there they
+  # took over 5 minutes of the CI's test phase; the units above (tuning file,
+  # template, checkpoint, fork map, a rollout) run under ASan/UBSan.
   set(gens 2)
   set(report ON)
-  if(CMAKE_CXX_FLAGS MATCHES "sanitize=address")
-    set(gens 1)
-    set(report OFF)
-  endif()
   math(EXPR resume_from "${gens} - 1")
   set(script ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake)
   set(file ${CMAKE_CURRENT_SOURCE_DIR}/tiny.yaml)
