@@ -1,8 +1,8 @@
 # The whole-body pipeline behind the central's RobotController seam
 # (estimator -> whole-body QP -> joint setpoints), for the default robot: its
 # own library, since the generated model's templates are instantiated in
-# this one file.
-add_library(wbc_central_whole_body STATIC whole_body_robot_controller.cpp)
+# two files (the stand pipeline and the walk mode).
+add_library(wbc_central_whole_body STATIC whole_body_robot_controller.cpp whole_body_walk.cpp)
 add_library(wbc::central_whole_body ALIAS wbc_central_whole_body)
 target_link_libraries(wbc_central_whole_body
   PUBLIC wbc::central wbc::control_wbc wbc::control_estimation wbc::control_output wbc::control_behaviour

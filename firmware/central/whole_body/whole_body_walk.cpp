@@ -1,0 +1,198 @@
+// The whole-body robot controller's walk mode (Hopkins et al. IV-B): the
+// footstep plan built from the measured feet, the step behaviour's
+// references (DCM momentum rates, CoM height, pelvis, swing foot) and the
+// contact switches it asks for. Kept apart from the stand pipeline
+// (whole_body_robot_controller.cpp) because each half is one person's read;
+// the members are instantiated for the default robot here, the class itself
+// in the other file.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "boards/default_robot/generated/default_robot_model.hpp"
+#include "firmware/central/whole_body/whole_body_robot_controller.hpp"
+
+namespace wbc::central {
+template <class Model>
+bool WholeBodyRobotController<Model>::Walk(const WalkCommand& command) {
+  if (mode_ != BehaviourMode::kStand || walk_requested_) return false;
+  if (stand_.State() != behaviour::StandState::kSteady || stand_.CurrentSupport() != behaviour::Support::kDouble) {
+    if (started_) return false;  // walks start from double support
+  }
+  if (!std::isfinite(command.start_after_s) || !std::isfinite(command.distance)) return false;
+  walk_command_ = command;
+  walk_requested_ = true;
+  walk_start_tick_ = ticks_started_ + static_cast<uint64_t>(std::max(0.0, command.start_after_s) / setup_.controller.dt);
+  return true;
+}
+
+template <class Model>
+void WholeBodyRobotController<Model>::MeasureForWalk(const RobotInput& input) {
+  MeasureForStand();  // CoM, momentum, soles from the model update
+  behaviour::WalkingMeasurement& m = walk_measured_;
+  m.p_WCom = stand_measured_.p_WCom;
+  m.v_WCom = stand_measured_.v_WCom;
+  m.k_WCom = stand_measured_.k_WCom;
+  m.sole = stand_measured_.sole;
+  for (int s = 0; s < 2; ++s) {
+    const auto su = static_cast<std::size_t>(s);
+    // Heel strike from the sole's own force sensor (normal force on the
+    // foot, sole frame); a missing or non-finite sample counts as "not
+    // loaded" in the step machine, never as a touchdown.
+    const hal::WrenchSample& w = input.sole_wrench[su];
+    m.sole_force_z_N[su] = w.valid ? static_cast<double>(w.force_S_N[2]) : std::numeric_limits<double>::quiet_NaN();
+    m.knee_pitch_rad[su] = knee_joint_[s] >= 0 ? q_j_(knee_joint_[s]) : 0.0;
+    m.ankle_pitch_rad[su] = ankle_joint_[s] >= 0 ? q_j_(ankle_joint_[s]) : 0.0;
+    m.toe_pitch_rad[su] = 0.0;
+  }
+}
+
+template <class Model>
+bool WholeBodyRobotController<Model>::StartWalk(const RobotInput& input) {
+  walk_requested_ = false;
+  if (!dcm_balance_) {  // walking needs the momentum-rate tasks
+    ++walks_refused_;
+    return false;
+  }
+  MeasureForWalk(input);
+  behaviour::StanceFeet start;
+  start.sole = walk_measured_.sole;
+  behaviour::FootstepPlan& plan = walk_plan_;
+  plan = behaviour::FootstepPlan{};
+  bool built = true;
+  switch (walk_command_.kind) {
+    case WalkCommand::Kind::kPlan: {
+      // Footholds given in the frame of the middle of the feet.
+      const behaviour::SolePose mid = behaviour::MidFeet(start.sole[0], start.sole[1]);
+      const Eigen::Matrix3d R_WM = Eigen::AngleAxisd(behaviour::Yaw(mid.q_W), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      plan = walk_command_.plan;
+      for (int i = 0; i < plan.num_steps; ++i) {
+        behaviour::Footstep& st = plan.steps[static_cast<std::size_t>(i)];
+        st.target.p_W = mid.p_W + R_WM * st.target.p_W;
+        st.target.q_W = Eigen::Quaterniond(R_WM) * st.target.q_W;
+      }
+      break;
+    }
+    case WalkCommand::Kind::kStraight:
+      built = behaviour::WalkStraight(start, walk_command_.steps, walk_command_.distance, walk_command_.timing, plan);
+      break;
+    case WalkCommand::Kind::kSideways:
+      built = behaviour::WalkSideways(start, walk_command_.steps, walk_command_.distance, walk_command_.timing, plan);
+      break;
+    case WalkCommand::Kind::kTurn:
+      built = behaviour::TurnInPlace(start, walk_command_.distance, walk_command_.max_turn_step_rad,
+                                     walk_command_.timing, plan);
+      break;
+  }
+  behaviour::WalkingConfig config = setup_.walking;
+  config.mass_kg = Model::kTotalMass;
+  config.com_height_m = walk_measured_.p_WCom.z() - 0.5 * (start.sole[0].p_W.z() + start.sole[1].p_W.z());
+  // The contact modes of toe-off need toe contact points the controller's
+  // contacts do not have: the feet stay flat.
+  config.machine.enable_toe_off = false;
+  if (!built || walking_->Start(plan, walk_measured_, config) != behaviour::WalkingStatus::kOk) {
+    ++walks_refused_;
+    return false;
+  }
+  mode_ = BehaviourMode::kWalk;
+  if (task_split_ >= 0) wbc_->SetTaskEnabled(task_split_, false);  // the step plan moves the weight
+  return true;
+}
+
+template <class Model>
+void WholeBodyRobotController<Model>::EndWalk() {
+  mode_ = BehaviourMode::kStand;
+  for (int s = 0; s < 2; ++s) {
+    if (task_swing_[s] >= 0) wbc_->SetTaskEnabled(task_swing_[s], false);
+    if (contact_[s] >= 0) wbc_->SetContactActive(contact_[s], true);
+    foot_in_contact_[static_cast<std::size_t>(s)] = true;
+  }
+  if (task_split_ >= 0) wbc_->SetTaskEnabled(task_split_, true);
+  setup_.support_fraction_left = 0.5;
+  com_offset_.setZero();
+  // Stand again over the feet where they are now.
+  StartReferences();
+}
+
+template <class Model>
+void WholeBodyRobotController<Model>::ApplyContacts(const std::array<behaviour::FootContact, 2>& contacts,
+                                                    behaviour::Foot swing_next, bool double_support) {
+  for (int s = 0; s < 2; ++s) {
+    const behaviour::FootContact& c = contacts[static_cast<std::size_t>(s)];
+    const bool swinging = c.mode == behaviour::ContactMode::kSwing;
+    // The WBC ramps a contact's force bounds itself (ramp_time): it is
+    // released as soon as the step machine starts unloading the trailing
+    // foot (its ramp reaches zero after the WBC's), and created at heel strike.
+    const bool unloading = double_support && s == behaviour::Index(swing_next) && c.ramp < 1.0;
+    if (contact_[s] >= 0) wbc_->SetContactActive(contact_[s], !swinging && !unloading);
+    foot_in_contact_[static_cast<std::size_t>(s)] = !swinging;
+  }
+}
+
+template <class Model>
+void WholeBodyRobotController<Model>::SetWalkReferences(const RobotInput& input) {
+  MeasureForWalk(input);
+  behaviour::WalkingReferences& r = walk_refs_;
+  if (!walking_->Tick(walk_measured_, setup_.controller.dt, r) || !r.valid) {
+    // A failed replan or a bad measurement: stand where the feet are.
+    ++walks_refused_;
+    EndWalk();
+    SetReferences();
+    return;
+  }
+  ++stats_.walk_ticks;
+  if (r.events & behaviour::kLiftOff) ++stats_.walk_steps_started;
+  if (r.events & (behaviour::kHeelStrikeEarly | behaviour::kHeelStrikeOnTime | behaviour::kHeelStrikeLate)) {
+    ++stats_.walk_heel_strikes;
+  }
+  if (r.events & behaviour::kTouchdownMissed) ++stats_.walk_touchdowns_missed;
+  const double dcm_error = (r.momentum.xi - r.dcm.xi).template head<2>().norm();
+  stats_.walk_dcm_error_max_m = std::max(stats_.walk_dcm_error_max_m, dcm_error);
+  stats_.walk_dcm_error_sq_sum += dcm_error * dcm_error;
+  wbc_->SetMomentumReference(task_linear_momentum_, Model::kTotalMass * walk_measured_.v_WCom, r.momentum.l_dot_W);
+  if (task_angular_momentum_ >= 0) {
+    wbc_->SetMomentumReference(task_angular_momentum_, Eigen::Vector3d::Zero(), r.momentum.k_dot_W);
+  }
+  // The com task keeps only its height row: the plan's CoM height.
+  wbc_->SetComReference(task_com_, r.p_WCom, r.v_WCom);
+  if (task_torso_ >= 0) {
+    typename Wbc::Vector6 w = Wbc::Vector6::Zero(), w_dot = Wbc::Vector6::Zero();
+    w.template tail<3>() = r.pelvis.w;
+    w_dot.template tail<3>() = r.pelvis.w_dot;
+    wbc_->SetFrameReference(task_torso_, r.pelvis.R, Eigen::Vector3d::Zero(), w, w_dot);
+  }
+  if (task_posture_ >= 0) {
+    JointVector q_d;
+    for (int k = 0; k < kNj; ++k) q_d(k) = setup_.posture_rad[static_cast<std::size_t>(k)];
+    wbc_->SetPostureReference(task_posture_, q_d);
+  }
+  const bool single_support = r.phase == behaviour::StepPhase::kSingleSupport;
+  for (int s = 0; s < 2; ++s) {
+    if (task_swing_[s] < 0) continue;
+    const bool swinging = single_support && r.swing_active && behaviour::Index(r.swing_foot) == s;
+    wbc_->SetTaskEnabled(task_swing_[s], swinging);
+    if (swinging) {
+      typename Wbc::Vector6 v = Wbc::Vector6::Zero(), a = Wbc::Vector6::Zero();
+      v << r.swing.v_W, r.swing.w_W;
+      a << r.swing.a_W, r.swing.w_dot_W;
+      wbc_->SetFrameReference(task_swing_[s], r.swing.R_W, r.swing.p_W, v, a);
+    }
+  }
+  ApplyContacts(r.contacts, r.swing_foot, r.phase == behaviour::StepPhase::kDoubleSupport);
+  if (r.phase == behaviour::StepPhase::kDone) {
+    ++walks_finished_;
+    EndWalk();
+  }
+}
+
+
+using DefaultRobotWholeBody = WholeBodyRobotController<robots::default_robot::Model>;
+template bool DefaultRobotWholeBody::Walk(const WalkCommand&);
+template void DefaultRobotWholeBody::MeasureForWalk(const RobotInput&);
+template bool DefaultRobotWholeBody::StartWalk(const RobotInput&);
+template void DefaultRobotWholeBody::EndWalk();
+template void DefaultRobotWholeBody::ApplyContacts(const std::array<behaviour::FootContact, 2>&, behaviour::Foot,
+                                                   bool);
+template void DefaultRobotWholeBody::SetWalkReferences(const RobotInput&);
+
+}  // namespace wbc::central
