@@ -87,7 +87,8 @@ actuators:
 # has one at 500 Hz; all 1 Mbit/s arbitration, 5 Mbit/s data. The schedule
 # check (Davis et al. 2007) refuses a bus above utilization_limit or any frame
 # past its period: one bus per leg at 1 kHz (64 % load at 8 Mbit/s data)
-# fails it, because the last reply's worst case exceeds 1 ms.
+# fails it, because the last reply's worst case exceeds 1 ms. can7 carries
+# the sensor boards (IMU, sole F/T) only.
 can:
   format: native
   utilization_limit: 0.75
@@ -165,6 +166,25 @@ can:
         - {name: r_wrist_yaw, command_id: 0x105, state_id: 0x185}
         - {name: r_wrist_pitch, command_id: 0x106, state_id: 0x186}
         - {name: r_wrist_roll, command_id: 0x107, state_id: 0x187}
+    # The sensor bus: the pelvis IMU board and the two sole F/T boards
+    # (sensor frames: firmware/protocol/sensor_codec.hpp, docs/sensor-bus.md).
+    # Each board sends one CAN FD frame per sample (IMU 64 bytes, F/T 48),
+    # float32 values bit for bit, 4-bit counter, CRC-8, timestamp in ns; the
+    # central refuses and counts a frame out of range, non-finite, out of
+    # sequence or older than max_age_us. Ranges: the parts' full scale
+    # (gyro 2000 deg/s, accelerometer 16 g; the F/T's rated load).
+    - name: can7
+      nominal_bitrate: 1000000
+      data_bitrate: 5000000
+      rate_hz: 1000
+      send_jitter_us: 20
+      sensors:
+        - {name: imu, type: imu, id: 0x0A0, rate_hz: 1000, max_age_us: 3000,
+           gyro_range_rad_per_s: 34.9, accel_range_m_per_s2: 156.9, quaternion_norm_tolerance: 0.01}
+        - {name: left_ft, type: force_torque, sole: left, id: 0x0B0, rate_hz: 1000, max_age_us: 3000,
+           force_range_N: 4000, torque_range_Nm: 300}
+        - {name: right_ft, type: force_torque, sole: right, id: 0x0B1, rate_hz: 1000, max_age_us: 3000,
+           force_range_N: 4000, torque_range_Nm: 300}
 
 # Loop rates of the firmware and the simulator (read by host_sim, skipped by
 # wbc-codegen). The joint boards' rate is can.board_period_us above. Every

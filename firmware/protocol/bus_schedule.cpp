@@ -78,6 +78,15 @@ ScheduleReport AnalyseSchedule(const CanConfig& config) {
       schedule.frames.push_back(
           FrameTiming{joint.name, false, joint.state_id, c_state, period, bus.send_jitter_s + config.board_period_s, 0.0});
     }
+    // Sensor boards send one frame per sample at their own rate, released
+    // with the bus's jitter; deadline: their sample period.
+    for (const SensorCanEntry& sensor : bus.sensors) {
+      const uint8_t bytes = sensor.kind == SensorKind::kImu ? kImuFrameBytes : kWrenchFrameBytes;
+      const double c = static_cast<double>(hal::WorstCaseFrameDurationNs(true, true, false, bytes, bus.timing)) * 1e-9;
+      FrameTiming f{sensor.name, false, sensor.id, c, 1.0 / sensor.rate_hz, bus.send_jitter_s, 0.0};
+      f.is_sensor = true;
+      schedule.frames.push_back(f);
+    }
     for (const FrameTiming& f : schedule.frames) schedule.utilization += f.transmission_s / f.period_s;
     const double bit_time = 1.0 / bus.timing.nominal_bit_rate_bps;
     bool finite = true;
@@ -88,7 +97,7 @@ ScheduleReport AnalyseSchedule(const CanConfig& config) {
       finite = DavisResponseTimes(schedule.frames, bit_time);
       bool changed = false;
       for (FrameTiming& reply : schedule.frames) {
-        if (reply.is_command) continue;
+        if (reply.is_command || reply.is_sensor) continue;
         for (const FrameTiming& command : schedule.frames) {
           if (command.is_command && command.joint == reply.joint) {
             const double jitter = command.response_s + config.board_period_s;
@@ -135,7 +144,7 @@ std::string FormatSchedule(const ScheduleReport& report, double limit) {
     out += line;
     for (const FrameTiming& f : bus.frames) {
       std::snprintf(line, sizeof line, "  0x%03X %-18s %-7s C %6.1f us  T %7.1f us  J %6.1f us  R %7.1f us\n", f.id,
-                    f.joint.c_str(), f.is_command ? "command" : "state", f.transmission_s * 1e6, f.period_s * 1e6,
+                    f.joint.c_str(), f.is_command ? "command" : (f.is_sensor ? "sensor" : "state"), f.transmission_s * 1e6, f.period_s * 1e6,
                     f.jitter_s * 1e6, f.response_s * 1e6);
       out += line;
     }

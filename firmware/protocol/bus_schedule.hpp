@@ -15,7 +15,8 @@
 // with jitter J) and the state reply, released when the command has arrived
 // and the board has ticked, so its jitter is the command's response time
 // plus one board period; the two are iterated to a fixed point (holistic
-// analysis). Deadline: the period. A bus is refused when its utilisation
+// analysis). A sensor board's frame has its sample period and the bus's
+// send jitter. Deadline: the period. A bus is refused when its utilisation
 // exceeds the limit or any frame misses its deadline.
 #include <string>
 #include <vector>
@@ -32,6 +33,7 @@ struct FrameTiming {
   double period_s = 0.0;        ///< T (= deadline)
   double jitter_s = 0.0;        ///< J
   double response_s = 0.0;      ///< R, worst case
+  bool is_sensor = false;       ///< a sensor board's frame (`joint` is the sensor's name)
 };
 
 struct BusSchedule {

@@ -10,7 +10,8 @@ std::string ValidateCanConfig(const CanConfig& config) {
   }
   if (!(config.board_period_s > 0.0)) return "can.board_period_s must be positive";
   if (config.buses.empty()) return "can.buses is empty";
-  std::set<std::string> bus_names, joint_names;
+  std::set<std::string> bus_names, joint_names, sensor_names;
+  int imus = 0, soles[2] = {0, 0};
   for (const CanBusConfig& bus : config.buses) {
     if (bus.name.empty()) return "a bus has no name";
     if (!bus_names.insert(bus.name).second) return "bus " + bus.name + " is listed twice";
@@ -32,8 +33,44 @@ std::string ValidateCanConfig(const CanConfig& config) {
         if (!(range.min < range.max)) return where + ": an MIT range has min >= max";
       }
     }
+    for (const SensorCanEntry& sensor : bus.sensors) {
+      const std::string where = "bus " + bus.name + ", sensor " + sensor.name;
+      if (sensor.name.empty()) return "bus " + bus.name + ": a sensor has no name";
+      if (!sensor_names.insert(sensor.name).second) return "sensor " + sensor.name + " is listed twice";
+      if (sensor.id > hal::kCanStandardIdMask) return where + ": identifier " + std::to_string(sensor.id) + " exceeds 11 bits";
+      if (!ids.insert(sensor.id).second) return where + ": identifier " + std::to_string(sensor.id) + " is used twice on the bus";
+      if (!(sensor.rate_hz > 0.0)) return where + ": rate_hz must be positive";
+      if (!(sensor.max_age_s > 0.0)) return where + ": max_age_us must be positive";
+      if (sensor.kind == SensorKind::kImu) {
+        if (++imus > 1) return where + ": a second IMU (the central reads one)";
+        const ImuLimits& l = sensor.imu_limits;
+        if (!(l.gyro_range_rad_per_s > 0.0f) || !(l.accel_range_m_per_s2 > 0.0f) ||
+            !(l.quaternion_norm_tolerance > 0.0f && l.quaternion_norm_tolerance < 1.0f)) {
+          return where + ": ranges must be positive (quaternion_norm_tolerance in (0, 1))";
+        }
+      } else {
+        if (sensor.sole != 0 && sensor.sole != 1) return where + ": sole must be left or right";
+        if (soles[sensor.sole]++ > 0) return where + ": a second F/T sensor on the same sole";
+        if (!(sensor.wrench_limits.force_range_N > 0.0f) || !(sensor.wrench_limits.torque_range_Nm > 0.0f)) {
+          return where + ": ranges must be positive";
+        }
+      }
+    }
   }
   return "";
+}
+
+bool FindSensor(const CanConfig& config, const std::string& name, size_t& bus, size_t& index) {
+  for (size_t b = 0; b < config.buses.size(); ++b) {
+    for (size_t s = 0; s < config.buses[b].sensors.size(); ++s) {
+      if (config.buses[b].sensors[s].name == name) {
+        bus = b;
+        index = s;
+        return true;
+      }
+    }
+  }
+  return false;
 }
 
 bool FindJoint(const CanConfig& config, const std::string& name, size_t& bus, size_t& index) {

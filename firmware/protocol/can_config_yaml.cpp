@@ -14,6 +14,64 @@ ValueRange ReadRange(const YAML::Node& node, const ValueRange& fallback, const s
   return ValueRange{node[0].as<float>(), node[1].as<float>()};
 }
 
+// can.buses[].sensors: the sensor boards (sensor_codec.hpp); unknown keys
+// are refused so a misspelt range cannot silently fall back to a default.
+bool ReadSensors(const YAML::Node& sensors, const std::string& where, std::vector<SensorCanEntry>& out,
+                 std::string& error) {
+  if (!sensors.IsSequence()) {
+    error = where + ".sensors must be a list";
+    return false;
+  }
+  for (const YAML::Node& n : sensors) {
+    SensorCanEntry sensor;
+    sensor.name = n["name"].as<std::string>("");
+    const std::string at = where + " sensor " + sensor.name;
+    const std::string type = n["type"].as<std::string>("");
+    if (type == "imu") {
+      sensor.kind = SensorKind::kImu;
+    } else if (type == "force_torque") {
+      sensor.kind = SensorKind::kForceTorque;
+      const std::string sole = n["sole"].as<std::string>("");
+      if (sole != "left" && sole != "right") {
+        error = at + ": sole must be left or right";
+        return false;
+      }
+      sensor.sole = sole == "left" ? 0 : 1;
+    } else {
+      error = at + ": type must be imu or force_torque, not '" + type + "'";
+      return false;
+    }
+    if (!n["id"]) {
+      error = at + ": id is required";
+      return false;
+    }
+    for (const auto& kv : n) {
+      const std::string key = kv.first.as<std::string>();
+      static const char* const kImuKeys[] = {"gyro_range_rad_per_s", "accel_range_m_per_s2", "quaternion_norm_tolerance"};
+      static const char* const kFtKeys[] = {"sole", "force_range_N", "torque_range_Nm"};
+      bool known = key == "name" || key == "type" || key == "id" || key == "rate_hz" || key == "max_age_us";
+      for (const char* k : kImuKeys) known = known || (sensor.kind == SensorKind::kImu && key == k);
+      for (const char* k : kFtKeys) known = known || (sensor.kind == SensorKind::kForceTorque && key == k);
+      if (!known) {
+        error = at + ": unknown key '" + key + "' for a " + type + " sensor";
+        return false;
+      }
+    }
+    sensor.id = n["id"].as<uint32_t>();
+    if (n["rate_hz"]) sensor.rate_hz = n["rate_hz"].as<double>();
+    if (n["max_age_us"]) sensor.max_age_s = n["max_age_us"].as<double>() * 1e-6;
+    ImuLimits& il = sensor.imu_limits;
+    if (n["gyro_range_rad_per_s"]) il.gyro_range_rad_per_s = n["gyro_range_rad_per_s"].as<float>();
+    if (n["accel_range_m_per_s2"]) il.accel_range_m_per_s2 = n["accel_range_m_per_s2"].as<float>();
+    if (n["quaternion_norm_tolerance"]) il.quaternion_norm_tolerance = n["quaternion_norm_tolerance"].as<float>();
+    WrenchLimits& wl = sensor.wrench_limits;
+    if (n["force_range_N"]) wl.force_range_N = n["force_range_N"].as<float>();
+    if (n["torque_range_Nm"]) wl.torque_range_Nm = n["torque_range_Nm"].as<float>();
+    out.push_back(sensor);
+  }
+  return true;
+}
+
 bool ParseNode(const YAML::Node& root, CanConfig& config, std::string& error) {
   const YAML::Node can = root["can"];
   if (!can || !can.IsMap()) {
@@ -49,9 +107,15 @@ bool ParseNode(const YAML::Node& root, CanConfig& config, std::string& error) {
       if (b["rate_hz"]) bus.rate_hz = b["rate_hz"].as<double>();
       if (b["send_jitter_us"]) bus.send_jitter_s = b["send_jitter_us"].as<double>() * 1e-6;
       const YAML::Node joints = b["joints"];
-      if (!joints || !joints.IsSequence()) {
+      const YAML::Node sensors = b["sensors"];
+      if ((joints && !joints.IsSequence()) || (!joints && !sensors)) {
         error = where + ".joints must be a list";
         return false;
+      }
+      if (sensors && !ReadSensors(sensors, where, bus.sensors, error)) return false;
+      if (!joints) {
+        config.buses.push_back(bus);
+        continue;
       }
       for (const YAML::Node& j : joints) {
         JointCanEntry joint;

@@ -49,6 +49,81 @@ TEST(CanConfigYaml, RefusesWithAClearReason) {
   EXPECT_NE(error.find("YAML"), std::string::npos) << error;
 }
 
+constexpr const char* kSensorBus =
+    "can:\n  buses:\n    - name: s\n      sensors:\n"
+    "        - {name: imu, type: imu, id: 0x0A0, rate_hz: 1000, max_age_us: 2500, gyro_range_rad_per_s: 30,"
+    " accel_range_m_per_s2: 150, quaternion_norm_tolerance: 0.02}\n"
+    "        - {name: lf, type: force_torque, sole: left, id: 0x0B0, rate_hz: 500, force_range_N: 2000}\n"
+    "        - {name: rf, type: force_torque, sole: right, id: 0x0B1}\n";
+
+TEST(CanConfigYaml, ParsesSensorBoards) {
+  CanConfig config;
+  std::string error;
+  ASSERT_TRUE(ParseCanConfig(kSensorBus, config, error)) << error;
+  ASSERT_EQ(config.buses.size(), 1u);
+  EXPECT_TRUE(config.buses[0].joints.empty());
+  ASSERT_EQ(config.buses[0].sensors.size(), 3u);
+  const SensorCanEntry& imu = config.buses[0].sensors[0];
+  EXPECT_EQ(imu.kind, SensorKind::kImu);
+  EXPECT_EQ(imu.id, 0x0A0u);
+  EXPECT_DOUBLE_EQ(imu.max_age_s, 2.5e-3);
+  EXPECT_FLOAT_EQ(imu.imu_limits.gyro_range_rad_per_s, 30.0f);
+  EXPECT_FLOAT_EQ(imu.imu_limits.accel_range_m_per_s2, 150.0f);
+  EXPECT_FLOAT_EQ(imu.imu_limits.quaternion_norm_tolerance, 0.02f);
+  const SensorCanEntry& lf = config.buses[0].sensors[1];
+  EXPECT_EQ(lf.kind, SensorKind::kForceTorque);
+  EXPECT_EQ(lf.sole, 0);
+  EXPECT_DOUBLE_EQ(lf.rate_hz, 500.0);
+  EXPECT_FLOAT_EQ(lf.wrench_limits.force_range_N, 2000.0f);
+  EXPECT_FLOAT_EQ(lf.wrench_limits.torque_range_Nm, WrenchLimits{}.torque_range_Nm);  // default kept
+  EXPECT_EQ(config.buses[0].sensors[2].sole, 1);
+  size_t bus = 9, index = 9;
+  ASSERT_TRUE(FindSensor(config, "rf", bus, index));
+  EXPECT_EQ(index, 2u);
+  EXPECT_FALSE(FindSensor(config, "nothing", bus, index));
+  // The schedule check counts the sensor frames: 64-byte IMU at 1 kHz, 48-byte F/T at 500 Hz and 1 kHz.
+  const ScheduleReport report = AnalyseSchedule(config);
+  ASSERT_TRUE(report.accepted) << report.reason;
+  ASSERT_EQ(report.buses[0].frames.size(), 3u);
+  EXPECT_TRUE(report.buses[0].frames[0].is_sensor);
+  const double c_imu = static_cast<double>(hal::WorstCaseFrameDurationNs(true, true, false, 64, config.buses[0].timing)) * 1e-9;
+  const double c_ft = static_cast<double>(hal::WorstCaseFrameDurationNs(true, true, false, 48, config.buses[0].timing)) * 1e-9;
+  EXPECT_NEAR(report.buses[0].utilization, c_imu / 1e-3 + c_ft / 2e-3 + c_ft / 1e-3, 1e-12);
+}
+
+TEST(CanConfigYaml, RefusesBadSensorBoards) {
+  auto refused = [](const std::string& sensors) {
+    CanConfig config;
+    std::string error;
+    const std::string text = "can:\n  buses:\n    - name: s\n      joints:\n        - {name: j, command_id: 0x101, "
+                             "state_id: 0x181}\n      sensors:\n" + sensors;
+    EXPECT_FALSE(ParseCanConfig(text, config, error)) << sensors;
+    return error;
+  };
+  EXPECT_NE(refused("        - {name: i, type: imu, id: 0x181}\n").find("used twice"), std::string::npos);
+  EXPECT_NE(refused("        - {name: i, type: imu}\n").find("id is required"), std::string::npos);
+  EXPECT_NE(refused("        - {name: i, type: gps, id: 1}\n").find("type must be imu or force_torque"), std::string::npos);
+  EXPECT_NE(refused("        - {name: i, type: imu, id: 1, gyro_range: 3}\n").find("unknown key 'gyro_range'"),
+            std::string::npos);
+  EXPECT_NE(refused("        - {name: i, type: imu, id: 1, force_range_N: 3}\n").find("unknown key"), std::string::npos);
+  EXPECT_NE(refused("        - {name: i, type: imu, id: 1, rate_hz: 0}\n").find("rate_hz must be positive"),
+            std::string::npos);
+  EXPECT_NE(refused("        - {name: i, type: imu, id: 1, max_age_us: -1}\n").find("max_age_us"), std::string::npos);
+  EXPECT_NE(refused("        - {name: i, type: imu, id: 1, accel_range_m_per_s2: 0}\n").find("ranges must be positive"),
+            std::string::npos);
+  EXPECT_NE(refused("        - {name: i, type: imu, id: 1}\n        - {name: k, type: imu, id: 2}\n").find("second IMU"),
+            std::string::npos);
+  EXPECT_NE(refused("        - {name: f, type: force_torque, id: 1}\n").find("sole must be left or right"),
+            std::string::npos);
+  EXPECT_NE(refused("        - {name: f, type: force_torque, sole: left, id: 1}\n"
+                    "        - {name: g, type: force_torque, sole: left, id: 2}\n")
+                .find("same sole"),
+            std::string::npos);
+  EXPECT_NE(refused("        - {name: f, type: force_torque, sole: left, id: 1, force_range_N: -5}\n")
+                .find("ranges must be positive"),
+            std::string::npos);
+}
+
 TEST(DavisAnalysis, HandComputedThreeFrameExample) {
   // C = 1 ms each, T = 2.5, 3.5, 3.5 ms, tau_bit = 8 us (125 kbit/s), no jitter.
   // By hand (the equations of bus_schedule.hpp):
@@ -109,9 +184,10 @@ TEST(BusSchedule, DefaultRobot) {
   const ScheduleReport report = AnalyseSchedule(config);
   std::printf("[figure] default robot bus schedule:\n%s", FormatSchedule(report, config.utilization_limit).c_str());
   EXPECT_TRUE(report.accepted) << report.reason;
-  size_t joints = 0;
-  for (const auto& bus : config.buses) joints += bus.joints.size();
+  size_t joints = 0, sensors = 0;
+  for (const auto& bus : config.buses) joints += bus.joints.size(), sensors += bus.sensors.size();
   EXPECT_EQ(joints, 30u);
+  EXPECT_EQ(sensors, 3u);  // the pelvis IMU and the two sole F/T boards
   // The layout the configuration avoids: one bus per leg (6 joints at 1 kHz),
   // even with an 8 Mbit/s data phase, is refused on deadlines (load 63.7 %
   // is under the limit, but the last reply's worst case exceeds 1 ms).
