@@ -61,6 +61,18 @@ void CentralCycle::Initialise(double cycle_rate_hz) {
       joint_bus_.push_back(b);
     }
   }
+  for (size_t b = 0; b < config_.buses.size(); ++b) {
+    for (const protocol::SensorCanEntry& sensor : config_.buses[b].sensors) {
+      const auto max_age_ns = static_cast<uint64_t>(sensor.max_age_s * 1e9 + 0.5);
+      if (sensor.kind == protocol::SensorKind::kImu) {
+        bus_imu_.Configure(sensor.id, sensor.imu_limits, max_age_ns);
+        imu_bus_ = static_cast<int>(b);
+      } else if (sensor.sole >= 0 && sensor.sole < kSoleCount) {
+        bus_ft_[sensor.sole].Configure(sensor.id, sensor.wrench_limits, max_age_ns);
+        ft_bus_[sensor.sole] = static_cast<int>(b);
+      }
+    }
+  }
   joints_.assign(slots_.size(), JointSnapshot{});
   commands_.assign(slots_.size(), hal::JointCommand{});
   monitor_.Configure(slots_.size(), config_.buses.size());
@@ -69,11 +81,39 @@ void CentralCycle::Initialise(double cycle_rate_hz) {
 
 void CentralCycle::GatherSensors() {
   input_.cycle = stats_.cycles;
-  input_.time_ns = clock_ != nullptr ? clock_->NowNs() : stats_.cycles * period_ns_;
-  input_.imu = sensors_.imu != nullptr ? sensors_.imu->Latest() : hal::ImuSample{};
-  for (int k = 0; k < kSoleCount; ++k) {
-    input_.sole_wrench[k] = sensors_.sole_ft[k] != nullptr ? sensors_.sole_ft[k]->Latest() : hal::WrenchSample{};
+  input_.time_ns = now_ns_;
+  if (imu_bus_ >= 0) {
+    bus_imu_.SetTime(now_ns_);
+    input_.imu = bus_imu_.Latest();
+  } else {
+    input_.imu = sensors_.imu != nullptr ? sensors_.imu->Latest() : hal::ImuSample{};
   }
+  for (int k = 0; k < kSoleCount; ++k) {
+    if (ft_bus_[k] >= 0) {
+      bus_ft_[k].SetTime(now_ns_);
+      input_.sole_wrench[k] = bus_ft_[k].Latest();
+    } else {
+      input_.sole_wrench[k] = sensors_.sole_ft[k] != nullptr ? sensors_.sole_ft[k]->Latest() : hal::WrenchSample{};
+    }
+  }
+}
+
+bool CentralCycle::OfferToSensor(size_t b, const hal::CanFrame& frame) {
+  protocol::SensorDecodeResult result = protocol::SensorDecodeResult::kWrongId;
+  if (imu_bus_ == static_cast<int>(b) && frame.id == bus_imu_.Id()) {
+    result = bus_imu_.Offer(frame, now_ns_);
+  } else {
+    int sole = 0;
+    while (sole < kSoleCount && !(ft_bus_[sole] == static_cast<int>(b) && frame.id == bus_ft_[sole].Id())) ++sole;
+    if (sole == kSoleCount) return false;
+    result = bus_ft_[sole].Offer(frame, now_ns_);
+  }
+  if (result == protocol::SensorDecodeResult::kOk) {
+    ++stats_.sensor_frames_accepted;
+  } else {
+    stats_.sensor_frames_rejected.Count(result);
+  }
+  return true;
 }
 
 int CentralCycle::JointIndex(const std::string& name) const {
@@ -103,6 +143,7 @@ void CentralCycle::ReadStates() {
           break;
         }
       }
+      if (slot == nullptr && OfferToSensor(b, frame)) continue;
       if (slot == nullptr) {
         ++stats_.unknown_identifiers;
         stats_.states_rejected.Count(protocol::DecodeResult::kWrongId);
@@ -183,9 +224,11 @@ void CentralCycle::SendCommands() {
 }
 
 void CentralCycle::RunCycle() {
+  now_ns_ = clock_ != nullptr ? clock_->NowNs() : stats_.cycles * period_ns_;
   ReadStates();
   GatherSensors();
-  monitor_.Update(stats_.cycles, joints_, joint_bus_, bus_divider_, buses_, stats_.states_rejected.Rejected(), input_);
+  monitor_.Update(stats_.cycles, joints_, joint_bus_, bus_divider_, buses_,
+                  stats_.states_rejected.Rejected() + stats_.sensor_frames_rejected.Rejected(), input_);
   if (robot_controller_ != nullptr) {
     // The estimator sees the monitored input (invalid samples flagged) and
     // fills the base state the controller reads.

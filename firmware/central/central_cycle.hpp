@@ -7,6 +7,11 @@
 //                    and motor id) and either updates that joint's state or
 //                    is counted as rejected; joints whose last valid state is
 //                    older than `stale_periods` bus periods are flagged stale.
+//                    Frames of the configured sensor boards (can.buses[].
+//                    sensors: IMU, sole F/T) go to their receivers
+//                    (sensor_receiver.hpp: format, CRC, finiteness, range,
+//                    counter, age); a sensor the bus carries is read from
+//                    there, not from CentralSensors.
 //   2. Monitor       the fault monitor (fault_monitor.hpp) turns what was
 //                    read (and the IMU / sole F/T samples, the buses' error
 //                    states) into per-joint health bits and detection events.
@@ -31,6 +36,7 @@
 #include "firmware/protocol/can_config.hpp"
 #include "firmware/protocol/joint_codec.hpp"
 #include "firmware/protocol/mit_codec.hpp"
+#include "firmware/protocol/sensor_receiver.hpp"
 #include "hal/can_bus.hpp"
 #include "hal/clock.hpp"
 #include "hal/joint_types.hpp"
@@ -81,6 +87,8 @@ struct CentralStatistics {
   uint64_t commands_sent = 0;
   uint64_t send_failures = 0;
   uint64_t stale_joint_cycles = 0;   ///< sum over cycles of joints flagged stale
+  uint64_t sensor_frames_accepted = 0;  ///< IMU and F/T frames, all sensor boards
+  protocol::SensorRejectCounters sensor_frames_rejected;  ///< by reason, all sensor boards
 };
 
 class CentralCycle {
@@ -103,6 +111,11 @@ class CentralCycle {
   const std::vector<JointSnapshot>& Joints() const { return joints_; }
   const std::vector<hal::JointCommand>& Commands() const { return commands_; }
   const CentralStatistics& Statistics() const { return stats_; }
+  /// The bus-fed IMU / sole F/T receivers, null when no bus carries that sensor.
+  const protocol::BusImu* BusImuReceiver() const { return imu_bus_ >= 0 ? &bus_imu_ : nullptr; }
+  protocol::BusForceTorque* BusSoleForceTorque(int sole) {
+    return sole >= 0 && sole < kSoleCount && ft_bus_[sole] >= 0 ? &bus_ft_[sole] : nullptr;
+  }
   /// Flat index of a joint (bus order, then position on the bus), or -1.
   int JointIndex(const std::string& name) const;
 
@@ -120,6 +133,8 @@ class CentralCycle {
   };
   void Initialise(double cycle_rate_hz);
   void GatherSensors();
+  /// A frame no joint owns: true when a sensor board on bus `b` owns it (and it was offered).
+  bool OfferToSensor(size_t b, const hal::CanFrame& frame);
 
   protocol::CanConfig config_;
   std::vector<hal::CanBus*> buses_;
@@ -137,6 +152,11 @@ class CentralCycle {
   std::vector<JointSnapshot> joints_;
   std::vector<hal::JointCommand> commands_;
   CentralStatistics stats_;
+  uint64_t now_ns_ = 0;  ///< this cycle's time (clock, or cycles x period)
+  protocol::BusImu bus_imu_;
+  int imu_bus_ = -1;
+  protocol::BusForceTorque bus_ft_[kSoleCount];
+  int ft_bus_[kSoleCount] = {-1, -1};
 };
 
 }  // namespace wbc::central

@@ -96,6 +96,8 @@ void FaultMonitor::Update(uint64_t cycle, const std::vector<JointSnapshot>& join
     Raise(FaultKind::kBusOff, static_cast<int>(b), cycle, buses[b]->ErrorState() == hal::CanErrorState::kBusOff,
           latch_bus_, b);
   }
+  // A sensor that delivered once and now has no valid sample (its frames
+  // rejected or stale: sensor_receiver.hpp) is as invalid as a NaN one.
   if (input.imu.valid) {
     const hal::ImuSample& s = input.imu;
     const bool finite = Finite3(s.angular_velocity_I_rad_per_s) && Finite3(s.specific_force_I_m_per_s2) &&
@@ -103,13 +105,20 @@ void FaultMonitor::Update(uint64_t cycle, const std::vector<JointSnapshot>& join
                         std::isfinite(s.orientation_WI_xyzw[2]) && std::isfinite(s.orientation_WI_xyzw[3]);
     if (!finite) input.imu.valid = false;
     Raise(FaultKind::kImuInvalid, -1, cycle, !finite, latch_misc_, 1);
+    if (finite) imu_seen_ = true;
+  } else if (imu_seen_) {
+    Raise(FaultKind::kImuInvalid, -1, cycle, true, latch_misc_, 1);
   }
   for (int k = 0; k < kSoleCount; ++k) {
     hal::WrenchSample& w = input.sole_wrench[k];
-    if (!w.valid) continue;
+    if (!w.valid) {
+      if (sole_seen_[k]) Raise(FaultKind::kSoleFtInvalid, k, cycle, true, latch_misc_, static_cast<size_t>(2 + k));
+      continue;
+    }
     const bool finite = Finite3(w.force_S_N) && Finite3(w.torque_S_Nm);
     if (!finite) w.valid = false;
     Raise(FaultKind::kSoleFtInvalid, k, cycle, !finite, latch_misc_, static_cast<size_t>(2 + k));
+    if (finite) sole_seen_[k] = true;
   }
   input.joint_health = &health_;
 }

@@ -82,6 +82,8 @@ class FaultMonitor {
   uint64_t events_not_stored_ = 0;
   uint64_t missed_replies_ = 0;
   uint32_t last_rejected_ = 0;
+  bool imu_seen_ = false;  ///< a valid IMU sample arrived once (its later absence is a fault)
+  bool sole_seen_[kSoleCount] = {false, false};
 };
 
 }  // namespace wbc::central

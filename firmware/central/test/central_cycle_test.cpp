@@ -3,6 +3,8 @@
 // are counted, a silent joint goes stale and gets damping commands.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "firmware/central/central_cycle.hpp"
 #include "firmware/central/virtual_robot.hpp"
 #include "tests/harness/allocation_counter.hpp"
@@ -12,9 +14,9 @@ namespace {
 
 protocol::CanConfig TwoBuses() {
   protocol::CanConfig config;
-  protocol::CanBusConfig a{"a", {}, 1000.0, 20e-6, {{"j0", 0x101, 0x181, {}}, {"j1", 0x102, 0x182, {}}}};
+  protocol::CanBusConfig a{"a", {}, 1000.0, 20e-6, {{"j0", 0x101, 0x181, {}}, {"j1", 0x102, 0x182, {}}}, {}};
   protocol::CanBusConfig b{"b", {}, 500.0, 20e-6,
-                           {{"j2", 0x101, 0x181, {}}, {"j3", 0x102, 0x182, {}}, {"j4", 0x103, 0x183, {}}}};
+                           {{"j2", 0x101, 0x181, {}}, {"j3", 0x102, 0x182, {}}, {"j4", 0x103, 0x183, {}}}, {}};
   config.buses = {a, b};
   return config;
 }
@@ -92,7 +94,7 @@ TEST(CentralCycle, MitModeFramesBothWays) {
   config.format = protocol::WireFormat::kMit;
   protocol::MitRanges ranges;
   ranges.slot[protocol::kSlotPosition] = {-4.0f, 4.0f};
-  config.buses = {protocol::CanBusConfig{"m", {}, 1000.0, 20e-6, {{"a", 0x01, 0x11, ranges}, {"b", 0x02, 0x12, {}}}}};
+  config.buses = {protocol::CanBusConfig{"m", {}, 1000.0, 20e-6, {{"a", 0x01, 0x11, ranges}, {"b", 0x02, 0x12, {}}}, {}}};
   hal::VirtualCanBus bus(hal::CanBitTiming{});
   auto& central_node = bus.AddNode("central");
   auto& motors = bus.AddNode("motors");
@@ -139,6 +141,143 @@ TEST(CentralCycle, NoHeapAfterStartUp) {
   }
   EXPECT_EQ(counter.Count(), 0u);
   EXPECT_EQ(rig.cycle.Statistics().send_failures, 0u);
+}
+
+
+// The sensor bus: IMU and both sole F/T boards send their frames; the cycle
+// hands what passes every check to the RobotController, counts every
+// rejection by reason and never applies a rejected sample.
+class RecordingController final : public RobotController {
+ public:
+  void Compute(const RobotInput& input, std::vector<hal::JointCommand>& commands) override {
+    last = input;
+    for (auto& c : commands) c = hal::JointCommand{};
+  }
+  RobotInput last;
+};
+
+struct SensorRig {
+  static protocol::CanConfig Config() {
+    protocol::CanConfig config = TwoBuses();
+    protocol::CanBusConfig s{"s", {}, 1000.0, 20e-6, {}, {}};
+    protocol::SensorCanEntry imu;
+    imu.name = "imu";
+    imu.id = 0x0A0;
+    protocol::SensorCanEntry lf = imu, rf = imu;
+    lf.name = "left_ft", lf.kind = protocol::SensorKind::kForceTorque, lf.sole = 0, lf.id = 0x0B0;
+    rf.name = "right_ft", rf.kind = protocol::SensorKind::kForceTorque, rf.sole = 1, rf.id = 0x0B1;
+    s.sensors = {imu, lf, rf};
+    config.buses.push_back(s);
+    return config;
+  }
+  SensorRig()
+      : config(Config()),
+        robot(config),
+        clock(robot.Bus(0)),
+        board(robot.Bus(2).AddNode("sensor boards")),
+        cycle(config, robot.CentralBuses(), controller, CentralSensors{}, &clock) {}
+  hal::ImuSample Imu(uint64_t t) const {
+    hal::ImuSample s;
+    s.angular_velocity_I_rad_per_s[0] = 0.01f * static_cast<float>(t % 7000) / 7000.0f;
+    s.specific_force_I_m_per_s2[2] = 9.81f;
+    s.timestamp_ns = t;
+    return s;
+  }
+  hal::WrenchSample Wrench(uint64_t t, float fz) const {
+    hal::WrenchSample w;
+    w.force_S_N[2] = fz;
+    w.timestamp_ns = t;
+    return w;
+  }
+  /// One cycle: the boards sample 0.9 ms before it, their frames cross the bus, the cycle runs.
+  void Cycle(bool send_imu = true, const hal::CanFrame* extra = nullptr) {
+    t_ns += 1000000;
+    robot.AdvanceTo(t_ns - 900000);
+    hal::CanFrame f;
+    if (send_imu) {
+      protocol::EncodeImuFrame(Imu(t_ns - 900000), imu_counter++, 0x0A0, f);
+      (void)board.Send(f);
+    }
+    protocol::EncodeWrenchFrame(Wrench(t_ns - 900000, 300.0f), ft_counter, 0x0B0, f);
+    (void)board.Send(f);
+    protocol::EncodeWrenchFrame(Wrench(t_ns - 900000, 310.0f), ft_counter++, 0x0B1, f);
+    (void)board.Send(f);
+    if (extra != nullptr) (void)board.Send(*extra);
+    robot.AdvanceTo(t_ns);
+    cycle.RunCycle();
+  }
+  protocol::CanConfig config;
+  VirtualRobot robot;
+  hal::VirtualBusClock clock;
+  hal::VirtualCanBus::Node& board;
+  RecordingController controller;
+  CentralCycle cycle;
+  uint64_t t_ns = 0;
+  uint8_t imu_counter = 0, ft_counter = 0;
+};
+
+TEST(CentralCycle, SensorFramesFillTheRobotInput) {
+  SensorRig rig;
+  for (int c = 0; c < 20; ++c) rig.Cycle();
+  const auto& s = rig.cycle.Statistics();
+  EXPECT_EQ(s.sensor_frames_accepted, 60u);
+  EXPECT_EQ(s.sensor_frames_rejected.Rejected(), 0u);
+  EXPECT_EQ(s.unknown_identifiers, 0u);
+  const RobotInput& in = rig.controller.last;
+  ASSERT_TRUE(in.imu.valid);
+  const hal::ImuSample sent = rig.Imu(rig.t_ns - 900000);
+  EXPECT_EQ(in.imu.timestamp_ns, sent.timestamp_ns);
+  EXPECT_EQ(in.imu.angular_velocity_I_rad_per_s[0], sent.angular_velocity_I_rad_per_s[0]);  // bit for bit
+  EXPECT_EQ(in.imu.specific_force_I_m_per_s2[2], 9.81f);
+  ASSERT_TRUE(in.sole_wrench[0].valid);
+  ASSERT_TRUE(in.sole_wrench[1].valid);
+  EXPECT_EQ(in.sole_wrench[0].force_S_N[2], 300.0f);
+  EXPECT_EQ(in.sole_wrench[1].force_S_N[2], 310.0f);
+  ASSERT_NE(rig.cycle.BusImuReceiver(), nullptr);
+  EXPECT_EQ(rig.cycle.BusImuReceiver()->Accepted(), 20u);
+
+  // No heap in the cycle with the sensor frames.
+  {
+    wbc::testing::AllocationCounter counter;
+    for (int c = 0; c < 20; ++c) rig.Cycle();
+    EXPECT_EQ(counter.Count(), 0u);
+  }
+
+  // Rejections: each counted under its reason, the held sample kept.
+  const uint64_t held = rig.controller.last.imu.timestamp_ns;
+  hal::CanFrame bad;
+  protocol::EncodeImuFrame(rig.Imu(rig.t_ns), rig.imu_counter++, 0x0A0, bad);  // the board's counter goes on
+  bad.data[11] ^= 0x01;
+  rig.Cycle(false, &bad);
+  EXPECT_EQ(s.sensor_frames_rejected[protocol::SensorDecodeResult::kBadChecksum], 1u);
+  EXPECT_EQ(rig.controller.last.imu.timestamp_ns, held);
+  EXPECT_TRUE(rig.controller.last.imu.valid);  // 1.9 ms old, within max_age
+  hal::ImuSample nan = rig.Imu(rig.t_ns);
+  nan.specific_force_I_m_per_s2[1] = std::numeric_limits<float>::quiet_NaN();
+  protocol::EncodeImuFrame(nan, rig.imu_counter++, 0x0A0, bad);
+  rig.Cycle(false, &bad);
+  EXPECT_EQ(s.sensor_frames_rejected[protocol::SensorDecodeResult::kNonFinite], 1u);
+  EXPECT_EQ(rig.controller.last.imu.timestamp_ns, held);
+  hal::ImuSample old = rig.Imu(rig.t_ns - 20000000);  // 20 ms late: delayed on the way
+  protocol::EncodeImuFrame(old, rig.imu_counter++, 0x0A0, bad);
+  rig.Cycle(false, &bad);
+  EXPECT_EQ(s.sensor_frames_rejected[protocol::SensorDecodeResult::kStale], 1u);
+  // Three cycles without a good IMU frame: the held sample is past max_age (3 ms).
+  EXPECT_FALSE(rig.controller.last.imu.valid);
+  bool detected = false;
+  for (const FaultEvent& e : rig.cycle.Monitor().Events()) detected = detected || e.kind == FaultKind::kImuInvalid;
+  EXPECT_TRUE(detected);
+  hal::WrenchSample heavy = rig.Wrench(rig.t_ns + 1000000 - 900000, 5000.0f);  // beyond the 4 kN range
+  protocol::EncodeWrenchFrame(heavy, rig.ft_counter, 0x0B0, bad);
+  rig.Cycle(true, &bad);  // the good left frame of this cycle comes first; this one repeats its counter
+  EXPECT_EQ(s.sensor_frames_rejected[protocol::SensorDecodeResult::kOutOfRange], 1u);
+  EXPECT_EQ(rig.controller.last.sole_wrench[0].force_S_N[2], 300.0f);
+  bad.id = 0x0C0;  // nobody's
+  rig.Cycle(true, &bad);
+  EXPECT_EQ(s.unknown_identifiers, 1u);
+  EXPECT_EQ(s.states_rejected[protocol::DecodeResult::kWrongId], 1u);
+  EXPECT_TRUE(rig.controller.last.imu.valid);  // the stream resumed: in step again
+  EXPECT_EQ(s.sensor_frames_rejected.Rejected(), 4u);
 }
 
 }  // namespace

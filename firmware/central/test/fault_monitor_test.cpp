@@ -16,8 +16,8 @@ namespace {
 
 protocol::CanConfig TwoBuses() {
   protocol::CanConfig config;
-  protocol::CanBusConfig a{"a", {}, 1000.0, 20e-6, {{"j0", 0x101, 0x181, {}}, {"j1", 0x102, 0x182, {}}}};
-  protocol::CanBusConfig b{"b", {}, 500.0, 20e-6, {{"j2", 0x101, 0x181, {}}, {"j3", 0x102, 0x182, {}}}};
+  protocol::CanBusConfig a{"a", {}, 1000.0, 20e-6, {{"j0", 0x101, 0x181, {}}, {"j1", 0x102, 0x182, {}}}, {}};
+  protocol::CanBusConfig b{"b", {}, 500.0, 20e-6, {{"j2", 0x101, 0x181, {}}, {"j3", 0x102, 0x182, {}}}, {}};
   config.buses = {a, b};
   return config;
 }
