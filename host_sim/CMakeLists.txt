@@ -17,7 +17,7 @@ target_link_libraries(wbc_sim_world PUBLIC wbc::codegen_model wbc::eigen PkgConf
 # ODE's headers define dDOUBLE themselves (Debian builds double precision); ode_world.cpp asserts it.
 
 add_library(wbc_sim STATIC actuators.cpp scenario.cpp simulation.cpp simulation_faults.cpp simulation_observe.cpp
-            output.cpp)
+            simulation_sensors.cpp output.cpp)
 add_library(wbc::sim ALIAS wbc_sim)
 target_link_libraries(wbc_sim PUBLIC wbc::sim_world wbc::sim_plant wbc::central wbc::central_posture_hold
                       wbc::joint_firmware wbc::virtual_can wbc::can_config

@@ -126,6 +126,11 @@ void WriteSummaryJson(const std::string& path, const SimulationSummary& s) {
                            {"bus_commands", s.command_deadline_misses},
                            {"joint_replies", s.reply_deadline_misses}};
   j["frames_rejected"] = {{"central_states", s.states_rejected_central}, {"board_commands", s.commands_rejected_boards}};
+  nlohmann::json sensor_reasons = nlohmann::json::object();
+  for (const auto& [reason, n] : s.sensor_rejections) sensor_reasons[reason] = n;
+  j["sensor_frames"] = {{"accepted_central", s.sensor_frames_accepted_central},
+                        {"rejected_central", s.sensor_frames_rejected_central},
+                        {"rejected_by_reason", sensor_reasons}};
   j["send_failures"] = s.send_failures;
   j["board_command_timeouts"] = s.board_timeouts;
   j["faults_injected"] = Records(s.injected);
@@ -162,6 +167,15 @@ void PrintSummary(std::FILE* out, const SimulationSummary& s) {
                static_cast<unsigned long long>(s.states_rejected_central),
                static_cast<unsigned long long>(s.commands_rejected_boards), static_cast<unsigned long long>(s.send_failures),
                static_cast<unsigned long long>(s.board_timeouts));
+  if (s.sensor_frames_accepted_central + s.sensor_frames_rejected_central > 0) {
+    std::fprintf(out, "  sensor frames (IMU, F/T over CAN): accepted %llu, rejected %llu",
+                 static_cast<unsigned long long>(s.sensor_frames_accepted_central),
+                 static_cast<unsigned long long>(s.sensor_frames_rejected_central));
+    for (const auto& [reason, n] : s.sensor_rejections) {
+      std::fprintf(out, " %s %llu", reason.c_str(), static_cast<unsigned long long>(n));
+    }
+    std::fprintf(out, "\n");
+  }
   std::fprintf(out, "  faults injected: %zu", s.injected.size());
   for (const FaultRecord& r : s.injected) std::fprintf(out, " [%s %s @%.3f s]", r.what.c_str(), r.subject.c_str(), r.time_s);
   std::fprintf(out, "\n  faults detected: %zu", s.detected.size());

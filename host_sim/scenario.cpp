@@ -34,6 +34,7 @@ const char* FaultTypeName(FaultType type) {
     case FaultType::kSensorNaN: return "sensor_nan";
     case FaultType::kStuckEncoder: return "stuck_encoder";
     case FaultType::kBusOff: return "bus_off";
+    case FaultType::kDelayFrames: return "delay_frames";
   }
   return "unknown";
 }
@@ -171,6 +172,7 @@ Scenario LoadScenario(const std::string& path) {
         else if (type == "sensor_nan") spec.type = FaultType::kSensorNaN;
         else if (type == "stuck_encoder") spec.type = FaultType::kStuckEncoder;
         else if (type == "bus_off") spec.type = FaultType::kBusOff;
+        else if (type == "delay_frames") spec.type = FaultType::kDelayFrames;
         else throw std::runtime_error(Where(path, f) + "unknown fault type '" + type + "'");
         Read(f, "time", spec.time_s);
         Read(f, "duration", spec.duration_s);
@@ -178,6 +180,8 @@ Scenario LoadScenario(const std::string& path) {
         Read(f, "sensor", spec.sensor);
         Read(f, "bus", spec.bus);
         Read(f, "probability", spec.probability);
+        Read(f, "delay_ms", spec.delay_s);
+        spec.delay_s *= 1e-3;
         sc.faults.push_back(spec);
       }
     }

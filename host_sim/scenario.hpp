@@ -66,7 +66,7 @@ struct PostureKeyframe {
   double com_height_offset_m = 0.0;
 };
 
-enum class FaultType { kBoardSilent, kDropFrames, kCorruptFrames, kSensorNaN, kStuckEncoder, kBusOff };
+enum class FaultType { kBoardSilent, kDropFrames, kCorruptFrames, kSensorNaN, kStuckEncoder, kBusOff, kDelayFrames };
 
 /// A support change of the standing robot (whole-body pipeline): at time_s
 /// the weight moves onto one foot and the other lifts, or back to both.
@@ -79,10 +79,13 @@ struct FaultSpec {
   FaultType type = FaultType::kBoardSilent;
   double time_s = 0.0;
   double duration_s = 0.0;  ///< 0 = until the end
-  std::string joint;        ///< board_silent, drop/corrupt (the joint's board), sensor_nan joint:, stuck_encoder
-  std::string sensor;       ///< sensor_nan: "imu", "left_ft", "right_ft" or "joint"
+  std::string joint;        ///< board_silent, drop/corrupt/delay (the joint's board), sensor_nan joint:, stuck_encoder
+  /// sensor_nan: "imu", "left_ft", "right_ft" or "joint"; drop/corrupt/delay
+  /// frames: the sensor board of that name (can.buses[].sensors) instead of a joint's
+  std::string sensor;
   std::string bus;          ///< bus_off: the bus name (the central's controller goes bus-off)
   double probability = 1.0; ///< drop / corrupt
+  double delay_s = 0.0;     ///< delay_frames (delay_ms:): receivers get the board's frames this much later
 };
 const char* FaultTypeName(FaultType type);
 

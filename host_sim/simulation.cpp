@@ -220,14 +220,25 @@ Simulation::Simulation(const codegen::RobotModel& model, const protocol::CanConf
       (void)board.node->AddReceiveFilter(joint.command_id, hal::kCanStandardIdMask);
       boards_.push_back(std::move(board));
     }
+    for (const protocol::SensorCanEntry& sensor : can.buses[b].sensors) {
+      const std::string what = "sensor " + sensor.name + " rate_hz (of rates.central_hz)";
+      const uint32_t divider = Divider(settings.central_rate_hz, sensor.rate_hz, what.c_str());
+      sensor_boards_.emplace_back(sensor, b, buses_.back()->AddNode(sensor.name), divider);
+    }
   }
 
   // The central: the real cycle, the interim controller.
   clock_ = std::make_unique<Clock>(*this);
+  // A sensor with a board on the bus reaches the central through its frames
+  // (the cycle reads the bus); the others directly (SimImu, SimForceTorque).
   central::CentralSensors sensors;
   sensors.imu = &imu_;
   sensors.sole_ft[0] = &sole_ft_[0];
   sensors.sole_ft[1] = &sole_ft_[1];
+  for (const VirtualSensorBoard& board : sensor_boards_) {
+    if (board.Entry().kind == protocol::SensorKind::kImu) sensors.imu = nullptr;
+    if (board.Entry().kind == protocol::SensorKind::kForceTorque) sensors.sole_ft[board.Entry().sole] = nullptr;
+  }
   if (scenario.cheater) {
     ground_truth_ = std::make_unique<GroundTruth>(*world_);
     sensors.base_source = ground_truth_.get();
@@ -374,6 +385,7 @@ void Simulation::PublishSensors() {
   imu_.Publish(imu);
   sole_ft_[0].Publish(ft[0]);
   sole_ft_[1].Publish(ft[1]);
+  PublishOnSensorBus(imu, ft);
 }
 
 void Simulation::ApplyKeyframes(double t) {

@@ -34,6 +34,7 @@
 #include "hal/virtual_can/virtual_bus.hpp"
 #include "host_sim/actuators.hpp"
 #include "host_sim/scenario.hpp"
+#include "host_sim/sensor_boards.hpp"
 #include "host_sim/sensors.hpp"
 #include "host_sim/world/ode_world.hpp"
 
@@ -135,6 +136,9 @@ struct SimulationSummary {
   uint64_t send_failures = 0;
   uint64_t board_timeouts = 0;
   uint64_t frames_on_bus = 0;
+  uint64_t sensor_frames_accepted_central = 0;  ///< IMU / F/T frames over the bus (0: sensors not on the bus)
+  uint64_t sensor_frames_rejected_central = 0;
+  std::vector<std::pair<std::string, uint64_t>> sensor_rejections;  ///< by reason (non-zero only)
   std::vector<FaultRecord> injected, detected;
 };
 
@@ -176,6 +180,7 @@ class Simulation {
   void BoardsTick();
   void PhysicsStep();
   void PublishSensors();
+  void PublishOnSensorBus(const hal::ImuSample& imu, const hal::WrenchSample (&ft)[2]);
   void ApplyFaults(double t);
   void ApplyKeyframes(double t);
   void Observe();
@@ -196,6 +201,8 @@ class Simulation {
   std::vector<std::unique_ptr<hal::CanCaptureSink>> captures_;
   SimImu imu_;
   SimForceTorque sole_ft_[2];
+  std::vector<VirtualSensorBoard> sensor_boards_;  ///< IMU / F/T boards on the bus (can.buses[].sensors)
+  std::vector<uint64_t> sensor_lead_ns_;            ///< per bus, this cycle's sensor frames' duration
   class Clock;
   class GroundTruth;
   class CountingBus;

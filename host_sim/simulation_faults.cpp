@@ -18,13 +18,27 @@ void Simulation::ApplyFaults(double t) {
     switch (f.type) {
       case FaultType::kBoardSilent: boards_[FlatIndex(f.joint)].silent = should_start; break;
       case FaultType::kDropFrames:
-      case FaultType::kCorruptFrames: {
-        VirtualBoard& b = boards_[FlatIndex(f.joint)];
+      case FaultType::kCorruptFrames:
+      case FaultType::kDelayFrames: {
+        // The frames of a joint's board, or of a sensor board (sensor:).
         hal::VirtualCanFaults vf;
         if (should_start) {
-          (f.type == FaultType::kDropFrames ? vf.drop_probability : vf.corrupt_probability) = f.probability;
+          if (f.type == FaultType::kDropFrames) vf.drop_probability = f.probability;
+          if (f.type == FaultType::kCorruptFrames) vf.corrupt_probability = f.probability;
+          if (f.type == FaultType::kDelayFrames) vf.delay_ns = static_cast<uint64_t>(f.delay_s * 1e9 + 0.5);
         }
-        buses_[b.bus]->SetFaults(*b.node, vf);
+        if (!f.sensor.empty()) {
+          subject = f.sensor;
+          VirtualSensorBoard* board = nullptr;
+          for (VirtualSensorBoard& s : sensor_boards_) {
+            if (s.Entry().name == f.sensor) board = &s;
+          }
+          if (board == nullptr) throw std::runtime_error(std::string(FaultTypeName(f.type)) + ": no sensor board '" + f.sensor + "' on the buses");
+          buses_[board->Bus()]->SetFaults(board->Node(), vf);
+        } else {
+          VirtualBoard& b = boards_[FlatIndex(f.joint)];
+          buses_[b.bus]->SetFaults(*b.node, vf);
+        }
         break;
       }
       case FaultType::kSensorNaN:

@@ -161,6 +161,14 @@ const SimulationSummary& Simulation::Finish() {
   const central::CentralStatistics& cs = cycle_->Statistics();
   summary_.central_cycles = cs.cycles;
   summary_.states_rejected_central = cs.states_rejected.Rejected();
+  summary_.sensor_frames_accepted_central = cs.sensor_frames_accepted;
+  summary_.sensor_frames_rejected_central = cs.sensor_frames_rejected.Rejected();
+  for (uint8_t r = 1; r < protocol::kSensorDecodeResultCount; ++r) {
+    const uint32_t n = cs.sensor_frames_rejected.by_reason[r];
+    if (n > 0) {
+      summary_.sensor_rejections.emplace_back(protocol::SensorDecodeResultName(static_cast<protocol::SensorDecodeResult>(r)), n);
+    }
+  }
   summary_.send_failures = cs.send_failures;
   summary_.reply_deadline_misses = cycle_->Monitor().MissedReplies();
   if (options_.controller_statistics && custom_controller_) {

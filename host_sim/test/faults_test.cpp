@@ -90,9 +90,14 @@ TEST_F(SimFaults, CorruptedFramesAreRejectedNeverApplied) {
 }
 
 TEST_F(SimFaults, NanSensorsAreFlaggedAndNotUsed) {
-  // IMU and sole F/T: caught in the very cycle the NaN arrives.
-  ExpectDetectedWithin("sensor_nan", "imu_invalid", "imu", 0.0011);
-  ExpectDetectedWithin("sensor_nan", "sole_ft_invalid", "left_ft", 0.0011);
+  // IMU and sole F/T come over the sensor bus: a NaN frame is rejected in the
+  // cycle it arrives (never applied); the last good sample is held until it
+  // is older than max_age (3 ms), then the sensor is invalid.
+  const auto& sensor_rejects = sim_->Cycle().Statistics().sensor_frames_rejected;
+  EXPECT_GT(sensor_rejects[protocol::SensorDecodeResult::kNonFinite], 0u);
+  ExpectDetectedWithin("sensor_nan", "imu_invalid", "imu", 0.0041);
+  ExpectDetectedWithin("sensor_nan", "sole_ft_invalid", "left_ft", 0.0041);
+  EXPECT_GE(Detected("imu_invalid", "imu") - Injected("sensor_nan", "imu"), 0.0029);
   // A joint sensor: the board disables its output and says so (fault bits),
   // within one state period of its 500 Hz bus plus transit.
   ExpectDetectedWithin("sensor_nan", "joint_sensor", "l_shoulder_yaw", 0.005);
@@ -110,6 +115,31 @@ TEST_F(SimFaults, StuckEncoderIsFoundAndTheJointDamped) {
   ExpectDetectedWithin("stuck_encoder", "stuck_encoder", "r_wrist_pitch", 0.105);
   EXPECT_GE(Detected("stuck_encoder", "r_wrist_pitch") - Injected("stuck_encoder", "r_wrist_pitch"), 0.095);
   EXPECT_EQ(sim_->Cycle().Commands()[sim_->FlatIndex("r_wrist_pitch")].mode, hal::JointMode::kDamping);
+}
+
+TEST_F(SimFaults, ImuFrameFaultsAreRejectedCountedAndSafe) {
+  const auto& rejects = sim_->Cycle().Statistics().sensor_frames_rejected;
+  ASSERT_GE(Injected("corrupt_frames", "imu"), 0.0);
+  ASSERT_GE(Injected("drop_frames", "imu"), 0.0);
+  // Corrupted IMU frames fail their CRC; lost ones show as counter jumps
+  // (three or more in a row at p = 0.5 happen within 0.2 s).
+  EXPECT_GT(rejects[protocol::SensorDecodeResult::kBadChecksum], 0u);
+  EXPECT_GT(rejects[protocol::SensorDecodeResult::kCounterJump], 0u);
+  // Late frames: older than max_age, refused; the IMU goes invalid within
+  // max_age of the delay starting and the monitor reports it.
+  const double t_delay = Injected("delay_frames", "imu");
+  ASSERT_GE(t_delay, 0.0);
+  EXPECT_GT(rejects[protocol::SensorDecodeResult::kStale], 0u);
+  double seen = -1.0;
+  for (const FaultRecord& r : summary_.detected) {
+    if (r.what == "imu_invalid" && r.subject == "imu" && r.time_s >= t_delay && seen < 0.0) seen = r.time_s;
+  }
+  ASSERT_GE(seen, 0.0) << "late IMU frames not detected";
+  EXPECT_LE(seen - t_delay, 0.0041);
+  // Safe: the robot stood through it and the IMU is valid again at the end.
+  EXPECT_FALSE(summary_.fell);
+  EXPECT_TRUE(sim_->Cycle().LastInput().imu.valid);
+  EXPECT_EQ(summary_.sensor_frames_rejected_central, rejects.Rejected());
 }
 
 TEST_F(SimFaults, BusOffIsSeenSendsFailAndTheNodeRecovers) {
