@@ -1,9 +1,9 @@
 #pragma once
 // Seeded sensor noise and the simulated sensors the central firmware reads
 // through the HAL interfaces (hal/imu.hpp, hal/force_torque.hpp): the pelvis
-// IMU and the two sole force/torque sensors. They reach the central directly
-// (on the robot: the IMU on the central's SPI, the F/T over their own link),
-// not over the joint CAN buses.
+// IMU and the two sole force/torque sensors, directly: used only for a sensor
+// the CAN configuration has no board for; otherwise the sample goes over the
+// bus (host_sim/sensor_boards.hpp, docs/sensor-bus.md).
 #include <cmath>
 #include <cstdint>
 
