@@ -3,8 +3,13 @@
 // virtual CAN bus per configured bus, and on it one joint board per joint
 // (the real joint firmware, firmware/joint) closed on its series-elastic
 // plant (host_sim/plant), ticking at the boards' rate on the buses' simulated
-// clock. The central firmware talks to it through ordinary CanBus nodes.
+// clock, and one sensor board per configured sensor (can.buses[].sensors):
+// an IMU at rest, upright (q = identity, specific force +g along z) and the
+// sole F/Ts each carrying `sole_load_N` along z, sent as sensor frames
+// (sensor_codec.hpp) at their rate, stamped with the bus time. The central
+// firmware talks to it through ordinary CanBus nodes.
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "firmware/joint/joint_board.hpp"
@@ -26,6 +31,11 @@ class VirtualRobot {
   hal::VirtualCanBus::Node& BoardNode(size_t flat_joint) { return *boards_[flat_joint].node; }
   firmware::JointBoard& Board(size_t flat_joint) { return boards_[flat_joint].board; }
   sim::SeriesElasticPlant<double>& Plant(size_t flat_joint) { return boards_[flat_joint].plant; }
+  /// The node of the sensor board `name` (for fault injection), or null.
+  hal::VirtualCanBus::Node* SensorNode(const std::string& name);
+  size_t SensorBusIndex(const std::string& name) const;
+  void SetSoleLoad(float load_N) { sole_load_N_ = load_N; }
+  uint64_t SensorFramesSent() const { return sensor_frames_sent_; }
 
  private:
   struct VirtualBoard {
@@ -37,6 +47,18 @@ class VirtualRobot {
   std::vector<std::unique_ptr<hal::VirtualCanBus>> buses_;
   std::vector<hal::VirtualCanBus::Node*> central_nodes_;
   std::vector<VirtualBoard> boards_;
+  struct SensorBoard {
+    protocol::SensorCanEntry entry;
+    size_t bus;
+    hal::VirtualCanBus::Node* node;
+    uint64_t period_ticks;
+    uint8_t counter = 0;
+  };
+  void TickSensors(uint64_t tick_ns);
+  std::vector<SensorBoard> sensors_;
+  float sole_load_N_ = 300.0f;
+  uint64_t tick_ = 0;
+  uint64_t sensor_frames_sent_ = 0;
   uint64_t board_period_ns_;
   uint64_t now_ns_ = 0;
   uint64_t next_tick_ns_ = 0;

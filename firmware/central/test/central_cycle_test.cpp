@@ -170,9 +170,14 @@ struct SensorRig {
     config.buses.push_back(s);
     return config;
   }
+  /// The same buses without the virtual robot's own sensor boards: the test sends the frames.
+  static protocol::CanConfig WithoutBoards(protocol::CanConfig config) {
+    for (auto& bus : config.buses) bus.sensors.clear();
+    return config;
+  }
   SensorRig()
       : config(Config()),
-        robot(config),
+        robot(WithoutBoards(config)),
         clock(robot.Bus(0)),
         board(robot.Bus(2).AddNode("sensor boards")),
         cycle(config, robot.CentralBuses(), controller, CentralSensors{}, &clock) {}
@@ -278,6 +283,52 @@ TEST(CentralCycle, SensorFramesFillTheRobotInput) {
   EXPECT_EQ(s.states_rejected[protocol::DecodeResult::kWrongId], 1u);
   EXPECT_TRUE(rig.controller.last.imu.valid);  // the stream resumed: in step again
   EXPECT_EQ(s.sensor_frames_rejected.Rejected(), 4u);
+}
+
+
+TEST(CentralCycle, VirtualRobotSensorBoardsFeedTheCycle) {
+  const protocol::CanConfig config = SensorRig::Config();
+  VirtualRobot robot(config);
+  hal::VirtualBusClock clock(robot.Bus(0));
+  RecordingController controller;
+  CentralCycle cycle(config, robot.CentralBuses(), controller, CentralSensors{}, &clock);
+  uint64_t t = 0;
+  auto run = [&](int n) {
+    for (int c = 0; c < n; ++c) {
+      t += 1000000;
+      robot.AdvanceTo(t);
+      cycle.RunCycle();
+    }
+  };
+  run(50);
+  const auto& s = cycle.Statistics();
+  EXPECT_GE(s.sensor_frames_accepted, 3u * 49u);
+  EXPECT_EQ(s.sensor_frames_rejected.Rejected(), 0u);
+  const RobotInput& in = controller.last;
+  ASSERT_TRUE(in.imu.valid);
+  EXPECT_EQ(in.imu.orientation_WI_xyzw[3], 1.0f);
+  EXPECT_EQ(in.imu.specific_force_I_m_per_s2[2], 9.81f);
+  EXPECT_LE(t - in.imu.timestamp_ns, 1000000u);  // sent at the period's start, read at its end
+  ASSERT_TRUE(in.sole_wrench[1].valid);
+  EXPECT_EQ(in.sole_wrench[1].force_S_N[2], 300.0f);
+  // The IMU board's frames lost on the bus: invalid once the held sample is
+  // older than max_age, detected; back (after one frame to re-synchronise)
+  // when they flow again.
+  hal::VirtualCanBus::Node* imu = robot.SensorNode("imu");
+  ASSERT_NE(imu, nullptr);
+  hal::VirtualCanFaults drop;
+  drop.drop_probability = 1.0;
+  robot.Bus(robot.SensorBusIndex("imu")).SetFaults(*imu, drop);
+  run(10);
+  EXPECT_FALSE(controller.last.imu.valid);
+  EXPECT_TRUE(controller.last.sole_wrench[0].valid);
+  bool detected = false;
+  for (const FaultEvent& e : cycle.Monitor().Events()) detected = detected || e.kind == FaultKind::kImuInvalid;
+  EXPECT_TRUE(detected);
+  robot.Bus(robot.SensorBusIndex("imu")).SetFaults(*imu, hal::VirtualCanFaults{});
+  run(5);
+  EXPECT_TRUE(controller.last.imu.valid);
+  EXPECT_EQ(s.sensor_frames_rejected[protocol::SensorDecodeResult::kCounterJump], 1u);
 }
 
 }  // namespace
