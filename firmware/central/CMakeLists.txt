@@ -16,10 +16,14 @@ target_link_libraries(wbc_central_posture_hold PUBLIC wbc::central wbc::default_
                       PRIVATE wbc::warnings)
 
 add_executable(wbc-central central_main.cpp)
-target_link_libraries(wbc-central PRIVATE wbc::central wbc::warnings)
+target_link_libraries(wbc-central PRIVATE wbc::central wbc::socketcan wbc::warnings)
 if(WBC_HOST_TOOLS)
   target_link_libraries(wbc-central PRIVATE wbc::can_config_yaml)
   target_compile_definitions(wbc-central PRIVATE WBC_CENTRAL_HAS_YAML)
+  # --controller whole_body: the whole-body pipeline (whole_body/) from controller.yaml.
+  target_sources(wbc-central PRIVATE central_main_whole_body.cpp)
+  target_link_libraries(wbc-central PRIVATE wbc::central_whole_body_yaml yaml-cpp)
+  target_compile_definitions(wbc-central PRIVATE WBC_CENTRAL_HAS_WHOLE_BODY)
 endif()
 
 wbc_add_gtest(central_cycle_test SOURCES test/central_cycle_test.cpp LIBS wbc::central wbc::allocation_counter)
@@ -32,5 +36,21 @@ if(WBC_BUILD_TESTS)
   add_test(NAME central_runs_on_virtual_robot COMMAND wbc-central --cycles 200 --no-mlock)
   set_tests_properties(central_runs_on_virtual_robot PROPERTIES LABELS "unit" TIMEOUT 120
                        PASS_REGULAR_EXPRESSION "joints fresh 6 of 6")
+  if(WBC_HOST_TOOLS)
+    # The whole-body pipeline from the default robot's files on the virtual
+    # robot (its joints are independent plants, not a standing humanoid: this
+    # checks the start-up/config path and the cycle with the sensor boards).
+    add_test(NAME central_whole_body_on_virtual_robot
+             COMMAND wbc-central --cycles 100 --no-mlock --controller whole_body
+                     --config ${PROJECT_SOURCE_DIR}/boards/default_robot/robot.yaml
+                     --controller-config ${PROJECT_SOURCE_DIR}/boards/default_robot/controller.yaml)
+    set_tests_properties(central_whole_body_on_virtual_robot PROPERTIES LABELS "unit" TIMEOUT 120
+                         PASS_REGULAR_EXPRESSION "IMU over CAN.*joints fresh 30 of 30.*sensor frames accepted [1-9][0-9]+, rejected 0; IMU valid")
+    # Without CAN sockets (this machine, CI) the SocketCAN path refuses with the bus's name.
+    add_test(NAME central_socketcan_refuses_missing_interface
+             COMMAND wbc-central --cycles 1 --no-mlock --bus socketcan --config ${PROJECT_SOURCE_DIR}/boards/default_robot/robot.yaml)
+    set_tests_properties(central_socketcan_refuses_missing_interface PROPERTIES LABELS "unit" TIMEOUT 60
+                         PASS_REGULAR_EXPRESSION "wbc-central: bus can0: ")
+  endif()
 endif()
 add_subdirectory(whole_body)

@@ -1,20 +1,31 @@
 // wbc-central: the central controller's real-time loop. On the host (and on
 // an aarch64 board without its CAN hardware) it runs against the virtual
 // robot: virtual CAN buses with the real joint firmware on simulated
-// series-elastic joints, advanced by one period per cycle.
+// series-elastic joints and the configured sensor boards, advanced by one
+// period per cycle; with --bus socketcan on the robot's SocketCAN interfaces
+// (named as the configuration's buses).
 //   wbc-central [--cycles N] [--period-us P] [--fifo PRIO] [--cpu C] [--no-mlock] [--config robot.yaml]
+//               [--controller placeholder|whole_body] [--controller-config controller.yaml]
+//               [--bus virtual|socketcan]
 // Each cycle: wait for the absolute deadline, advance the virtual robot by one
 // period, then CentralCycle::RunCycle (order documented in central_cycle.hpp).
+// whole_body (host builds): the simulator's WholeBodyRobotController for the
+// default robot, IMU and sole F/T from the sensor boards' frames.
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <memory>
 #include <string>
 
 #include "firmware/central/central_cycle.hpp"
 #include "firmware/central/rt_loop.hpp"
 #include "firmware/central/virtual_robot.hpp"
+#include "hal/socketcan/socketcan_bus.hpp"
 #if defined(WBC_CENTRAL_HAS_YAML)
 #include "firmware/protocol/can_config_yaml.hpp"
+#endif
+#if defined(WBC_CENTRAL_HAS_WHOLE_BODY)
+#include "firmware/central/central_main_whole_body.hpp"
 #endif
 
 namespace {
@@ -36,7 +47,8 @@ wbc::protocol::CanConfig BenchConfig() {
 
 int Usage() {
   std::fprintf(stderr, "usage: wbc-central [--cycles N] [--period-us P] [--fifo PRIO] [--cpu C] [--no-mlock] "
-                       "[--config robot.yaml]\n");
+                       "[--config robot.yaml]\n                   [--controller placeholder|whole_body] "
+                       "[--controller-config controller.yaml] [--bus virtual|socketcan]\n");
   return 2;
 }
 
@@ -46,7 +58,7 @@ int main(int argc, char** argv) {
   long cycles = 1000;
   long period_us = 1000;
   wbc::central::RealTimeOptions rt;
-  std::string config_path;
+  std::string config_path, controller_name = "placeholder", controller_config, bus_kind = "virtual";
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     auto value = [&](long& out) {
@@ -68,6 +80,12 @@ int main(int argc, char** argv) {
       rt.lock_memory = false;
     } else if (arg == "--config" && i + 1 < argc) {
       config_path = argv[++i];
+    } else if (arg == "--controller" && i + 1 < argc) {
+      controller_name = argv[++i];
+    } else if (arg == "--controller-config" && i + 1 < argc) {
+      controller_config = argv[++i];
+    } else if (arg == "--bus" && i + 1 < argc) {
+      bus_kind = argv[++i];
     } else {
       return Usage();
     }
@@ -91,13 +109,66 @@ int main(int argc, char** argv) {
     return 1;
   }
 
+  if (controller_name != "placeholder" && controller_name != "whole_body") return Usage();
+  if (bus_kind != "virtual" && bus_kind != "socketcan") return Usage();
+
   // Everything is allocated before the loop starts (and then locked).
   wbc::central::VirtualRobot robot(config);
-  wbc::central::PlaceholderHoldController controller(200.0f, 5.0f);
-  wbc::central::CentralCycle cycle(config, robot.CentralBuses(), controller, 1e6 / static_cast<double>(period_us));
+  std::vector<wbc::hal::CanBus*> buses = robot.CentralBuses();
+  wbc::hal::LinuxSocketCanOs socket_os;
+  std::vector<std::unique_ptr<wbc::hal::SocketCanBus>> sockets;
+  if (bus_kind == "socketcan") {
+    buses.clear();
+    for (const wbc::protocol::CanBusConfig& bus : config.buses) {
+      sockets.push_back(std::make_unique<wbc::hal::SocketCanBus>(socket_os));
+      std::string error;
+      if (!sockets.back()->Open(bus.name, wbc::hal::SocketCanOptions{}, error)) {
+        std::fprintf(stderr, "wbc-central: bus %s: %s\n", bus.name.c_str(), error.c_str());
+        return 1;
+      }
+      buses.push_back(sockets.back().get());
+    }
+  }
+  // The bus time on the virtual robot (its sensor boards stamp with it); the
+  // monotonic clock on the robot (the boards must be synchronised to it).
+  wbc::hal::VirtualBusClock virtual_clock(robot.Bus(0));
+  wbc::central::LinuxMonotonicClock linux_clock;
+  const wbc::hal::MonotonicClock* clock = bus_kind == "virtual" ? static_cast<const wbc::hal::MonotonicClock*>(&virtual_clock)
+                                                                 : &linux_clock;
+  const double rate_hz = 1e6 / static_cast<double>(period_us);
+  wbc::central::PlaceholderHoldController placeholder(200.0f, 5.0f);
+  std::unique_ptr<wbc::central::RobotController> whole_body;
+  std::unique_ptr<wbc::central::CentralCycle> cycle_owner;
+  if (controller_name == "whole_body") {
+#if defined(WBC_CENTRAL_HAS_WHOLE_BODY)
+    if (config_path.empty() || controller_config.empty()) {
+      std::fprintf(stderr, "wbc-central: --controller whole_body needs --config robot.yaml and --controller-config\n");
+      return 1;
+    }
+    std::string error;
+    whole_body = wbc::central::MakeWholeBodyController(config, config_path, controller_config, error);
+    if (!whole_body) {
+      std::fprintf(stderr, "wbc-central: %s\n", error.c_str());
+      return 1;
+    }
+    cycle_owner = std::make_unique<wbc::central::CentralCycle>(config, buses, *whole_body, wbc::central::CentralSensors{},
+                                                               clock, rate_hz);
+#else
+    std::fprintf(stderr, "wbc-central: this build has no whole-body pipeline (host builds with YAML only)\n");
+    return 1;
+#endif
+  } else {
+    cycle_owner = std::make_unique<wbc::central::CentralCycle>(config, buses, placeholder, rate_hz);
+  }
+  wbc::central::CentralCycle& cycle = *cycle_owner;
   const wbc::central::RealTimeReport report = wbc::central::ApplyRealTimeOptions(rt);
   std::fputs(report.messages.c_str(), stdout);
-  std::printf("controller: PLACEHOLDER hold controller (until the whole-body controller lands)\n");
+  if (whole_body) {
+    std::printf("controller: WholeBodyRobotController (whole-body QP, %s), IMU %s\n", controller_config.c_str(),
+                cycle.BusImuReceiver() != nullptr ? "over CAN" : "MISSING (no sensor board configured)");
+  } else {
+    std::printf("controller: PLACEHOLDER hold controller (joint hold; --controller whole_body for the pipeline)\n");
+  }
 
   const uint64_t period_ns = static_cast<uint64_t>(period_us) * 1000u;
   wbc::central::LinuxPeriodicTimer timer(period_ns);
@@ -108,7 +179,7 @@ int main(int argc, char** argv) {
     // slow host (or under an emulator) simulating the missed time would make
     // every following cycle slower still.
     virtual_time_ns += period_ns;
-    robot.AdvanceTo(virtual_time_ns);
+    if (sockets.empty()) robot.AdvanceTo(virtual_time_ns);
     cycle.RunCycle();
   }
   const auto& s = cycle.Statistics();
@@ -122,5 +193,8 @@ int main(int argc, char** argv) {
               static_cast<unsigned long long>(s.states_accepted), s.states_rejected.Rejected(),
               static_cast<unsigned long long>(s.commands_sent), static_cast<unsigned long long>(s.send_failures), fresh,
               cycle.Joints().size());
+  std::printf("sensor frames accepted %llu, rejected %u; IMU %s\n",
+              static_cast<unsigned long long>(s.sensor_frames_accepted), s.sensor_frames_rejected.Rejected(),
+              cycle.LastInput().imu.valid ? "valid" : "not valid");
   return fresh == cycle.Joints().size() ? 0 : 1;
 }
