@@ -154,6 +154,7 @@ int main(int argc, char** argv) {
     cycle_owner = std::make_unique<wbc::central::CentralCycle>(config, buses, *whole_body, wbc::central::CentralSensors{},
                                                                clock, rate_hz);
 #else
+    (void)clock;
     std::fprintf(stderr, "wbc-central: this build has no whole-body pipeline (host builds with YAML only)\n");
     return 1;
 #endif
