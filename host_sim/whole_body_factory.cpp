@@ -153,6 +153,46 @@ void UseWholeBodyController(SimulationOptions& options, const std::string& contr
       out.push_back({"cop_cmd_rel_y", y});
     }
     out.push_back({"qp_status", static_cast<double>(o.status)});
+    // Task-space tracking in the controller's own frame (its estimate): the
+    // pelvis and torso tilt, and for the swinging sole the acceleration the
+    // QP's q̈ gives (J q̈ + J̇v) beside the task's PD + feed-forward demand.
+    const auto& terms = wbc.WholeBody().terms();
+    auto slot = [&](const char* frame) -> const whole_body::FrameTerms<DefaultModel>* {
+      for (int k = 0; k < terms.num_frames; ++k) {
+        const auto& f = terms.frames[static_cast<std::size_t>(k)];
+        if (std::string(DefaultModel::kFrames[static_cast<std::size_t>(f.frame)].name) == frame) return &f;
+      }
+      return nullptr;
+    };
+    auto tilt = [](const Eigen::Matrix3d& R, double& roll, double& pitch) {
+      roll = std::atan2(R(2, 1), R(2, 2));
+      pitch = -std::asin(std::clamp(R(2, 0), -1.0, 1.0));
+    };
+    double roll = 0.0, pitch = 0.0;
+    const Eigen::Quaterniond q_WB(q(6), q(3), q(4), q(5));
+    tilt(q_WB.toRotationMatrix(), roll, pitch);
+    out.push_back({"pelvis_roll_est", roll});
+    out.push_back({"pelvis_pitch_est", pitch});
+    if (const auto* f = slot("torso")) {
+      tilt(f->R_WF, roll, pitch);
+      out.push_back({"torso_roll_est", roll});
+      out.push_back({"torso_pitch_est", pitch});
+    }
+    const Eigen::Matrix<double, DefaultModel::kNv, 1> qdd = o.qdd;
+    for (int s = 0; s < 2; ++s) {
+      const char* side = s == 0 ? "l" : "r";
+      const auto* f = slot(s == 0 ? "l_sole" : "r_sole");
+      if (f == nullptr) continue;
+      const Eigen::Matrix<double, 6, 1> a = f->J * qdd + f->bias;
+      out.push_back({std::string(side) + "_sole_az_qp", a(2)});
+      out.push_back({std::string(side) + "_sole_ax_qp", a(0)});
+      out.push_back({std::string(side) + "_sole_vz", f->velocity(2)});
+      out.push_back({std::string(side) + "_sole_vx", f->velocity(0)});
+    }
+    out.push_back({"swing_vz", w.swing.v_W.z()});
+    out.push_back({"swing_az", w.swing.a_W.z()});
+    out.push_back({"swing_vx", w.swing.v_W.x()});
+    out.push_back({"swing_ax", w.swing.a_W.x()});
   };
   options.controller_statistics = [](central::RobotController& c, std::vector<std::pair<std::string, double>>& out) {
     const central::WholeBodyRobotStatistics& s = static_cast<Controller&>(c).Statistics();

@@ -27,6 +27,10 @@ controller:
   tasks:
     - {name: com, type: com, weight: 100, kp: 50, kd: 14}
     - {name: torso, type: frame_orientation, frame: torso, weight: 10, kp: 50, kd: 14}
+    # Walking: the pelvis's own orientation (the plan's heading, upright),
+    # enabled by the walk mode only; with the torso task alone the waist took
+    # up the pelvis's pitch in single support (docs/balance-walking.md).
+    - {name: pelvis, type: frame_orientation, frame: pelvis, weight: 10, kp: 50, kd: 14, enabled: false}
     - name: posture
       type: posture
       weight: 0.1
@@ -55,6 +59,15 @@ controller:
     - {name: reg_tau, type: regularize_torque, weight: 1.0e-9}
     - {name: reg_force, type: regularize_force, weight: 1.0e-9}
     - {name: torque_change, type: torque_change, weight: 1.0e-6, enabled: false}
+
+# Actuator inertia feed-forward (firmware/central/whole_body,
+# WholeBodyRobotSetup::tau_per_qdd): the ID's model has no rotor inertia; the
+# torque sent is tau_ID + c qdd_ID with c = J_r N^2 / (1 + force_loop_kp) on
+# the series-elastic joints (their boards' force loop, robot.yaml
+# sim.sea_force_loop kp, falls short by that while the rotor accelerates with
+# the joint: 0.57 kg m^2 at a hip, more than the swinging leg's own inertia)
+# and J_r N^2 on the rigid ones, each times the share given here.
+actuator_feedforward: {force_loop_kp: 8, series_elastic: 1.0, rigid: 1.0}
 
 # The output stage's per-joint table (schema: control/output/joint_output_yaml.hpp,
 # docs/ik-estimation-setpoints.md). Starting values in the spirit of Hopkins et

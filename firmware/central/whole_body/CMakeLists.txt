@@ -10,10 +10,11 @@ target_link_libraries(wbc_central_whole_body
   PRIVATE wbc::warnings)
 
 if(WBC_HOST_TOOLS)
+  find_package(yaml-cpp REQUIRED)
   add_library(wbc_central_whole_body_yaml STATIC whole_body_setup_yaml.cpp)
   add_library(wbc::central_whole_body_yaml ALIAS wbc_central_whole_body_yaml)
   target_link_libraries(wbc_central_whole_body_yaml
-    PUBLIC wbc::central_whole_body PRIVATE wbc::control_wbc_yaml wbc::control_output_yaml wbc::warnings)
+    PUBLIC wbc::central_whole_body PRIVATE wbc::control_wbc_yaml wbc::control_output_yaml yaml-cpp wbc::warnings)
 endif()
 
 wbc_add_gtest(central_whole_body_test SOURCES test/whole_body_robot_controller_test.cpp

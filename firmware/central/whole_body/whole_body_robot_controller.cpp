@@ -88,6 +88,7 @@ WholeBodyRobotController<Model>::WholeBodyRobotController(const WholeBodyRobotSe
   // and the joints the step machine's toe-off check reads.
   task_swing_[0] = wbc_->FindTask("l_swing");
   task_swing_[1] = wbc_->FindTask("r_swing");
+  task_pelvis_ = wbc_->FindTask("pelvis");
   contact_[0] = wbc_->FindContact("l_sole");
   contact_[1] = wbc_->FindContact("r_sole");
   knee_joint_[0] = JointIndex<Model>("l_knee_pitch");
@@ -371,8 +372,12 @@ void WholeBodyRobotController<Model>::Emit(std::vector<hal::JointCommand>& comma
     const auto& out = wbc_->outputs();
     const JointVector qdd = out.qdd.template tail<kNj>();
     JointVector q_d;
-    for (int k = 0; k < kNj; ++k) q_d(k) = setup_.posture_rad[static_cast<std::size_t>(k)];
-    output_->Update(q_d, qdd, out.tau, qd_j_, model_commands_);
+    JointVector tau = out.tau;
+    for (int k = 0; k < kNj; ++k) {
+      q_d(k) = setup_.posture_rad[static_cast<std::size_t>(k)];
+      tau(k) += setup_.tau_per_qdd[static_cast<std::size_t>(k)] * qdd(k);  // rotor inertia (setup)
+    }
+    output_->Update(q_d, qdd, tau, qd_j_, model_commands_);
   }
   for (int k = 0; k < kNj; ++k) {
     const std::size_t ku = static_cast<std::size_t>(k);

@@ -59,7 +59,32 @@ struct WholeBodyRobotSetup {
   /// Walking (Hopkins IV-B): the step behaviour's configuration; mass and
   /// CoM height are the model's.
   behaviour::WalkingConfig walking{};
+  /// Actuator inertia feed-forward, N m per rad/s^2 per joint: the torque
+  /// sent is τ_ID + c q̈_ID. The model the ID uses has no rotor inertia, the
+  /// robot does (J_r N^2: 5.1 kg m^2 at a hip, ten times the swinging leg's
+  /// own inertia), and a series-elastic joint's force loop delivers the
+  /// spring force short by J_r N^2 q̈ / (1 + kp) while the motor accelerates
+  /// (ActuatorFeedForward below). All zero: none.
+  std::array<double, Model::kNumJoints> tau_per_qdd{};
 };
+
+/// The feed-forward of WholeBodyRobotSetup::tau_per_qdd from the model's
+/// actuator data: a series-elastic joint whose board runs the force loop
+/// F_m = F_d + kp (F_d - F) + ... (control/joint/sea_force_control.hpp)
+/// lags F_d by J_r N^2 q̈ / (1 + kp) while its rotor accelerates with the
+/// joint, so it gets sea_scale J_r N^2 / (1 + kp); a rigid joint passes the
+/// torque through and gets rigid_scale J_r N^2.
+template <class Model>
+std::array<double, Model::kNumJoints> ActuatorFeedForward(double force_loop_kp, double sea_scale, double rigid_scale) {
+  std::array<double, Model::kNumJoints> c{};
+  for (int k = 0; k < Model::kNumJoints; ++k) {
+    const auto& j = Model::kJoints[static_cast<std::size_t>(k)];
+    const double reflected = j.rotor_inertia * j.gear_ratio * j.gear_ratio;
+    c[static_cast<std::size_t>(k)] =
+        j.spring_stiffness > 0.0 ? sea_scale * reflected / (1.0 + force_loop_kp) : rigid_scale * reflected;
+  }
+  return c;
+}
 
 /// What the walk mode walks: a footstep plan whose footholds are given in
 /// the frame of the middle of the feet at the walk's start (x forward along
@@ -141,6 +166,8 @@ class WholeBodyRobotController final : public RobotController {
   uint64_t WalksRefused() const { return walks_refused_; }
 
   const typename Wbc::Outputs& LastOutputs() const { return wbc_->outputs(); }
+  /// The whole-body controller itself (its model terms, references: traces and tests).
+  const Wbc& WholeBody() const { return *wbc_; }
   const WholeBodyRobotStatistics& Statistics() const { return stats_; }
   const Estimator& BaseEstimator() const { return *estimator_; }
   /// The q, v the last QP tick used.
@@ -160,8 +187,7 @@ class WholeBodyRobotController final : public RobotController {
   bool StartWalk(const RobotInput& input);
   void EndWalk();
   void MeasureForWalk(const RobotInput& input);
-  void ApplyContacts(const std::array<behaviour::FootContact, 2>& contacts, behaviour::Foot swing_next,
-                     bool double_support);
+  void ApplyContacts(const std::array<behaviour::FootContact, 2>& contacts);
   void Emit(std::vector<hal::JointCommand>& commands, bool safe);
 
   WholeBodyRobotSetup<Model> setup_;
@@ -191,6 +217,7 @@ class WholeBodyRobotController final : public RobotController {
   behaviour::WalkingReferences walk_refs_{};
   std::array<bool, 2> foot_in_contact_{true, true};
   int task_swing_[2] = {-1, -1};
+  int task_pelvis_ = -1;  // the pelvis orientation, walk mode only
   int contact_[2] = {-1, -1};
   int knee_joint_[2] = {-1, -1}, ankle_joint_[2] = {-1, -1};
   uint64_t walks_finished_ = 0, walks_refused_ = 0;

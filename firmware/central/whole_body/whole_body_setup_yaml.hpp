@@ -2,7 +2,8 @@
 // Host-side loading of the whole-body pipeline's configuration for the
 // default robot from its controller file (boards/default_robot/controller.yaml):
 // the `controller:` section (control/wbc/controller_config_yaml.hpp) and the
-// `joint_output:` section (control/output/joint_output_yaml.hpp).
+// `joint_output:` section (control/output/joint_output_yaml.hpp) and the optional
+// `actuator_feedforward:` section (WholeBodyRobotSetup::tau_per_qdd).
 #include <string>
 
 #include "boards/default_robot/generated/default_robot_model.hpp"

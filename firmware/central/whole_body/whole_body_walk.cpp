@@ -96,6 +96,7 @@ bool WholeBodyRobotController<Model>::StartWalk(const RobotInput& input) {
   }
   mode_ = BehaviourMode::kWalk;
   if (task_split_ >= 0) wbc_->SetTaskEnabled(task_split_, false);  // the step plan moves the weight
+  if (task_pelvis_ >= 0) wbc_->SetTaskEnabled(task_pelvis_, true);
   return true;
 }
 
@@ -108,6 +109,7 @@ void WholeBodyRobotController<Model>::EndWalk() {
     foot_in_contact_[static_cast<std::size_t>(s)] = true;
   }
   if (task_split_ >= 0) wbc_->SetTaskEnabled(task_split_, true);
+  if (task_pelvis_ >= 0) wbc_->SetTaskEnabled(task_pelvis_, false);
   setup_.support_fraction_left = 0.5;
   com_offset_.setZero();
   // Stand again over the feet where they are now.
@@ -115,16 +117,16 @@ void WholeBodyRobotController<Model>::EndWalk() {
 }
 
 template <class Model>
-void WholeBodyRobotController<Model>::ApplyContacts(const std::array<behaviour::FootContact, 2>& contacts,
-                                                    behaviour::Foot swing_next, bool double_support) {
+void WholeBodyRobotController<Model>::ApplyContacts(const std::array<behaviour::FootContact, 2>& contacts) {
   for (int s = 0; s < 2; ++s) {
     const behaviour::FootContact& c = contacts[static_cast<std::size_t>(s)];
     const bool swinging = c.mode == behaviour::ContactMode::kSwing;
-    // The WBC ramps a contact's force bounds itself (ramp_time): it is
-    // released as soon as the step machine starts unloading the trailing
-    // foot (its ramp reaches zero after the WBC's), and created at heel strike.
-    const bool unloading = double_support && s == behaviour::Index(swing_next) && c.ramp < 1.0;
-    if (contact_[s] >= 0) wbc_->SetContactActive(contact_[s], !swinging && !unloading);
+    // The step machine's ramp is the WBC contact's force-bound ramp
+    // (Hopkins IV-B): one ramp, so the foot the QP still loads is the foot
+    // the machine still counts as loaded; at 0 the contact takes off, and a
+    // landing foot's contact comes back with the machine's reloading ramp.
+    const double ramp = swinging ? 0.0 : std::clamp(c.ramp, 0.0, 1.0);
+    if (contact_[s] >= 0) wbc_->SetContactRamp(contact_[s], std::isfinite(ramp) ? ramp : 0.0);
     foot_in_contact_[static_cast<std::size_t>(s)] = !swinging;
   }
 }
@@ -161,6 +163,14 @@ void WholeBodyRobotController<Model>::SetWalkReferences(const RobotInput& input)
     w_dot.template tail<3>() = r.pelvis.w_dot;
     wbc_->SetFrameReference(task_torso_, r.pelvis.R, Eigen::Vector3d::Zero(), w, w_dot);
   }
+  if (task_pelvis_ >= 0) {
+    // The pelvis itself: the torso task alone lets the waist joints take up
+    // the pelvis's pitch and roll in single support (-0.3..+0.14 rad measured).
+    typename Wbc::Vector6 w = Wbc::Vector6::Zero(), w_dot = Wbc::Vector6::Zero();
+    w.template tail<3>() = r.pelvis.w;
+    w_dot.template tail<3>() = r.pelvis.w_dot;
+    wbc_->SetFrameReference(task_pelvis_, r.pelvis.R, Eigen::Vector3d::Zero(), w, w_dot);
+  }
   if (task_posture_ >= 0) {
     JointVector q_d;
     for (int k = 0; k < kNj; ++k) q_d(k) = setup_.posture_rad[static_cast<std::size_t>(k)];
@@ -178,7 +188,7 @@ void WholeBodyRobotController<Model>::SetWalkReferences(const RobotInput& input)
       wbc_->SetFrameReference(task_swing_[s], r.swing.R_W, r.swing.p_W, v, a);
     }
   }
-  ApplyContacts(r.contacts, r.swing_foot, r.phase == behaviour::StepPhase::kDoubleSupport);
+  ApplyContacts(r.contacts);
   if (r.phase == behaviour::StepPhase::kDone) {
     ++walks_finished_;
     EndWalk();
@@ -191,8 +201,7 @@ template bool DefaultRobotWholeBody::Walk(const WalkCommand&);
 template void DefaultRobotWholeBody::MeasureForWalk(const RobotInput&);
 template bool DefaultRobotWholeBody::StartWalk(const RobotInput&);
 template void DefaultRobotWholeBody::EndWalk();
-template void DefaultRobotWholeBody::ApplyContacts(const std::array<behaviour::FootContact, 2>&, behaviour::Foot,
-                                                   bool);
+template void DefaultRobotWholeBody::ApplyContacts(const std::array<behaviour::FootContact, 2>&);
 template void DefaultRobotWholeBody::SetWalkReferences(const RobotInput&);
 
 }  // namespace wbc::central

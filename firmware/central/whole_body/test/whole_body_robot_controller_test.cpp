@@ -319,6 +319,82 @@ TEST(WholeBodyRobotController, WalkTickDoesNotAllocate) {
   EXPECT_TRUE(AllFinite(commands));
 }
 
+TEST(WholeBodyRobotController, WalkDrivesTheContactRampsFromTheStepMachine) {
+  // One ramp per foot: the WBC's force-bound ramp is the step machine's
+  // (SetContactRamp), zero while the foot swings, through unloading,
+  // lift-off and the reloading after the heel strike. The machine runs
+  // after the WBC laid out this tick's contacts (its measurement needs the
+  // model update), so the QP uses the machine's ramp of the previous tick.
+  const auto setup = WalkSetup();
+  Controller controller(setup, IdentityOrder());
+  WalkCommand walk;
+  walk.steps = 2;
+  walk.distance = 0.1;
+  walk.start_after_s = 0.002;
+  walk.timing.transfer_duration_s = 0.2;
+  walk.timing.swing_duration_s = 0.2;
+  ASSERT_TRUE(controller.Walk(walk));
+  StandingInput in(setup);
+  std::vector<hal::JointCommand> commands(kNj);
+  int partial = 0, zero = 0;
+  bool walked = false;
+  std::array<double, 2> previous{1.0, 1.0};
+  for (int i = 0; i < 1600; ++i) {
+    controller.Compute(in.input, commands);
+    if (controller.Mode() != BehaviourMode::kWalk) {
+      if (walked) break;  // the walk ended
+      continue;
+    }
+    walked = true;
+    for (int s = 0; s < 2; ++s) {
+      const auto su = static_cast<size_t>(s);
+      const behaviour::FootContact& c = controller.WalkRefs().contacts[su];
+      const double expected = previous[su];
+      previous[su] = c.mode == behaviour::ContactMode::kSwing ? 0.0 : c.ramp;
+      ASSERT_DOUBLE_EQ(controller.LastOutputs().ramp[su], expected) << "tick " << i << " foot " << s;
+      if (expected > 0.0 && expected < 1.0) ++partial;
+      if (expected == 0.0) ++zero;
+    }
+  }
+  EXPECT_GT(partial, 50);  // the unloading and reloading ramps ran
+  EXPECT_GT(zero, 50);     // and a foot swung
+}
+
+TEST(WholeBodyRobotController, ActuatorFeedForwardAddsRotorInertiaTimesQdd) {
+  // The coefficients from the model's actuator data.
+  const auto c = ActuatorFeedForward<Model>(8.0, 1.0, 0.5);
+  const auto hip = static_cast<size_t>(JointIndex("l_hip_pitch"));
+  const auto waist = static_cast<size_t>(JointIndex("waist_pitch"));
+  const auto& jh = Model::kJoints[hip];
+  const auto& jw = Model::kJoints[waist];
+  ASSERT_GT(jh.spring_stiffness, 0.0);
+  ASSERT_EQ(jw.spring_stiffness, 0.0);
+  EXPECT_DOUBLE_EQ(c[hip], jh.rotor_inertia * jh.gear_ratio * jh.gear_ratio / 9.0);
+  EXPECT_DOUBLE_EQ(c[waist], 0.5 * jw.rotor_inertia * jw.gear_ratio * jw.gear_ratio);
+  // Sent: the ID torque plus c q̈ (the QP itself is the same with and without).
+  auto setup = StandSetup();
+  Controller plain(setup, IdentityOrder());
+  setup.tau_per_qdd = ActuatorFeedForward<Model>(0.0, 20.0, 20.0);
+  Controller compensated(setup, IdentityOrder());
+  StandingInput in(setup);
+  in.joints[hip].state.velocity_rad_per_s = 0.5f;  // something for the QP to accelerate
+  std::vector<hal::JointCommand> a(kNj), b(kNj);
+  int checked = 0;
+  for (int i = 0; i < 5; ++i) {
+    plain.Compute(in.input, a);
+    compensated.Compute(in.input, b);
+  }
+  const auto& qdd = compensated.LastOutputs().qdd;
+  for (int k = 0; k < kNj; ++k) {
+    const auto ku = static_cast<size_t>(k);
+    const double expected = a[ku].feedforward_torque_Nm + setup.tau_per_qdd[ku] * qdd(6 + k);
+    if (std::abs(expected) >= Model::kJoints[ku].torque_limit) continue;  // clamped by the output stage
+    EXPECT_NEAR(b[ku].feedforward_torque_Nm, expected, 1e-3 + 1e-5 * std::abs(expected)) << Model::kJoints[ku].name;
+    if (std::abs(setup.tau_per_qdd[ku] * qdd(6 + k)) > 0.01) ++checked;
+  }
+  EXPECT_GT(checked, 0);
+}
+
 TEST(WholeBodyRobotController, ComputeDoesNotAllocate) {
   const auto setup = StandSetup();
   Controller controller(setup, IdentityOrder());
