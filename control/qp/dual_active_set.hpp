@@ -180,13 +180,30 @@ auto Workspace<Cap>::Activity(const Problem<Cap>& p, int code) const -> Scalar {
 template <class Cap>
 void Workspace<Cap>::ComputeD(const Problem<Cap>& p, int code) {
   const auto J = J_.topLeftCorner(n_, n_);
+  // d = J' a. The rows of a whole-body QP are sparse (a contact row touches
+  // 3-12 of ~90 variables, a dynamics row ~20): with few nonzeros the sum of
+  // a_k times row k of J costs nnz n instead of the dense product's n^2. The
+  // row access is strided (~3x the cost per multiply-add of the dense
+  // product), hence the cut at a quarter.
+  const auto multiply = [&](const auto& a) {
+    Index nnz = 0;
+    for (Index k = 0; k < n_; ++k) nnz += (a(k) != Scalar(0)) ? 1 : 0;
+    if (4 * nnz > n_) {
+      d_.head(n_).noalias() = J.transpose() * a.transpose();
+      return;
+    }
+    d_.head(n_).setZero();
+    for (Index k = 0; k < n_; ++k) {
+      if (a(k) != Scalar(0)) d_.head(n_) += a(k) * J.row(k).transpose();
+    }
+  };
   if (code < 0) {
-    d_.head(n_).noalias() = J.transpose() * p.A_eq.row(-1 - code).head(n_).transpose();
+    multiply(p.A_eq.row(-1 - code).head(n_));
     return;
   }
   const Index k = code;
   if (k < 2 * mi_) {
-    d_.head(n_).noalias() = J.transpose() * p.C.row(k / 2).head(n_).transpose();
+    multiply(p.C.row(k / 2).head(n_));
   } else {
     d_.head(n_) = J.row((k - 2 * mi_) / 2).transpose();
   }

@@ -12,6 +12,7 @@
 // on fixed-size and runtime-sized storage alike and never allocate.
 #include <Eigen/Core>
 #include <Eigen/Householder>
+#include <algorithm>
 #include <cmath>
 
 namespace wbc::qp::internal {
@@ -113,16 +114,70 @@ void FoldRowIntoUpperFactor(MatrixU& U, VectorV& v, Eigen::Index n, VectorC* c_r
   }
 }
 
-/// Uinv = U^-1 for upper triangular U (n x n), column by column on the
-/// triangle only: n^3/6 multiply-adds, the same as one Cholesky.
+/// The same fold on U stored by rows: Ut = U' (column k of Ut is row k of U,
+/// contiguous, so the rotation of two rows is one vectorised Eigen kernel)
+/// with row_end(k) one past the last column where row k of U can be nonzero
+/// (0 for a row not yet touched). The rotation at k then stops at
+/// max(row_end(k), end of v's nonzeros): beyond it both rows are zero. A
+/// whole-body cost has a dense q̈ block and diagonal τ, ρ regularisation:
+/// its q̈ rows fold in O(nq̈^2) and each diagonal row in O(1) instead of
+/// O(n^2). Same rotations as FoldRowIntoUpperFactor, same U (to rounding of
+/// the vectorised kernel; the skipped operations are 0 = c 0 + s 0).
+/// temp: a vector of n entries (overwritten).
+template <class MatrixUt, class VectorEnd, class VectorV, class VectorC>
+void FoldRowIntoUpperFactorByRows(MatrixUt& Ut, VectorEnd& row_end, VectorV& v, Eigen::Index n,
+                                  VectorC& c_rhs, typename MatrixUt::Scalar beta, VectorV& temp) {
+  using Scalar = typename MatrixUt::Scalar;
+  using Index = Eigen::Index;
+  Index v_end = n;
+  while (v_end > 0 && v(v_end - 1) == Scalar(0)) --v_end;
+  for (Index k = 0; k < v_end; ++k) {
+    const Scalar b = v(k);
+    if (b == Scalar(0)) continue;
+    const Scalar a = Ut(k, k);
+    const Scalar h = std::hypot(a, b);
+    const Scalar c = a / h;
+    const Scalar s = b / h;
+    Ut(k, k) = h;
+    v(k) = Scalar(0);
+    const Scalar c0 = c_rhs(k);
+    c_rhs(k) = c * c0 + s * beta;
+    beta = -s * c0 + c * beta;
+    const Index end = std::max<Index>(static_cast<Index>(row_end(k)), v_end);
+    if (end > k + 1) {
+      // Three whole-segment expressions (vectorised) through temp, not a
+      // loop over pairs (Eigen's apply_rotation_in_the_plane took its scalar
+      // path here: 3x the instructions).
+      const Index len = end - k - 1;
+      auto u_row = Ut.col(k).segment(k + 1, len);
+      auto v_part = v.segment(k + 1, len);
+      auto t = temp.head(len);
+      t = c * u_row + s * v_part;
+      v_part = c * v_part - s * u_row;
+      u_row = t;
+    }
+    row_end(k) = static_cast<typename VectorEnd::Scalar>(std::max<Index>(end, k + 1));
+    v_end = std::max(v_end, end);
+  }
+}
+
+/// Uinv = U^-1 for upper triangular U (n x n), column by column: column j
+/// solves U x = e_j by back substitution in column form (x_k /= U_kk, then
+/// x_0..k-1 -= x_k U_0..k-1,k), skipping every k with x_k == 0. At most
+/// n^3/6 multiply-adds; a U with zero blocks (a whole-body cost whose τ and ρ
+/// parts are diagonal) costs only its dense blocks'.
 template <class MatrixU, class MatrixOut>
 void InvertUpperTriangular(const MatrixU& U, MatrixOut& U_inv, Eigen::Index n) {
   using Scalar = typename MatrixU::Scalar;
   U_inv.topLeftCorner(n, n).setZero();
   for (Eigen::Index j = 0; j < n; ++j) {
-    auto column = U_inv.col(j).head(j + 1);
-    column(j) = Scalar(1);
-    U.topLeftCorner(j + 1, j + 1).template triangularView<Eigen::Upper>().solveInPlace(column);
+    auto x = U_inv.col(j);
+    x(j) = Scalar(1);
+    for (Eigen::Index k = j; k >= 0; --k) {
+      if (x(k) == Scalar(0)) continue;
+      x(k) /= U(k, k);
+      if (k > 0) x.head(k) -= x(k) * U.col(k).head(k);
+    }
   }
 }
 

@@ -135,6 +135,26 @@ struct Problem {
     cost_form = CostForm::kHessian;
   }
 
+  /// Reset for a caller that rebuilds its problem every tick: zeroes only the
+  /// first eq_rows rows of A_eq and ineq_rows rows of C, the rows it has
+  /// written since the last Reset (the rows beyond them must still be zero),
+  /// and leaves H and R alone: the cost starts with BeginLeastSquaresCost.
+  /// Reset rewrites all of the storage (~350 KB for a whole-body QP) instead.
+  void ResetWrittenRows(int vars, int eq_rows, int ineq_rows) {
+    num_vars = vars;
+    num_eq = 0;
+    num_ineq = 0;
+    factor_rhs.setZero();
+    g.setZero();
+    A_eq.topRows(eq_rows).setZero();
+    b_eq.setZero();
+    C.topRows(ineq_rows).setZero();
+    c_lower.setConstant(-kInfinity);
+    c_upper.setConstant(kInfinity);
+    x_lower.setConstant(-kInfinity);
+    x_upper.setConstant(kInfinity);
+  }
+
   static constexpr Scalar kInfinity = std::numeric_limits<Scalar>::infinity();
 
   int num_vars = 0;

@@ -93,6 +93,8 @@ void WholeBodyController<Model, kMaxContactsT>::KeepLevelOptimum(int level) {
       }
     }
   }
+  eq_rows_written_ = std::max(eq_rows_written_, problem_.num_eq);
+  ineq_rows_written_ = std::max(ineq_rows_written_, problem_.num_ineq);
 }
 
 }  // namespace wbc::whole_body

@@ -50,7 +50,7 @@ template <class Model, int kMaxContactsT>
 void WholeBodyController<Model, kMaxContactsT>::BuildConstraints() {
   const int n = nx_;
   const int nrho = ctx_.num_rho;
-  problem_.Reset(n, 0, 0);
+  problem_.ResetWrittenRows(n, eq_rows_written_, ineq_rows_written_);
   int eq = 0, ineq = 0;
   const int rho_x = Reduced() ? kNv : kNv + kNj;  // first ρ column in X
   auto& A = problem_.A_eq;
@@ -135,11 +135,13 @@ void WholeBodyController<Model, kMaxContactsT>::BuildConstraints() {
   }
   problem_.num_eq = eq;
   problem_.num_ineq = ineq;
+  eq_rows_written_ = std::max(eq_rows_written_, eq);
+  ineq_rows_written_ = std::max(ineq_rows_written_, ineq);
 }
 
 template <class Model, int kMaxContactsT>
 void WholeBodyController<Model, kMaxContactsT>::BuildCost(int level) {
-  qp::BeginLeastSquaresCost(problem_);
+  qp::BeginLeastSquaresCost(problem_, cost_rows_);
   for (int pass = 0; pass < 2; ++pass) {
     for (int i = 0; i < config_.num_tasks; ++i) {
       const TaskConfig& t = config_.tasks[static_cast<std::size_t>(i)];
@@ -149,7 +151,7 @@ void WholeBodyController<Model, kMaxContactsT>::BuildCost(int level) {
       if (level >= 0 && !reg && t.level != level) continue;
       const int r = TaskRowsX(i);
       if (r > 0) {
-        qp::AddLeastSquaresTask(problem_, rows_x_.topLeftCorner(r, nx_), b_x_.head(r), t.weight, fold_scratch_);
+        qp::AddLeastSquaresTask(problem_, rows_x_.topLeftCorner(r, nx_), b_x_.head(r), t.weight, cost_rows_);
       }
     }
   }
@@ -161,8 +163,9 @@ void WholeBodyController<Model, kMaxContactsT>::BuildCost(int level) {
     rows_x_.topLeftCorner(6, kNv) = f.J;
     b_x_.head(6) = -f.bias;
     qp::AddLeastSquaresTask(problem_, rows_x_.topLeftCorner(6, nx_), b_x_.head(6),
-                            config_.contacts[cu].no_acceleration_weight, fold_scratch_);
+                            config_.contacts[cu].no_acceleration_weight, cost_rows_);
   }
+  qp::EndLeastSquaresCost(problem_, cost_rows_);
 }
 
 }  // namespace wbc::whole_body

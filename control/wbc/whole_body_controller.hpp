@@ -357,6 +357,10 @@ class WholeBodyController {
   int nx_ = 0;
   int layout_signature_ = -1;
   int hierarchy_rows_used_ = 0;
+  // Rows of A_eq and C written since construction: the per-tick reset
+  // zeroes only these (the rest were never written and are still zero).
+  int eq_rows_written_ = 0;
+  int ineq_rows_written_ = 0;
 
   model::Data<Model, double> data_;
   ModelTerms<Model, kSlots> terms_;
@@ -366,7 +370,7 @@ class WholeBodyController {
   std::array<Eigen::Matrix<double, 6, kMaxContactVars>, kMaxContacts> W_world_{};
   RowMatrix rows_z_, rows_x_;
   RowVector b_z_, b_x_;
-  typename Cap::VectorN fold_scratch_;
+  qp::LeastSquaresRows<Cap> cost_rows_;  // the cost folded by rows (least_squares_cost.hpp)
 
   qp::Options<double> qp_options_;
   qp::Problem<Cap> problem_;

@@ -1,7 +1,9 @@
 // Properties of the solver beyond one answer: the fixed-capacity and the
 // runtime-capacity variants are the same code and agree; solves are
 // bit-for-bit repeatable; warm starts save steps on perturbed problems; the
-// least-squares cost form keeps the digits of weights down to 1e-13.
+// least-squares cost form keeps the digits of weights down to 1e-13; the fast
+// paths of a whole-body tick (the cost folded by rows, the zero-skipping
+// triangular inverse, the sparse-row products) give the plain paths' answers.
 #include <gtest/gtest.h>
 
 #include <Eigen/QR>
@@ -186,6 +188,147 @@ TEST(SolverProperties, LeastSquaresFormKeepsTinyWeightTasks) {
     RecordProperty("hessian_form_error", std::to_string(hessian_error));
   }
   RecordProperty("factor_form_error", std::to_string(ls_error));
+}
+
+
+// The by-rows fold (least_squares_cost.hpp, LeastSquaresRows) skips the
+// columns where both rows are zero and rotates contiguous rows; it must give
+// the row-by-row fold's factor. Rows of whole-body shape: a dense block over
+// the first columns, sparse rows, diagonal regularisation, zero rows.
+TEST(SolverProperties, FoldByRowsEqualsTheRowByRowFold) {
+  constexpr int n = 60, me = 12, mi = 40;
+  using Cap = DynCap;
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  for (int trial = 0; trial < 5; ++trial) {
+    Bundle<Cap> by_row(n, me, mi), by_rows(n, me, mi);
+    testing::RandomShape shape;
+    shape.num_vars = n;
+    shape.num_eq = me;
+    shape.num_ineq = mi;
+    testing::FillFeasible(shape, rng, by_row.problem);
+    CopyProblem(by_row.problem, by_rows.problem);
+    BeginLeastSquaresCost(by_row.problem);
+    LeastSquaresRows<Cap> rows(n);
+    BeginLeastSquaresCost(by_rows.problem, rows);
+    Cap::VectorN scratch = Cap::VectorN::Zero(n);
+    const auto add = [&](const Eigen::MatrixXd& A, const Eigen::VectorXd& b, double w) {
+      AddLeastSquaresTask(by_row.problem, A, b, w, scratch);
+      AddLeastSquaresTask(by_rows.problem, A, b, w, rows);
+    };
+    Eigen::MatrixXd dense_block = Eigen::MatrixXd::Zero(25, n);  // over the first 20 columns
+    for (int i = 0; i < 25; ++i)
+      for (int j = 0; j < 20; ++j) dense_block(i, j) = normal(rng);
+    Eigen::MatrixXd sparse = Eigen::MatrixXd::Zero(15, n);
+    for (int i = 0; i < 15; ++i)
+      for (int j = 0; j < n; ++j)
+        if (uniform(rng) < 0.2) sparse(i, j) = normal(rng);
+    Eigen::MatrixXd full(5, n);
+    for (int i = 0; i < 5; ++i)
+      for (int j = 0; j < n; ++j) full(i, j) = normal(rng);
+    Eigen::VectorXd b25(25), b15(15), b5(5);
+    for (int i = 0; i < 25; ++i) b25(i) = normal(rng);
+    for (int i = 0; i < 15; ++i) b15(i) = (i % 3 == 0) ? 0.0 : normal(rng);
+    for (int i = 0; i < 5; ++i) b5(i) = normal(rng);
+    add(dense_block, b25, 1.0);
+    add(Eigen::MatrixXd::Zero(2, n), Eigen::VectorXd::Zero(2), 1.0);
+    add(Eigen::MatrixXd::Identity(n, n), Eigen::VectorXd::Zero(n), 1e-6);
+    add(sparse, b15, 0.1);
+    if (trial % 2 == 1) add(full, b5, 1e-3);
+    EndLeastSquaresCost(by_rows.problem, rows);
+
+    const auto R_row = by_row.problem.R.topLeftCorner(n, n).triangularView<Eigen::Upper>().toDenseMatrix();
+    const auto R_rows = by_rows.problem.R.topLeftCorner(n, n).triangularView<Eigen::Upper>().toDenseMatrix();
+    const double scale = R_row.cwiseAbs().maxCoeff();
+    EXPECT_LE((R_row - R_rows).cwiseAbs().maxCoeff(), 1e-12 * scale) << "trial " << trial;
+    EXPECT_LE((by_row.problem.factor_rhs.head(n) - by_rows.problem.factor_rhs.head(n)).cwiseAbs().maxCoeff(),
+              1e-12 * std::max(1.0, by_row.problem.factor_rhs.head(n).cwiseAbs().maxCoeff()));
+    EXPECT_LE((by_row.problem.g.head(n) - by_rows.problem.g.head(n)).cwiseAbs().maxCoeff(),
+              1e-12 * std::max(1.0, by_row.problem.g.head(n).cwiseAbs().maxCoeff()));
+
+    Options<double> options;
+    ASSERT_EQ(by_row.workspace.Solve(by_row.problem, options, by_row.solution), Status::kOptimal);
+    ASSERT_EQ(by_rows.workspace.Solve(by_rows.problem, options, by_rows.solution), Status::kOptimal);
+    EXPECT_EQ(by_row.solution.num_active, by_rows.solution.num_active);
+    EXPECT_LE((by_row.solution.x.head(n) - by_rows.solution.x.head(n)).cwiseAbs().maxCoeff(),
+              1e-9 * std::max(1.0, by_row.solution.x.head(n).cwiseAbs().maxCoeff()));
+  }
+}
+
+// The inverse of the cost factor skips the zeros of a block-structured U (a
+// whole-body cost's diagonal τ, ρ parts); it must equal the dense solve.
+TEST(SolverProperties, TriangularInverseEqualsTheDenseSolve) {
+  constexpr int n = 50;
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  Eigen::MatrixXd U = Eigen::MatrixXd::Zero(n, n);
+  for (int j = 0; j < n; ++j) {
+    U(j, j) = 1.0 + uniform(rng);
+    for (int i = 0; i < j; ++i) {
+      if ((i < 20 && j < 20) || uniform(rng) < 0.05) U(i, j) = 0.3 * normal(rng);
+    }
+  }
+  Eigen::MatrixXd U_inv(n, n);
+  internal::InvertUpperTriangular(U, U_inv, n);
+  const Eigen::MatrixXd reference = U.triangularView<Eigen::Upper>().solve(Eigen::MatrixXd::Identity(n, n));
+  EXPECT_LE((U_inv - reference).cwiseAbs().maxCoeff(), 1e-12 * reference.cwiseAbs().maxCoeff());
+  EXPECT_LE((U * U_inv - Eigen::MatrixXd::Identity(n, n)).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_EQ(U_inv.triangularView<Eigen::StrictlyLower>().toDenseMatrix().cwiseAbs().maxCoeff(), 0.0);
+}
+
+// Rows with a few nonzeros take ComputeD's sparse product (d = sum a_k J_k,:
+// over the nonzero a_k) instead of the dense J'a: the answers must pass the
+// independent KKT check and satisfy the equalities.
+TEST(SolverProperties, SparseConstraintRowsMeetKkt) {
+  constexpr int n = 80, me = 20, mi = 60;
+  using Cap = DynCap;
+  std::mt19937_64 rng(17);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  for (int trial = 0; trial < 10; ++trial) {
+    Bundle<Cap> b(n, me, mi);
+    testing::RandomShape shape;
+    shape.num_vars = n;
+    shape.num_eq = me;
+    shape.num_ineq = mi;
+    testing::FillFeasible(shape, rng, b.problem);
+    // 2-10 entries kept per row; the right-hand sides rebuilt around a point
+    // x0 inside the bounds, so the problem stays feasible.
+    Eigen::VectorXd x0(n);
+    for (int j = 0; j < n; ++j) x0(j) = 0.1 * normal(rng);
+    b.problem.x_lower.head(n).setConstant(-10.0);
+    b.problem.x_upper.head(n).setConstant(10.0);
+    int sparse_rows = 0;
+    const auto sparsify = [&](auto&& row) {
+      const double keep = 2.0 + uniform(rng) * 8.0;
+      int nnz = 0;
+      for (int j = 0; j < n; ++j) {
+        if (uniform(rng) * n > keep) row(j) = 0.0;
+        nnz += row(j) != 0.0 ? 1 : 0;
+      }
+      sparse_rows += (4 * nnz <= n) ? 1 : 0;
+    };
+    for (int i = 0; i < me; ++i) {
+      sparsify(b.problem.A_eq.row(i));
+      b.problem.b_eq(i) = b.problem.A_eq.row(i).head(n).dot(x0);
+    }
+    for (int i = 0; i < mi; ++i) {
+      sparsify(b.problem.C.row(i));
+      const double a = b.problem.C.row(i).head(n).dot(x0);
+      b.problem.c_lower(i) = a - 0.05 - uniform(rng);
+      b.problem.c_upper(i) = (uniform(rng) < 0.5) ? a + 0.05 : Problem<Cap>::kInfinity;
+    }
+    EXPECT_EQ(sparse_rows, me + mi);
+    Options<double> options;
+    ASSERT_EQ(b.workspace.Solve(b.problem, options, b.solution), Status::kOptimal) << "trial " << trial;
+    Cap::VectorN w1 = Cap::VectorN::Zero(n), w2 = Cap::VectorN::Zero(n);
+    EXPECT_LT(ComputeKktResiduals(b.problem, b.solution, w1, w2, options.infinity).Max(), 1e-8) << "trial " << trial;
+    for (int j = 0; j < me; ++j) {
+      EXPECT_NEAR(b.problem.A_eq.row(j).head(n).dot(b.solution.x.head(n)), b.problem.b_eq(j), 1e-8);
+    }
+  }
 }
 
 }  // namespace
