@@ -36,7 +36,8 @@ if(WBC_HOST_TOOLS AND WBC_BUILD_TESTS)
   if(WBC_CLANGXX)
     set(fuzzer "${WBC_TEST_OUTPUT_DIR}/protocol_decode_fuzzer")
     set(fuzz_sources "${CMAKE_CURRENT_SOURCE_DIR}/fuzz/decode_fuzzer.cpp" "${CMAKE_CURRENT_SOURCE_DIR}/joint_codec.cpp"
-                     "${CMAKE_CURRENT_SOURCE_DIR}/mit_codec.cpp")
+                     "${CMAKE_CURRENT_SOURCE_DIR}/mit_codec.cpp"
+                     "${CMAKE_CURRENT_SOURCE_DIR}/sensor_codec.cpp" "${CMAKE_CURRENT_SOURCE_DIR}/sensor_receiver.cpp")
     file(GLOB fuzz_headers "${CMAKE_CURRENT_SOURCE_DIR}/*.hpp" "${PROJECT_SOURCE_DIR}/hal/*.hpp")
     add_custom_command(OUTPUT "${fuzzer}"
       COMMAND "${CMAKE_COMMAND}" -E make_directory "${WBC_TEST_OUTPUT_DIR}"

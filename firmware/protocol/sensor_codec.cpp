@@ -36,7 +36,10 @@ float GetF32(const uint8_t* p) {
   return value;
 }
 
-uint8_t SensorFrameCrc(const hal::CanFrame& frame, uint8_t length) {
+}  // namespace
+
+uint8_t SensorFrameCrc(const hal::CanFrame& frame) {
+  const uint8_t length = frame.length == 0 ? uint8_t{1} : frame.length;
   const uint32_t tagged_id = frame.id | (frame.extended_id ? 0x80000000u : 0u);
   const uint8_t id_bytes[4] = {static_cast<uint8_t>(tagged_id >> 24), static_cast<uint8_t>(tagged_id >> 16),
                                static_cast<uint8_t>(tagged_id >> 8), static_cast<uint8_t>(tagged_id)};
@@ -44,6 +47,8 @@ uint8_t SensorFrameCrc(const hal::CanFrame& frame, uint8_t length) {
   crc = Crc8Update(crc, frame.data, static_cast<size_t>(length - 1u));
   return Crc8Finish(crc);
 }
+
+namespace {
 
 void PrepareFrame(uint32_t can_id, uint8_t length, uint8_t type, uint8_t counter, uint64_t timestamp_ns,
                   hal::CanFrame& frame) {
@@ -60,12 +65,19 @@ void PrepareFrame(uint32_t can_id, uint8_t length, uint8_t type, uint8_t counter
   PutU32(frame.data + kTimestampByte + 4, static_cast<uint32_t>(timestamp_ns >> 32));
 }
 
-SensorDecodeResult CheckFrame(const hal::CanFrame& frame, uint32_t expected_id, uint8_t length, uint8_t type) {
+// `padding`: the first byte after the values; padding and the reserved byte
+// must be 0 (so a frame re-encodes to itself, and a layout from another
+// version of the protocol is refused instead of half read).
+SensorDecodeResult CheckFrame(const hal::CanFrame& frame, uint32_t expected_id, uint8_t length, uint8_t type,
+                              uint8_t padding) {
   if (frame.id != expected_id) return SensorDecodeResult::kWrongId;
   if (!frame.fd || frame.extended_id || frame.remote) return SensorDecodeResult::kWrongFormat;
   if (frame.length != length) return SensorDecodeResult::kWrongLength;
-  if (SensorFrameCrc(frame, length) != frame.data[length - 1]) return SensorDecodeResult::kBadChecksum;
+  if (SensorFrameCrc(frame) != frame.data[length - 1]) return SensorDecodeResult::kBadChecksum;
   if ((frame.data[0] >> 4) != type || frame.data[1] != 0) return SensorDecodeResult::kWrongFormat;
+  for (uint8_t i = padding; i + 1 < length; ++i) {
+    if (frame.data[i] != 0) return SensorDecodeResult::kWrongFormat;
+  }
   return SensorDecodeResult::kOk;
 }
 
@@ -109,7 +121,7 @@ void EncodeImuFrame(const hal::ImuSample& sample, uint8_t counter, uint32_t can_
   for (int i = 0; i < 3; ++i, p += 4) PutF32(p, sample.angular_velocity_I_rad_per_s[i]);
   for (int i = 0; i < 3; ++i, p += 4) PutF32(p, sample.specific_force_I_m_per_s2[i]);
   for (int i = 0; i < 4; ++i, p += 4) PutF32(p, sample.orientation_WI_xyzw[i]);
-  frame.data[kImuFrameBytes - 1] = SensorFrameCrc(frame, kImuFrameBytes);
+  frame.data[kImuFrameBytes - 1] = SensorFrameCrc(frame);
 }
 
 void EncodeWrenchFrame(const hal::WrenchSample& sample, uint8_t counter, uint32_t can_id, hal::CanFrame& frame) {
@@ -117,12 +129,12 @@ void EncodeWrenchFrame(const hal::WrenchSample& sample, uint8_t counter, uint32_
   uint8_t* p = frame.data + kFirstValueByte;
   for (int i = 0; i < 3; ++i, p += 4) PutF32(p, sample.torque_S_Nm[i]);
   for (int i = 0; i < 3; ++i, p += 4) PutF32(p, sample.force_S_N[i]);
-  frame.data[kWrenchFrameBytes - 1] = SensorFrameCrc(frame, kWrenchFrameBytes);
+  frame.data[kWrenchFrameBytes - 1] = SensorFrameCrc(frame);
 }
 
 SensorDecodeResult DecodeImuFrame(const hal::CanFrame& frame, uint32_t expected_id, const ImuLimits& limits,
                                   hal::ImuSample& sample, uint8_t& counter) {
-  const SensorDecodeResult check = CheckFrame(frame, expected_id, kImuFrameBytes, kImuFrameType);
+  const SensorDecodeResult check = CheckFrame(frame, expected_id, kImuFrameBytes, kImuFrameType, kFirstValueByte + 40);
   if (check != SensorDecodeResult::kOk) return check;
   hal::ImuSample s;
   const uint8_t* p = frame.data + kFirstValueByte;
@@ -150,7 +162,7 @@ SensorDecodeResult DecodeImuFrame(const hal::CanFrame& frame, uint32_t expected_
 
 SensorDecodeResult DecodeWrenchFrame(const hal::CanFrame& frame, uint32_t expected_id, const WrenchLimits& limits,
                                      hal::WrenchSample& sample, uint8_t& counter) {
-  const SensorDecodeResult check = CheckFrame(frame, expected_id, kWrenchFrameBytes, kWrenchFrameType);
+  const SensorDecodeResult check = CheckFrame(frame, expected_id, kWrenchFrameBytes, kWrenchFrameType, kFirstValueByte + 24);
   if (check != SensorDecodeResult::kOk) return check;
   hal::WrenchSample s;
   const uint8_t* p = frame.data + kFirstValueByte;

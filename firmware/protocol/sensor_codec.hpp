@@ -37,7 +37,7 @@ inline constexpr uint8_t kWrenchFrameType = 2;
 enum class SensorDecodeResult : uint8_t {
   kOk,
   kWrongId,          ///< not the identifier this receiver expects
-  kWrongFormat,      ///< not FD, extended id, remote, wrong frame type or reserved byte
+  kWrongFormat,      ///< not FD, extended id, remote, wrong frame type, reserved byte or padding not 0
   kWrongLength,
   kBadChecksum,
   kNonFinite,        ///< a NaN or infinite value
@@ -59,6 +59,10 @@ struct WrenchLimits {
   float force_range_N = 4000.0f;   ///< |F_i| <= this, each axis
   float torque_range_Nm = 300.0f;  ///< |tau_i| <= this, each axis
 };
+
+/// The CRC a sensor frame carries in its last byte: over the identifier
+/// (4 bytes, big-endian, bit 31 for extended ids) and bytes 0..length-2.
+uint8_t SensorFrameCrc(const hal::CanFrame& frame);
 
 /// Fills `frame` (id, FD + BRS, 64 bytes). The sample's valid flag is not sent.
 void EncodeImuFrame(const hal::ImuSample& sample, uint8_t counter, uint32_t can_id, hal::CanFrame& frame);

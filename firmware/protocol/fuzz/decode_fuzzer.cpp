@@ -6,7 +6,10 @@
 //   - a frame that decodes gives finite values inside the table's ranges;
 //   - re-encoding a decoded frame and decoding again gives the same values
 //     (decode is a left inverse of encode on everything decode accepts);
-//   - the MIT decoders never produce values outside the joint's ranges.
+//   - the MIT decoders never produce values outside the joint's ranges;
+//   - a sensor frame (IMU, F/T) that decodes is finite and within the
+//     limits, re-encodes to the same bytes, and the receiver accepts nothing
+//     the decoder refuses.
 // Built with clang++ -fsanitize=fuzzer,address,undefined (CMakeLists.txt);
 // the test suite runs it for a bounded number of inputs, docs/readme-hal.md
 // says how to run it for longer.
@@ -16,6 +19,8 @@
 
 #include "firmware/protocol/joint_codec.hpp"
 #include "firmware/protocol/mit_codec.hpp"
+#include "firmware/protocol/sensor_codec.hpp"
+#include "firmware/protocol/sensor_receiver.hpp"
 
 namespace {
 
@@ -83,6 +88,39 @@ void CheckMit(const hal::CanFrame& frame) {
   }
 }
 
+void CheckSensors(const hal::CanFrame& frame) {
+  const protocol::ImuLimits il;
+  hal::ImuSample imu;
+  uint8_t counter = 0;
+  const protocol::SensorDecodeResult ri = protocol::DecodeImuFrame(frame, frame.id, il, imu, counter);
+  protocol::BusImu receiver;
+  receiver.Configure(frame.id, il, 1000000);
+  const protocol::SensorDecodeResult offered = receiver.Offer(frame, ri == protocol::SensorDecodeResult::kOk ? imu.timestamp_ns : 0);
+  Require(ri == protocol::SensorDecodeResult::kOk || offered != protocol::SensorDecodeResult::kOk);
+  if (ri == protocol::SensorDecodeResult::kOk) {
+    for (int i = 0; i < 3; ++i) {
+      Require(__builtin_isfinite(imu.angular_velocity_I_rad_per_s[i]) &&
+              __builtin_fabsf(imu.angular_velocity_I_rad_per_s[i]) <= il.gyro_range_rad_per_s);
+      Require(__builtin_isfinite(imu.specific_force_I_m_per_s2[i]) &&
+              __builtin_fabsf(imu.specific_force_I_m_per_s2[i]) <= il.accel_range_m_per_s2);
+    }
+    hal::CanFrame again;
+    protocol::EncodeImuFrame(imu, counter, frame.id, again);
+    Require(std::memcmp(again.data, frame.data, frame.length) == 0);
+  }
+  const protocol::WrenchLimits wl;
+  hal::WrenchSample w;
+  if (protocol::DecodeWrenchFrame(frame, frame.id, wl, w, counter) == protocol::SensorDecodeResult::kOk) {
+    for (int i = 0; i < 3; ++i) {
+      Require(__builtin_isfinite(w.force_S_N[i]) && __builtin_fabsf(w.force_S_N[i]) <= wl.force_range_N);
+      Require(__builtin_isfinite(w.torque_S_Nm[i]) && __builtin_fabsf(w.torque_S_Nm[i]) <= wl.torque_range_Nm);
+    }
+    hal::CanFrame again;
+    protocol::EncodeWrenchFrame(w, counter, frame.id, again);
+    Require(std::memcmp(again.data, frame.data, frame.length) == 0);
+  }
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
@@ -103,6 +141,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   CheckCommand(frame);
   CheckState(frame);
   CheckMit(frame);
+  // Sensor frames: a valid CRC for half of the FD inputs of their lengths.
+  if ((data[0] & 0x20u) != 0 && frame.length > 0) frame.data[frame.length - 1] = wbc::protocol::SensorFrameCrc(frame);
+  CheckSensors(frame);
   wbc::protocol::SequenceChecker checker(3);
   for (size_t i = 4; i < size; ++i) (void)checker.Check(data[i]);
   return 0;

@@ -126,6 +126,19 @@ TEST(SensorCodec, StructuralFaultsAreRefusedWithoutTouchingTheOutput) {
   f = good;
   f.length = 48;
   EXPECT_EQ(decode(f), SensorDecodeResult::kWrongLength);
+  // Reserved byte or padding not 0 (with a valid CRC): another layout, refused.
+  f = good;
+  f.data[1] = 1;
+  f.data[kImuFrameBytes - 1] = SensorFrameCrc(f);
+  EXPECT_EQ(decode(f), SensorDecodeResult::kWrongFormat);
+  f = good;
+  f.data[55] = 0x80;
+  f.data[kImuFrameBytes - 1] = SensorFrameCrc(f);
+  EXPECT_EQ(decode(f), SensorDecodeResult::kWrongFormat);
+  f = good;
+  f.data[0] = static_cast<uint8_t>((f.data[0] & 0x0Fu) | 0x20u);  // type 2 (F/T) in a 64-byte frame
+  f.data[kImuFrameBytes - 1] = SensorFrameCrc(f);
+  EXPECT_EQ(decode(f), SensorDecodeResult::kWrongFormat);
   // A wrench frame on the IMU's identifier: wrong length before anything else.
   EncodeWrenchFrame(WrenchAt(1000), 1, kImuId, f);
   EXPECT_EQ(decode(f), SensorDecodeResult::kWrongLength);
