@@ -36,7 +36,7 @@ if(WBC_BUILD_TESTS)
   add_test(NAME central_runs_on_virtual_robot COMMAND wbc-central --cycles 200 --no-mlock)
   set_tests_properties(central_runs_on_virtual_robot PROPERTIES LABELS "unit" TIMEOUT 120
                        PASS_REGULAR_EXPRESSION "joints fresh 6 of 6")
-  if(WBC_HOST_TOOLS)
+  if(WBC_HOST_TOOLS AND NOT WBC_SANITIZED_BUILD)  # end-to-end CLI runs: host preset only (WbcPlatform.cmake)
     # The whole-body pipeline from the default robot's files on the virtual
     # robot (its joints are independent plants, not a standing humanoid: this
     # checks the start-up/config path and the cycle with the sensor boards).
@@ -46,6 +46,8 @@ if(WBC_BUILD_TESTS)
                      --controller-config ${PROJECT_SOURCE_DIR}/boards/default_robot/controller.yaml)
     set_tests_properties(central_whole_body_on_virtual_robot PROPERTIES LABELS "unit" TIMEOUT 120
                          PASS_REGULAR_EXPRESSION "IMU over CAN.*joints fresh 30 of 30.*sensor frames accepted [1-9][0-9]+, rejected 0; IMU valid")
+  endif()
+  if(WBC_HOST_TOOLS)
     # Without CAN sockets (this machine, CI) the SocketCAN path refuses with the bus's name.
     add_test(NAME central_socketcan_refuses_missing_interface
              COMMAND wbc-central --cycles 1 --no-mlock --bus socketcan --config ${PROJECT_SOURCE_DIR}/boards/default_robot/robot.yaml)
