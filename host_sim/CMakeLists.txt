@@ -72,6 +72,13 @@ if(WBC_BUILD_TESTS)
                      --out ${CMAKE_BINARY_DIR}/sim_cli_push_single)
     set_tests_properties(sim_cli_push_recovery_single_support PROPERTIES LABELS "unit" TIMEOUT 300
                          PASS_REGULAR_EXPRESSION "stood: did not fall")
+    # Issue 8's pace with the default configuration: 6 x 0.3 m at 1.0 s/step
+    # (walk_fast_1s, 10 s simulated); all six heel strikes, the walk finished,
+    # no fall (docs/balance-walking.md: 5 of 5 seeds).
+    add_test(NAME sim_cli_walk_fast_1s
+             COMMAND wbc-sim --scenario walk_fast_1s --no-capture --out ${CMAKE_BINARY_DIR}/sim_cli_walk_fast_1s)
+    set_tests_properties(sim_cli_walk_fast_1s PROPERTIES LABELS "unit" TIMEOUT 300
+                         PASS_REGULAR_EXPRESSION "walks_finished: 1\n.*\n.*\n.*walk_heel_strikes: 6\n(.*\n)*.*stood: did not fall")
   endif()
 endif()
 

@@ -114,6 +114,7 @@ void StepStateMachine::Tick(const StepMachineInput& in, StepMachineOutput& out) 
                 : lateness > config_.on_time_tolerance_s ? kHeelStrikeLate
                                                          : kHeelStrikeOnTime;
       mode_[sw] = ContactMode::kFull;
+      if (config_.full_ramp_force_N > 0.0) ramp_[sw].StartAt(force / config_.full_ramp_force_N);
       ramp_[sw].RampTo(1.0, config_.contact_ramp_s);
       ++step_;
       EnterDoubleSupport(events);

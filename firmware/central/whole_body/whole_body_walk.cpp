@@ -90,6 +90,9 @@ bool WholeBodyRobotController<Model>::StartWalk(const RobotInput& input) {
   // The contact modes of toe-off need toe contact points the controller's
   // contacts do not have: the feet stay flat.
   config.machine.enable_toe_off = false;
+  // StepMachineConfig::full_ramp_force_N (a landing ramp starting at the
+  // measured load) stays off: measured, it did not lower the CoP tracking
+  // error at touchdowns (docs/balance-walking.md).
   if (!built || walking_->Start(plan, walk_measured_, config) != behaviour::WalkingStatus::kOk) {
     ++walks_refused_;
     return false;
