@@ -140,5 +140,32 @@ TEST(SimWholeBody, BadControllerFileNamesTheFile) {
   }
 }
 
+TEST(SimWholeBody, BadActuatorFeedForwardIsRefusedWithItsKey) {
+  // The default controller file with its actuator_feedforward: line replaced.
+  std::ifstream in(kRobotDir + "controller.yaml");
+  std::stringstream text;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("actuator_feedforward:", 0) != 0) text << line << "\n";
+  }
+  const std::pair<const char*, const char*> cases[] = {
+      {"actuator_feedforward: {force_loop_kp: -1}\n", "actuator_feedforward.force_loop_kp"},
+      {"actuator_feedforward: {series_elastic: .nan}\n", "actuator_feedforward.series_elastic"},
+      {"actuator_feedforward: {rotor: 1}\n", "actuator_feedforward.rotor: unknown key"},
+      {"actuator_feedforward: {rigid: fast}\n", "actuator_feedforward.rigid: expected a number"},
+  };
+  for (const auto& [section, key] : cases) {
+    const std::string path = ::testing::TempDir() + "/bad_feedforward.yaml";
+    std::ofstream(path) << text.str() << section;
+    SimulationOptions options;
+    try {
+      UseWholeBodyController(options, path);
+      ADD_FAILURE() << "accepted " << section;
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace wbc::sim
