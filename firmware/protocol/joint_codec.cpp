@@ -63,14 +63,16 @@ DecodeResult CheckNativeFrame(const hal::CanFrame& frame, uint32_t expected_id) 
 
 }  // namespace
 
-uint8_t NativeFrameCrc(const hal::CanFrame& frame) {
+uint8_t IdentifiedFrameCrc(const hal::CanFrame& frame, uint8_t payload_bytes) {
   const uint32_t tagged_id = frame.id | (frame.extended_id ? 0x80000000u : 0u);
   const uint8_t id_bytes[4] = {static_cast<uint8_t>(tagged_id >> 24), static_cast<uint8_t>(tagged_id >> 16),
                                static_cast<uint8_t>(tagged_id >> 8), static_cast<uint8_t>(tagged_id)};
   uint8_t crc = Crc8Update(kCrc8Init, id_bytes, sizeof id_bytes);
-  crc = Crc8Update(crc, frame.data, kNativeFrameBytes - 1u);
+  crc = Crc8Update(crc, frame.data, payload_bytes);
   return Crc8Finish(crc);
 }
+
+uint8_t NativeFrameCrc(const hal::CanFrame& frame) { return IdentifiedFrameCrc(frame, kNativeFrameBytes - 1u); }
 
 EncodeStatus EncodeJointCommand(const hal::JointCommand& command, uint8_t counter, uint32_t can_id,
                                 hal::CanFrame& frame) {

@@ -26,6 +26,10 @@ inline constexpr uint8_t kDecodeResultCount = 8;
 /// The CRC of a native frame: identifier (4 bytes, big-endian, bit 31 set for
 /// extended ids) then the payload up to the CRC byte.
 uint8_t NativeFrameCrc(const hal::CanFrame& frame);
+/// CRC-8/SAE-J1850 over the 4-byte identifier (bit 31 set for an extended
+/// one) and the first `payload_bytes` of the payload: the check byte of
+/// every frame format on the buses (joint frames here, sensor_codec.hpp).
+uint8_t IdentifiedFrameCrc(const hal::CanFrame& frame, uint8_t payload_bytes);
 
 /// Fills `frame` (id, FD + BRS, 12 bytes) from `command`. Values outside the
 /// table's ranges are clamped (returns kClamped); a non-finite value refuses

@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "firmware/protocol/crc8.hpp"
+#include "firmware/protocol/joint_codec.hpp"
 
 namespace wbc::protocol {
 
@@ -40,12 +41,7 @@ float GetF32(const uint8_t* p) {
 
 uint8_t SensorFrameCrc(const hal::CanFrame& frame) {
   const uint8_t length = frame.length == 0 ? uint8_t{1} : frame.length;
-  const uint32_t tagged_id = frame.id | (frame.extended_id ? 0x80000000u : 0u);
-  const uint8_t id_bytes[4] = {static_cast<uint8_t>(tagged_id >> 24), static_cast<uint8_t>(tagged_id >> 16),
-                               static_cast<uint8_t>(tagged_id >> 8), static_cast<uint8_t>(tagged_id)};
-  uint8_t crc = Crc8Update(kCrc8Init, id_bytes, sizeof id_bytes);
-  crc = Crc8Update(crc, frame.data, static_cast<size_t>(length - 1u));
-  return Crc8Finish(crc);
+  return IdentifiedFrameCrc(frame, static_cast<uint8_t>(length - 1u));
 }
 
 namespace {

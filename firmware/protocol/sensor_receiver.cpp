@@ -17,6 +17,30 @@ SensorDecodeResult SensorFreshness::Check(uint8_t counter, uint64_t timestamp_ns
   return Fresh(timestamp_ns, now_ns) ? SensorDecodeResult::kOk : SensorDecodeResult::kStale;
 }
 
+namespace {
+
+/// Both receivers' Offer: decode, then sequence and age; only a frame that
+/// passes every check replaces the held sample.
+template <class Sample, class Limits, class Decode>
+SensorDecodeResult OfferFrame(const hal::CanFrame& frame, uint64_t now_ns, uint32_t id, const Limits& limits,
+                              Decode decode, SensorFreshness& freshness, Sample& held, uint64_t& accepted,
+                              SensorRejectCounters& rejected) {
+  if (frame.id != id || frame.extended_id) return SensorDecodeResult::kWrongId;
+  Sample sample;
+  uint8_t counter = 0;
+  SensorDecodeResult result = decode(frame, id, limits, sample, counter);
+  if (result == SensorDecodeResult::kOk) result = freshness.Check(counter, sample.timestamp_ns, now_ns);
+  if (result != SensorDecodeResult::kOk) {
+    rejected.Count(result);
+    return result;
+  }
+  held = sample;
+  ++accepted;
+  return result;
+}
+
+}  // namespace
+
 void BusImu::Configure(uint32_t can_id, const ImuLimits& limits, uint64_t max_age_ns) {
   id_ = can_id;
   limits_ = limits;
@@ -25,18 +49,7 @@ void BusImu::Configure(uint32_t can_id, const ImuLimits& limits, uint64_t max_ag
 }
 
 SensorDecodeResult BusImu::Offer(const hal::CanFrame& frame, uint64_t now_ns) {
-  if (frame.id != id_ || frame.extended_id) return SensorDecodeResult::kWrongId;
-  hal::ImuSample sample;
-  uint8_t counter = 0;
-  SensorDecodeResult result = DecodeImuFrame(frame, id_, limits_, sample, counter);
-  if (result == SensorDecodeResult::kOk) result = freshness_.Check(counter, sample.timestamp_ns, now_ns);
-  if (result != SensorDecodeResult::kOk) {
-    rejected_.Count(result);
-    return result;
-  }
-  sample_ = sample;
-  ++accepted_;
-  return result;
+  return OfferFrame(frame, now_ns, id_, limits_, DecodeImuFrame, freshness_, sample_, accepted_, rejected_);
 }
 
 hal::ImuSample BusImu::Latest() {
@@ -54,18 +67,7 @@ void BusForceTorque::Configure(uint32_t can_id, const WrenchLimits& limits, uint
 }
 
 SensorDecodeResult BusForceTorque::Offer(const hal::CanFrame& frame, uint64_t now_ns) {
-  if (frame.id != id_ || frame.extended_id) return SensorDecodeResult::kWrongId;
-  hal::WrenchSample sample;
-  uint8_t counter = 0;
-  SensorDecodeResult result = DecodeWrenchFrame(frame, id_, limits_, sample, counter);
-  if (result == SensorDecodeResult::kOk) result = freshness_.Check(counter, sample.timestamp_ns, now_ns);
-  if (result != SensorDecodeResult::kOk) {
-    rejected_.Count(result);
-    return result;
-  }
-  sample_ = sample;
-  ++accepted_;
-  return result;
+  return OfferFrame(frame, now_ns, id_, limits_, DecodeWrenchFrame, freshness_, sample_, accepted_, rejected_);
 }
 
 hal::WrenchSample BusForceTorque::Latest() {
