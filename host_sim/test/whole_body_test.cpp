@@ -119,10 +119,13 @@ TEST(SimWholeBody, WalksAFewSteps) {
   // The last step lands beside the other foot: the feet move (steps - 1) strides.
   EXPECT_NEAR(s.feet_travel_m[0], 0.175 * (sc.steps - 1), 0.03);
   EXPECT_NEAR(s.feet_travel_m[1], 0.0, 0.03);
-  EXPECT_LT(Statistic(s, "walk_dcm_error_max_m"), 0.05);
+  // 21.7 mm with the swing tracking of the actuator feed-forward and the
+  // pelvis task (44 mm before them: docs/balance-walking.md).
+  EXPECT_LT(Statistic(s, "walk_dcm_error_max_m"), 0.035);
   // The measured CoP stays on the feet (the contact points' hull; ODE's contacts sit on the
   // sole boxes, within millimetres of it): a CoP or polygon computed off the feet fails this.
-  EXPECT_GT(s.cop_margin_min_m, -0.005);
+  // 18.5 mm inside now (1 mm before the tracking fix).
+  EXPECT_GT(s.cop_margin_min_m, 0.005);
   std::printf("walk %d steps: feet moved %.3f m, DCM error max %.4f m rms %.4f m, CoP margin min %.4f m\n", sc.steps,
               s.feet_travel_m[0], Statistic(s, "walk_dcm_error_max_m"), Statistic(s, "walk_dcm_error_rms_m"),
               s.cop_margin_min_m);
