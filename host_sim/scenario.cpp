@@ -129,6 +129,11 @@ Scenario LoadScenario(const std::string& path) {
       else throw std::runtime_error(Where(path, t) + "unknown terrain '" + kind + "' (flat, slope, steps, debris, balance_board)");
       Read(t, "slope_deg", sc.terrain.slope_deg);
       Read(t, "start_x", sc.terrain.step_start_x_m);
+      Read(t, "ramp_length", sc.terrain.ramp_length_m);
+      if (sc.terrain.kind == TerrainKind::kSlope &&
+          !(std::abs(sc.terrain.slope_deg) < 45.0 && sc.terrain.ramp_length_m > 0.0 && sc.terrain.ramp_length_m < 10.0)) {
+        throw std::runtime_error(Where(path, t) + "slope: slope_deg within (-45, 45) and ramp_length in (0, 10) m");
+      }
       Read(t, "step_height", sc.terrain.step_height_m);
       Read(t, "step_depth", sc.terrain.step_depth_m);
       Read(t, "step_count", sc.terrain.step_count);
@@ -215,6 +220,9 @@ Scenario LoadScenario(const std::string& path) {
       Read(w, "steps", sc.steps);
       Read(w, "hold_plan_while_late", sc.hold_plan_while_late);
       Read(w, "late_heel_strike_force", sc.late_heel_strike_force_N);
+      Read(w, "terrain_footholds", sc.terrain_footholds);
+      Read(w, "touchdown_force", sc.touchdown_force_N);
+      if (!(sc.touchdown_force_N >= 0.0)) throw std::runtime_error(Where(path, w) + "walk.touchdown_force: a force >= 0 N");
       if (!(sc.late_heel_strike_force_N > 0.0)) {
         throw std::runtime_error(Where(path, w) + "walk.late_heel_strike_force: a force above 0 N");
       }

@@ -119,6 +119,13 @@ struct Scenario {
   // StepMachineConfig; docs/balance-walking.md): off / 150 N by default.
   bool hold_plan_while_late = false;      ///< the DCM plan waits for a late heel strike
   double late_heel_strike_force_N = 150.0;  ///< heel-strike threshold past the nominal swing end
+  // Unmodelled terrain (docs/balance-walking.md, "Unmodelled terrain"): the
+  // footholds ahead follow the ground plane measured under the stance sole
+  // (behaviour::TerrainFootholdConfig), and a swing sole that touches down
+  // is let tilt onto what it hit (WalkingConfig::touchdown_force_N). On by
+  // default in the simulator's walks (off in WalkingConfig itself).
+  bool terrain_footholds = true;
+  double touchdown_force_N = 30.0;  ///< touchdown compliance of the swing foot; 0: off
 };
 
 /// Reads the `rates:` and `sim:` sections (and can.board_period_us) of robot.yaml.

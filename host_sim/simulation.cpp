@@ -131,10 +131,7 @@ Simulation::Simulation(const codegen::RobotModel& model, const protocol::CanConf
   wo.exact_solver = settings.exact_solver;
   wo.quickstep_iterations = settings.quickstep_iterations;
   wo.seed = static_cast<uint32_t>(scenario.seed);
-  double ground_z = 0.0;
-  if (scenario.terrain.kind == TerrainKind::kBalanceBoard) {
-    ground_z = scenario.terrain.pivot_height_m + scenario.terrain.board_thickness_m;
-  }
+  const double ground_z = StartGroundHeight(scenario.terrain);
   const double base_z = BaseHeightForSoles(model, q0, ground_z);
   world_ = std::make_unique<OdeWorld>(model, wo, q0, Eigen::Matrix3d::Identity(), Eigen::Vector3d(0, 0, base_z));
   initial_base_z_ = base_z;

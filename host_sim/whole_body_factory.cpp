@@ -53,6 +53,8 @@ void UseWholeBodyController(SimulationOptions& options, const std::string& contr
     if (context.scenario != nullptr && context.scenario->walk) {
       setup.walking.hold_plan_while_late = context.scenario->hold_plan_while_late;
       setup.walking.machine.late_heel_strike_force_N = context.scenario->late_heel_strike_force_N;
+      setup.walking.terrain.enabled = context.scenario->terrain_footholds;
+      setup.walking.touchdown_force_N = context.scenario->touchdown_force_N;
     }
     auto c = std::make_unique<Controller>(setup, context.can_index);
     if (!c->ConfigOk()) throw std::runtime_error(std::string("whole-body controller: ") + c->ConfigError());

@@ -28,6 +28,18 @@ bool StepStateMachine::Start(const FootstepPlan& plan, const StepMachineConfig& 
   return true;
 }
 
+bool StepStateMachine::SetFoothold(int step, const SolePose& target) {
+  // A swing's foothold is free until the tick after its lift-off (the lift-off
+  // tick itself is when the caller builds the swing trajectory from it).
+  const int first_free = phase_ == StepPhase::kSingleSupport && time_ > 0.0 ? step_ + 1 : step_;
+  if (step < first_free || step >= plan_.num_steps || !target.p_W.allFinite() || !target.q_W.coeffs().allFinite() ||
+      std::abs(target.q_W.norm() - 1.0) > 1e-6) {
+    return false;
+  }
+  plan_.steps[static_cast<std::size_t>(step)].target = target;
+  return true;
+}
+
 double StepStateMachine::TransferDuration() const {
   return step_ < plan_.num_steps ? plan_[step_].transfer_duration_s : plan_.final_transfer_duration_s;
 }

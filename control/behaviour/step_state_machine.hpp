@@ -116,6 +116,11 @@ class StepStateMachine {
   void Tick(const StepMachineInput& input, StepMachineOutput& output);
 
   const FootstepPlan& Plan() const { return plan_; }
+  /// Moves the foothold of a step whose swing has not started yet (the
+  /// terrain seen at the last touchdown), or starts in this tick (kLiftOff);
+  /// false (unchanged) for a step already swinging or done, or a non-finite
+  /// or non-unit pose.
+  bool SetFoothold(int step, const SolePose& target);
   StepPhase Phase() const { return phase_; }
   std::uint32_t RejectedInputs() const { return rejected_; }
 

@@ -58,6 +58,8 @@ WalkingStatus WalkingController::Start(const FootstepPlan& plan, const WalkingMe
   tracker_.Reset();
   swing_integrator_ = SwingFootIntegrator(config_.swing_integrator_gain_per_s, config_.swing_integrator_limit_m);
   replans_ = 0;
+  footholds_adapted_ = 0;
+  planned_ = machine_.Plan();
   started_ = false;
   blend_offset_.setZero();
   last_ = WalkingReferences{};
@@ -146,6 +148,25 @@ WalkingStatus WalkingController::Replan(const WalkingMeasurement& measured, int 
   return WalkingStatus::kOk;
 }
 
+void WalkingController::AdaptFootholds(const WalkingMeasurement& measured, int step) {
+  // At lift-off the stance foot (the one that landed last, or a start foot)
+  // carries the robot and has settled on the ground: its measured sole gives
+  // the plane the footholds ahead are put on. (At the heel strike itself a
+  // sole is often still on its heel or toe edge: its tilt is no ground.)
+  const FootstepPlan& plan = machine_.Plan();
+  const SolePose& landed = measured.sole[static_cast<std::size_t>(Index(Other(plan[step].swing_foot)))];
+  GroundPlane ground;
+  if (!GroundUnderSole(landed, config_.terrain, ground)) return;
+  for (int j = step; j < plan.num_steps; ++j) {
+    const SolePose& flat = planned_[j].target;
+    const SolePose moved = FootholdOnGround(flat, ground, config_.terrain);
+    const SolePose& now = plan[j].target;
+    if (!(moved.p_W - now.p_W).isZero(1e-9) || !moved.q_W.isApprox(now.q_W, 1e-9)) {
+      if (machine_.SetFoothold(j, moved)) ++footholds_adapted_;
+    }
+  }
+}
+
 bool WalkingController::Tick(const WalkingMeasurement& measured, double dt_s, WalkingReferences& out) {
   if (!started_ || !MeasurementFinite(measured) || !std::isfinite(dt_s) || dt_s < 0.0) {
     status_ = started_ ? WalkingStatus::kBadMeasurement : WalkingStatus::kNotStarted;
@@ -179,6 +200,7 @@ bool WalkingController::Tick(const WalkingMeasurement& measured, double dt_s, Wa
   }
   const FootstepPlan& plan = machine_.Plan();
   if ((mo.events & kLiftOff) != 0u) {
+    if (config_.terrain.enabled) AdaptFootholds(measured, mo.step);
     const Footstep& step = plan[mo.step];
     const std::size_t sw = static_cast<std::size_t>(Index(step.swing_foot));
     SwingParameters p;
@@ -225,6 +247,7 @@ bool WalkingController::Tick(const WalkingMeasurement& measured, double dt_s, Wa
   out.contacts = mo.contacts;
   out.hold_toe_pitch = mo.hold_toe_pitch;
   out.swing_active = mo.phase == StepPhase::kSingleSupport;
+  out.swing_touching = false;
   if (out.swing_active) {
     SwingState s = swing_.Evaluate(mo.phase_time_s);
     if (config_.swing_integrator) {
@@ -232,6 +255,10 @@ bool WalkingController::Tick(const WalkingMeasurement& measured, double dt_s, Wa
     }
     out.swing = s;
     out.pelvis = pelvis_.Evaluate(mo.phase_time_s);
+    const double f_swing = measured.sole_force_z_N[static_cast<std::size_t>(Index(mo.swing_foot))];
+    out.swing_touching = config_.touchdown_force_N > 0.0 && std::isfinite(f_swing) &&
+                         f_swing >= config_.touchdown_force_N &&
+                         mo.phase_time_s >= config_.machine.heel_strike_earliest_fraction * mo.phase_duration_s;
   } else {
     out.pelvis = pelvis_.Evaluate(1e9);  // held at the end of the last turn
   }

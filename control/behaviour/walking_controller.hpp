@@ -32,6 +32,7 @@
 #include "control/behaviour/min_jerk.hpp"
 #include "control/behaviour/step_state_machine.hpp"
 #include "control/behaviour/swing_trajectory.hpp"
+#include "control/behaviour/terrain_footholds.hpp"
 #include "control/dcm/dcm_tracker.hpp"
 #include "control/dcm/time_varying_dcm_planner.hpp"
 
@@ -56,6 +57,18 @@ struct WalkingConfig {
   double swing_integrator_limit_m = 0.03;
   dcm::DcmTrackerGains tracker{};
   StepMachineConfig machine{};
+  // Unmodelled terrain: at each lift-off the footholds ahead (the swing's
+  // own included) are moved onto the ground plane under the stance sole
+  // (off by default).
+  TerrainFootholdConfig terrain{};
+  // Touchdown compliance: once the swinging sole carries touchdown_force_N
+  // (after heel_strike_earliest_fraction of the swing, before the heel
+  // strike's threshold), the references say so (swing_touching) and the
+  // whole-body pipeline scales the stiffness of the swing task's roll and
+  // pitch rows by touchdown_tilt_stiffness_scale, so that the sole tilts
+  // onto what it hit instead of being held level. 0 N: off.
+  double touchdown_force_N = 0.0;
+  double touchdown_tilt_stiffness_scale = 0.0;
 };
 
 struct WalkingMeasurement {
@@ -80,6 +93,7 @@ struct WalkingReferences {
   Eigen::Vector3d v_WCom = Eigen::Vector3d::Zero();
   bool swing_active = false;
   SwingState swing{};                   // the swing foot (with Feng's integrator), in SS
+  bool swing_touching = false;          // the swing sole touched something (touchdown_force_N)
   OrientationState pelvis{};
   std::array<FootContact, 2> contacts{};
   bool hold_toe_pitch = false;
@@ -99,12 +113,17 @@ class WalkingController {
   const dcm::TimeVaryingDcmPlanner& Planner() const { return planner_; }
   WalkingStatus LastStatus() const { return status_; }
   std::uint32_t Replans() const { return replans_; }
+  /// Footholds moved onto the measured terrain (TerrainFootholdConfig), since Start().
+  std::uint32_t FootholdsAdapted() const { return footholds_adapted_; }
+  /// The footstep plan as it is now (footholds adapted to the terrain).
+  const FootstepPlan& Plan() const { return machine_.Plan(); }
   /// The horizontal shift of the first CoP point that met the initial condition at the last replan.
   Eigen::Vector2d InitialCopShift() const { return initial_cop_shift_; }
 
  private:
   WalkingStatus Replan(const WalkingMeasurement& measured, int step);
   bool MeasurementFinite(const WalkingMeasurement& m) const;
+  void AdaptFootholds(const WalkingMeasurement& measured, int step);
 
   WalkingConfig config_{};
   StepStateMachine machine_{};
@@ -122,6 +141,8 @@ class WalkingController {
   WalkingReferences last_{};
   WalkingStatus status_ = WalkingStatus::kNotStarted;
   std::uint32_t replans_ = 0;
+  std::uint32_t footholds_adapted_ = 0;
+  FootstepPlan planned_{};  // the plan as given (flat-ground footholds)
   Eigen::Vector2d initial_cop_shift_ = Eigen::Vector2d::Zero();
 };
 

@@ -298,6 +298,18 @@ OdeWorld::OdeWorld(const codegen::RobotModel& model, const WorldOptions& options
   switch (t.kind) {
     case TerrainKind::kFlat: break;
     case TerrainKind::kSlope: {
+      if (t.slope_deg < 0.0) {
+        // Downhill: a plateau up to x = step_start_x_m, then a ramp down to
+        // the ground over ramp_length_m (the robot starts on the plateau).
+        const double a = -t.slope_deg * M_PI / 180.0, T = 0.5, H = StartGroundHeight(t);
+        const double L = t.ramp_length_m / std::cos(a);
+        static_box({t.step_start_x_m + 3.0, 4.0, H}, {(t.step_start_x_m - 3.0) / 2, 0, H / 2},
+                   Eigen::Matrix3d::Identity());
+        const Eigen::Vector3d d(std::cos(a), 0, -std::sin(a)), n(std::sin(a), 0, std::cos(a));
+        const Eigen::Vector3d centre = Eigen::Vector3d(t.step_start_x_m, 0, H) + d * (L / 2) - n * (T / 2);
+        static_box({L, 4.0, T}, centre, Eigen::AngleAxisd(a, Eigen::Vector3d::UnitY()).toRotationMatrix());
+        break;
+      }
       // A ramp whose top face rises from the ground at x = step_start_x_m.
       const double a = t.slope_deg * M_PI / 180.0, L = 6.0, T = 0.5;
       const Eigen::Vector3d d(std::cos(a), 0, std::sin(a)), n(-std::sin(a), 0, std::cos(a));
@@ -357,6 +369,14 @@ OdeWorld::OdeWorld(const codegen::RobotModel& model, const WorldOptions& options
       break;
     }
   }
+}
+
+double StartGroundHeight(const TerrainSpec& t) {
+  if (t.kind == TerrainKind::kBalanceBoard) return t.pivot_height_m + t.board_thickness_m;
+  if (t.kind == TerrainKind::kSlope && t.slope_deg < 0.0) {
+    return t.ramp_length_m * std::tan(-t.slope_deg * M_PI / 180.0);
+  }
+  return 0.0;
 }
 
 OdeWorld::~OdeWorld() {

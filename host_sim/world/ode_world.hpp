@@ -42,7 +42,8 @@ enum class TerrainKind { kFlat, kSlope, kSteps, kDebris, kBalanceBoard };
 
 struct TerrainSpec {
   TerrainKind kind = TerrainKind::kFlat;
-  double slope_deg = 5.0;             ///< kSlope: incline about y (uphill along +x)
+  double slope_deg = 5.0;             ///< kSlope: incline about y (uphill along +x; < 0: downhill, from a plateau)
+  double ramp_length_m = 1.0;         ///< kSlope, downhill: the ramp's horizontal length down to the ground
   double step_height_m = 0.05;        ///< kSteps: a staircase starting at step_start_x_m
   double step_depth_m = 0.3;
   double step_start_x_m = 0.35;
@@ -57,6 +58,10 @@ struct TerrainSpec {
   bool board_pivot_about_x = true;    ///< tilts side to side (roll); false: fore-aft (pitch)
   double board_pivot_damping_Nms = 5.0;
 };
+
+/// The height of the ground the robot starts on (the origin's surface):
+/// the plank of a balance board, the plateau above a downhill ramp, else 0.
+double StartGroundHeight(const TerrainSpec& terrain);
 
 struct WorldOptions {
   double time_step_s = 5e-4;

@@ -54,12 +54,14 @@ struct Disturbance {
   Eigen::Vector3d bias_N = Eigen::Vector3d::Zero();   // constant force on the CoM, all the walk
   Eigen::Vector3d push_N = Eigen::Vector3d::Zero();   // a push of 0.1 s ...
   double push_time_s = -1.0;                          // ... starting then
+  bool terrain_footholds = false;  // WalkingConfig::terrain.enabled
 };
 
 WalkResult Walk(const FootstepPlan& plan, const StanceFeet& start, const char* name, bool count_allocations = false,
                 double platform_x = 1e9, double platform_height = 0.0, const Disturbance& disturbance = {}) {
   WalkingConfig config;
   config.com_height_m = 0.85;
+  config.terrain.enabled = disturbance.terrain_footholds;
   auto controller = std::make_unique<WalkingController>();
   test_plant::LipmPlant plant;
   plant.sole = start.sole;
@@ -290,6 +292,32 @@ TEST(BehaviourWalkLipm, UnplannedDebrisGivesEarlyHeelStrikes) {
   EXPECT_LT(r.dcm_error_max_m, 0.02);
   EXPECT_LT(r.final_dcm_error_m, 0.01);
   EXPECT_NEAR(r.final_com_height_m, 0.85, 0.01);  // the CoM height follows the measured feet
+}
+
+TEST(BehaviourWalkLipm, TerrainFootholdsPutTheStepsAfterTheFirstOnTheSlab) {
+  // The unplanned 1 cm slab again, with the footholds ahead moved onto the
+  // ground measured under each landed sole: only the first foot on the slab
+  // strikes early; the plan then knows the slab, the later swings end on
+  // time at its height, and the CoM height follows.
+  GaitTiming timing;
+  timing.transfer_duration_s = 0.4;
+  timing.swing_duration_s = 1.2;
+  timing.swing_apex_m = 0.05;
+  FootstepPlan plan;
+  ASSERT_TRUE(WalkStraight(Standing(), 6, 0.25, timing, plan));
+  Disturbance adapt;
+  adapt.terrain_footholds = true;
+  const WalkResult r = Walk(plan, Standing(), "slab, terrain footholds", false, 0.4, 0.01, adapt);
+  const WalkResult blind = Walk(plan, Standing(), "slab, flat footholds", false, 0.4, 0.01);
+  EXPECT_TRUE(r.finished);
+  EXPECT_EQ(r.heel_strikes, 6);
+  EXPECT_EQ(r.early_strikes, 1);     // 0.5 m, the first foothold on the slab
+  EXPECT_EQ(r.off_time_strikes, 1);  // the others on time
+  EXPECT_EQ(blind.early_strikes, 5);
+  // The walk keeps its timing but for the first early landing.
+  EXPECT_GT(r.finish_time_s, blind.finish_time_s + 0.3);
+  EXPECT_LT(r.dcm_error_max_m, 0.02);
+  EXPECT_NEAR(r.final_com_height_m, 0.85, 0.01);
 }
 
 TEST(BehaviourWalkLipm, UnplannedDipGivesLateHeelStrikes) {

@@ -187,6 +187,7 @@ class WholeBodyRobotController final : public RobotController {
   bool StartWalk(const RobotInput& input);
   void EndWalk();
   void MeasureForWalk(const RobotInput& input);
+  void SetSwingCompliance(int foot, bool touching);
   void ApplyContacts(const std::array<behaviour::FootContact, 2>& contacts);
   void Emit(std::vector<hal::JointCommand>& commands, bool safe);
 

@@ -190,6 +190,7 @@ void WholeBodyRobotController<Model>::SetWalkReferences(const RobotInput& input)
       a << r.swing.a_W, r.swing.w_dot_W;
       wbc_->SetFrameReference(task_swing_[s], r.swing.R_W, r.swing.p_W, v, a);
     }
+    SetSwingCompliance(s, swinging && r.swing_touching);
   }
   ApplyContacts(r.contacts);
   if (r.phase == behaviour::StepPhase::kDone) {
@@ -198,6 +199,23 @@ void WholeBodyRobotController<Model>::SetWalkReferences(const RobotInput& input)
   }
 }
 
+template <class Model>
+void WholeBodyRobotController<Model>::SetSwingCompliance(int s, bool touching) {
+  // A swing foot that touched the ground (early on a step or a slope, or on
+  // its heel or toe edge) is no longer turned to the planned orientation:
+  // the stiffness of its roll and pitch rows (world x, y) is scaled down, the
+  // damping kept, so that the contact's own torque tilts the sole flat onto
+  // what it hit, while the position rows keep pressing it down and the
+  // heel-strike force builds up.
+  const auto& nominal = setup_.controller.tasks[static_cast<std::size_t>(task_swing_[s])];
+  std::array<double, 6> kp = nominal.kp;
+  if (touching) {
+    const double scale = std::clamp(setup_.walking.touchdown_tilt_stiffness_scale, 0.0, 1.0);
+    kp[3] *= scale;
+    kp[4] *= scale;
+  }
+  wbc_->SetTaskGains(task_swing_[s], kp, nominal.kd);
+}
 
 using DefaultRobotWholeBody = WholeBodyRobotController<robots::default_robot::Model>;
 template bool DefaultRobotWholeBody::Walk(const WalkCommand&);
@@ -206,5 +224,6 @@ template bool DefaultRobotWholeBody::StartWalk(const RobotInput&);
 template void DefaultRobotWholeBody::EndWalk();
 template void DefaultRobotWholeBody::ApplyContacts(const std::array<behaviour::FootContact, 2>&);
 template void DefaultRobotWholeBody::SetWalkReferences(const RobotInput&);
+template void DefaultRobotWholeBody::SetSwingCompliance(int, bool);
 
 }  // namespace wbc::central
