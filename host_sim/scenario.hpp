@@ -122,10 +122,10 @@ struct Scenario {
   // Unmodelled terrain (docs/balance-walking.md, "Unmodelled terrain"): the
   // footholds ahead follow the ground plane measured under the stance sole
   // (behaviour::TerrainFootholdConfig), and a swing sole that touches down
-  // is let tilt onto what it hit (WalkingConfig::touchdown_force_N). On by
-  // default in the simulator's walks (off in WalkingConfig itself).
-  bool terrain_footholds = true;
-  double touchdown_force_N = 30.0;  ///< touchdown compliance of the swing foot; 0: off
+  // is let tilt onto what it hit (WalkingConfig::touchdown_force_N). Off by
+  // default (flat-ground walks as before); the terrain scenarios turn both on.
+  bool terrain_footholds = false;
+  double touchdown_force_N = 0.0;  ///< touchdown compliance of the swing foot; 0: off
 };
 
 /// Reads the `rates:` and `sim:` sections (and can.board_period_us) of robot.yaml.
