@@ -24,6 +24,7 @@ bool GroundUnderSole(const SolePose& landed_W, const TerrainFootholdConfig& conf
 
 SolePose FootholdOnGround(const SolePose& planned, const GroundPlane& ground, const TerrainFootholdConfig& config) {
   SolePose out = planned;
+  out.q_W.normalize();  // a plan's quaternion is unit to CheckPlan's tolerance, a foothold to 1e-6
   const Eigen::Vector3d& n = ground.n_W;
   // The plane's height under the foothold: n . (p - p0) = 0 solved for z.
   const Eigen::Vector2d d = planned.p_W.head<2>() - ground.p_W.head<2>();

@@ -185,5 +185,34 @@ TEST(SimWorld, StandingRobotRestsOnItsFeet) {
   EXPECT_EQ(world.NonFootContacts(), 0);
 }
 
+TEST(SimWorld, DownhillSlopeStartsOnItsPlateau) {
+  // slope_deg < 0: the robot starts on a plateau ramp_length tan|slope| up;
+  // soles 0.5 mm into it touch with 4 corners each, 1 mm above it nothing.
+  TerrainSpec t;
+  t.kind = TerrainKind::kSlope;
+  t.slope_deg = -5.0;
+  t.ramp_length_m = 1.0;
+  t.step_start_x_m = 0.3;
+  const double H = StartGroundHeight(t);
+  EXPECT_NEAR(H, std::tan(5.0 * M_PI / 180.0), 1e-12);
+  TerrainSpec up = t;
+  up.slope_deg = 5.0;
+  EXPECT_EQ(StartGroundHeight(up), 0.0);
+  const codegen::RobotModel& model = DefaultRobot();
+  const Eigen::VectorXd q0 = Eigen::VectorXd::Zero(Model::kNumJoints);
+  const int l = model.FindFrame("l_sole"), r = model.FindFrame("r_sole");
+  for (const double dz : {-0.0005, 0.001}) {
+    WorldOptions o;
+    o.time_step_s = 5e-4;
+    o.fixed_base = true;
+    o.terrain = t;
+    OdeWorld world(model, o, q0, Eigen::Matrix3d::Identity(),
+                   Eigen::Vector3d(0, 0, BaseHeightForSoles(model, q0, H) + dz));
+    world.Step();
+    EXPECT_EQ(world.FootWrench(l).contacts, dz < 0.0 ? 4 : 0) << dz;
+    EXPECT_EQ(world.FootWrench(r).contacts, dz < 0.0 ? 4 : 0) << dz;
+  }
+}
+
 }  // namespace
 }  // namespace wbc::sim

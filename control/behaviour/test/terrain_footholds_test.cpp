@@ -69,7 +69,7 @@ TEST(BehaviourTerrainFootholds, DeadbandsKeepFlatGroundAsPlanned) {
   const SolePose planned = Pose({0.65, -0.1, 0.0}, 0.0, 0.0, 0.1);
   const SolePose moved = FootholdOnGround(planned, ground, config);
   EXPECT_EQ(moved.p_W, planned.p_W);
-  EXPECT_EQ(moved.q_W.coeffs(), planned.q_W.coeffs());
+  EXPECT_TRUE(moved.q_W.isApprox(planned.q_W, 1e-15));
 }
 
 TEST(BehaviourTerrainFootholds, TiltAndHeightChangeAreBounded) {
