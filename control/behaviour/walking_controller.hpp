@@ -69,6 +69,10 @@ struct WalkingConfig {
   // onto what it hit instead of being held level. 0 N: off.
   double touchdown_force_N = 0.0;
   double touchdown_tilt_stiffness_scale = 0.0;
+  // The whole-body pipeline's state estimator uses a foot as a fixed point
+  // only while its sole carries this (LoadedContacts, estimator_contacts.hpp):
+  // an unloaded landed foot slides. 0 N: every foot not swinging.
+  double estimator_contact_force_N = 200.0;
 };
 
 struct WalkingMeasurement {

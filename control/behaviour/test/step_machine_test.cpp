@@ -1,12 +1,14 @@
 // The step state machine of Hopkins Fig. 4 driven by synthetic sole forces
 // and joint angles: the nominal sequence, early and late heel strikes,
 // loads too early in the swing ignored, a missed touchdown, lift-off only
-// once the foot is unloaded, continuous ramps, reactive toe-off, bad input.
+// once the foot is unloaded, continuous ramps, reactive toe-off, bad input;
+// and which of the feet in contact the estimator may use (LoadedContacts).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
 
+#include "control/behaviour/estimator_contacts.hpp"
 #include "control/behaviour/step_state_machine.hpp"
 
 namespace wbc::behaviour {
@@ -301,6 +303,30 @@ TEST(BehaviourStepMachine, NonFiniteSensorsNeverTriggerATransition) {
   bad.steps[1].swing_duration_s = std::nan("");
   StepStateMachine m3;
   EXPECT_FALSE(m3.Start(bad, StepMachineConfig{}));
+}
+
+TEST(BehaviourEstimatorContacts, OnlyLoadedSolesAreFixedPointsAndOneFootAlwaysIs) {
+  const double kMin = 200.0;
+  const double kNaN = std::nan("");
+  using B = std::array<bool, 2>;
+  using F = std::array<double, 2>;
+  // Both feet down and loaded (standing, double support): both.
+  EXPECT_EQ(LoadedContacts(B{true, true}, F{300.0, 300.0}, kMin), (B{true, true}));
+  // A landed left foot that rebounded (20 N) while the right one carries the
+  // robot: the right foot alone, until the left one is loaded again.
+  EXPECT_EQ(LoadedContacts(B{true, true}, F{20.0, 580.0}, kMin), (B{false, true}));
+  EXPECT_EQ(LoadedContacts(B{true, true}, F{kMin, 580.0}, kMin), (B{true, true}));
+  // A swinging foot never counts, whatever its sensor says.
+  EXPECT_EQ(LoadedContacts(B{false, true}, F{500.0, 300.0}, kMin), (B{false, true}));
+  // A non-finite sample counts as unloaded.
+  EXPECT_EQ(LoadedContacts(B{true, true}, F{kNaN, 300.0}, kMin), (B{false, true}));
+  // No foot loaded (a bad sensor, a jump): the machine's contacts stay, so
+  // the estimator keeps a foot.
+  EXPECT_EQ(LoadedContacts(B{true, true}, F{10.0, kNaN}, kMin), (B{true, true}));
+  EXPECT_EQ(LoadedContacts(B{false, true}, F{500.0, 10.0}, kMin), (B{false, true}));
+  // Off (0 N, or a bad threshold): the machine's contacts.
+  EXPECT_EQ(LoadedContacts(B{true, true}, F{20.0, 580.0}, 0.0), (B{true, true}));
+  EXPECT_EQ(LoadedContacts(B{true, true}, F{20.0, 580.0}, kNaN), (B{true, true}));
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include <limits>
 
 #include "boards/default_robot/generated/default_robot_model.hpp"
+#include "control/behaviour/estimator_contacts.hpp"
 #include "firmware/central/whole_body/whole_body_robot_controller.hpp"
 
 namespace wbc::central {
@@ -132,6 +133,11 @@ void WholeBodyRobotController<Model>::ApplyContacts(const std::array<behaviour::
     if (contact_[s] >= 0) wbc_->SetContactRamp(contact_[s], std::isfinite(ramp) ? ramp : 0.0);
     foot_in_contact_[static_cast<std::size_t>(s)] = !swinging;
   }
+  // The estimator's fixed feet: only the loaded ones (a landed foot the QP
+  // does not load rebounds and slides, and would drag the base estimate and
+  // the DCM with it: docs/balance-walking.md, issue 8).
+  foot_in_contact_ = behaviour::LoadedContacts(foot_in_contact_, walk_measured_.sole_force_z_N,
+                                               setup_.walking.estimator_contact_force_N);
 }
 
 template <class Model>
