@@ -26,7 +26,7 @@ if(WBC_BUILD_TESTS AND NOT WBC_SANITIZED_BUILD)
   set_tests_properties(wbc_tune_cli_reference PROPERTIES LABELS "unit" TIMEOUT 600 FIXTURES_SETUP wbc_tune_reference)
   if(report)
     set_tests_properties(wbc_tune_cli_reference PROPERTIES
-                         PASS_REGULAR_EXPRESSION "dominates the default on the training set")
+                         PASS_REGULAR_EXPRESSION "not dominated by the default on the training set")
   endif()
   add_test(NAME wbc_tune_cli_resume
            COMMAND ${CMAKE_COMMAND} -DTUNE=$<TARGET_FILE:wbc-tune> -DFILE=${file} -DOUT=${out}/resume -DGENS=${gens}

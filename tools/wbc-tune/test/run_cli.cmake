@@ -40,17 +40,26 @@ foreach(f front.csv front.svg best_0.yaml checkpoint.txt)
 endforeach()
 if(REPORT)
   # The generalisation report: the chosen configuration against the default
-  # on the training set (it must improve on it) and on the held-out set.
+  # on the training set and on the held-out set. The starting configuration
+  # is in the first population and NSGA-II keeps its non-dominated members,
+  # so the choice must never be dominated by the default. Whether a 24-
+  # evaluation run finds one that dominates it depends on how good the
+  # default already is (it stopped doing so when controller.yaml gained the
+  # actuator feed-forward): that is the real runs' claim (docs/tuning.md),
+  # not this determinism check's.
   file(READ "${OUT}/report.md" md)
   string(FIND "${md}" "## Held-out" held_out)
   if(held_out LESS 0)
     message(FATAL_ERROR "report.md has no held-out section")
   endif()
   string(SUBSTRING "${md}" 0 ${held_out} training)
-  if(NOT training MATCHES "The tuned configuration dominates the default")
-    message(FATAL_ERROR "the tuned configuration does not beat the default on the training set:\n${training}")
+  if(NOT training MATCHES "The tuned configuration (dominates the default|trades one objective against another)")
+    message(FATAL_ERROR "report.md does not compare the tuned configuration with the default:\n${training}")
   endif()
-  message("report: the tuned configuration dominates the default on the training set")
+  if(training MATCHES "is dominated by the default")
+    message(FATAL_ERROR "the default dominates the tuned configuration on the training set:\n${training}")
+  endif()
+  message("report: the tuned configuration is not dominated by the default on the training set")
 endif()
 if(DEFINED REF)
   foreach(f front.csv checkpoint.txt best.yaml)

@@ -85,7 +85,8 @@ TEST(TuningFile, LoadsTheExampleFiles) {
 TEST(TuningFile, UnknownParameterNamesTheLineAndTheKnownNames) {
   const std::string e = ErrorOf(Variant("controller.tasks.torso.weight", "controller.tasks.torsoo.weight"));
   EXPECT_NE(e.find(".yaml:8: controller.tasks.torsoo.weight: unknown parameter: no 'torsoo'"), std::string::npos) << e;
-  EXPECT_NE(e.find("known: com, torso, posture"), std::string::npos) << e;
+  EXPECT_NE(e.find("(known: com, torso,"), std::string::npos) << e;
+  EXPECT_NE(e.find(", posture,"), std::string::npos) << e;
 }
 
 TEST(TuningFile, UnknownLeafIsRefusedByTheProjectLoader) {
