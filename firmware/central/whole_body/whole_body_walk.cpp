@@ -135,9 +135,11 @@ void WholeBodyRobotController<Model>::ApplyContacts(const std::array<behaviour::
   }
   // The estimator's fixed feet: only the loaded ones (a landed foot the QP
   // does not load rebounds and slides, and would drag the base estimate and
-  // the DCM with it: docs/balance-walking.md, issue 8).
-  foot_in_contact_ = behaviour::LoadedContacts(foot_in_contact_, walk_measured_.sole_force_z_N,
-                                               setup_.walking.estimator_contact_force_N);
+  // the DCM with it: docs/balance-walking.md, issue 8). Not with the terrain
+  // handling: on the unmodelled 5 deg slope and the 1 cm step (seed 1) the
+  // rule made the walk fall, for reasons not found yet.
+  const double min_force_N = setup_.walking.terrain.enabled ? 0.0 : setup_.walking.estimator_contact_force_N;
+  foot_in_contact_ = behaviour::LoadedContacts(foot_in_contact_, walk_measured_.sole_force_z_N, min_force_N);
 }
 
 template <class Model>
