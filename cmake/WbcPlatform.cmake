@@ -31,6 +31,10 @@ option(WBC_BUILD_BENCHMARKS "Build benchmarks (host only)" ${WBC_HOST_TOOLS})
 # probe's compile check and the executables' end-to-end CLI runs (wbc-sim,
 # teleop, wbc-tune), whose code paths the sanitized unit and simulation
 # tests already cover; they cost minutes under the sanitizers.
+# The preset turns UBSan's vptr check off: it needs the type_info of every
+# polymorphic class, and firmware libraries (wbc::firmware_flags) are built
+# without RTTI, so a host TU calling into one (e.g. protocol::BusImu from the
+# central cycle) would not link.
 option(WBC_SANITIZED_BUILD "Sanitizer build: per-robot test copies on the default robot only" OFF)
 
 find_path(WBC_EIGEN3_INCLUDE_DIR Eigen/Core
