@@ -225,13 +225,14 @@ void WholeBodyRobotController<Model>::SetSwingCompliance(int s, bool touching) {
   wbc_->SetTaskGains(task_swing_[s], kp, nominal.kd);
 }
 
-using DefaultRobotWholeBody = WholeBodyRobotController<robots::default_robot::Model>;
-template bool DefaultRobotWholeBody::Walk(const WalkCommand&);
-template void DefaultRobotWholeBody::MeasureForWalk(const RobotInput&);
-template bool DefaultRobotWholeBody::StartWalk(const RobotInput&);
-template void DefaultRobotWholeBody::EndWalk();
-template void DefaultRobotWholeBody::ApplyContacts(const std::array<behaviour::FootContact, 2>&);
-template void DefaultRobotWholeBody::SetWalkReferences(const RobotInput&);
-template void DefaultRobotWholeBody::SetSwingCompliance(int, bool);
+// (Clang's -Wpedantic refuses a typedef as the qualifier of an explicit instantiation.)
+template bool WholeBodyRobotController<robots::default_robot::Model>::Walk(const WalkCommand&);
+template void WholeBodyRobotController<robots::default_robot::Model>::MeasureForWalk(const RobotInput&);
+template bool WholeBodyRobotController<robots::default_robot::Model>::StartWalk(const RobotInput&);
+template void WholeBodyRobotController<robots::default_robot::Model>::EndWalk();
+template void WholeBodyRobotController<robots::default_robot::Model>::ApplyContacts(
+    const std::array<behaviour::FootContact, 2>&);
+template void WholeBodyRobotController<robots::default_robot::Model>::SetWalkReferences(const RobotInput&);
+template void WholeBodyRobotController<robots::default_robot::Model>::SetSwingCompliance(int, bool);
 
 }  // namespace wbc::central
