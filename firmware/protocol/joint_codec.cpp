@@ -43,13 +43,7 @@ bool DecodeValues(const FieldSpec (&fields)[N], const uint8_t* data, float (&val
 }
 
 void PrepareNativeFrame(uint32_t can_id, hal::CanFrame& frame) {
-  frame.id = can_id;
-  frame.extended_id = false;
-  frame.fd = true;
-  frame.bit_rate_switch = true;
-  frame.error_state_indicator = false;
-  frame.remote = false;
-  frame.length = kNativeFrameBytes;
+  SetFdFrameHeader(can_id, kNativeFrameBytes, frame);
   // Only the payload is sent; PackFields writes every byte of it.
 }
 
@@ -70,6 +64,16 @@ uint8_t IdentifiedFrameCrc(const hal::CanFrame& frame, uint8_t payload_bytes) {
   uint8_t crc = Crc8Update(kCrc8Init, id_bytes, sizeof id_bytes);
   crc = Crc8Update(crc, frame.data, payload_bytes);
   return Crc8Finish(crc);
+}
+
+void SetFdFrameHeader(uint32_t can_id, uint8_t length, hal::CanFrame& frame) {
+  frame.id = can_id;
+  frame.extended_id = false;
+  frame.fd = true;
+  frame.bit_rate_switch = true;
+  frame.error_state_indicator = false;
+  frame.remote = false;
+  frame.length = length;
 }
 
 uint8_t NativeFrameCrc(const hal::CanFrame& frame) { return IdentifiedFrameCrc(frame, kNativeFrameBytes - 1u); }

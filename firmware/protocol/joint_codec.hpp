@@ -30,6 +30,9 @@ uint8_t NativeFrameCrc(const hal::CanFrame& frame);
 /// one) and the first `payload_bytes` of the payload: the check byte of
 /// every frame format on the buses (joint frames here, sensor_codec.hpp).
 uint8_t IdentifiedFrameCrc(const hal::CanFrame& frame, uint8_t payload_bytes);
+/// The header every frame on the buses has: standard id, CAN FD with bit rate
+/// switch, `length` payload bytes (the payload itself is left as it is).
+void SetFdFrameHeader(uint32_t can_id, uint8_t length, hal::CanFrame& frame);
 
 /// Fills `frame` (id, FD + BRS, 12 bytes) from `command`. Values outside the
 /// table's ranges are clamped (returns kClamped); a non-finite value refuses

@@ -48,13 +48,7 @@ namespace {
 
 void PrepareFrame(uint32_t can_id, uint8_t length, uint8_t type, uint8_t counter, uint64_t timestamp_ns,
                   hal::CanFrame& frame) {
-  frame.id = can_id;
-  frame.extended_id = false;
-  frame.fd = true;
-  frame.bit_rate_switch = true;
-  frame.error_state_indicator = false;
-  frame.remote = false;
-  frame.length = length;
+  SetFdFrameHeader(can_id, length, frame);
   std::memset(frame.data, 0, length);
   frame.data[0] = static_cast<uint8_t>((counter & kCounterMask) | (type << 4));
   PutU32(frame.data + kTimestampByte, static_cast<uint32_t>(timestamp_ns));
