@@ -57,6 +57,15 @@ enum class TaskType : std::uint8_t {
   kTorqueChange,         ///< τ -> τ of the previous tick (Feng III-A.5)
 };
 
+/// 1.0 per joint (the per-joint task defaults). A constant, not a
+/// constructor: the config structs stay aggregates, which the configuration
+/// image's field walk needs (firmware/central/config_image/field_walk.hpp).
+inline constexpr std::array<double, kMaxConfigJoints> kOnePerConfigJoint = [] {
+  std::array<double, kMaxConfigJoints> a{};
+  for (double& x : a) x = 1.0;
+  return a;
+}();
+
 /// One task slot. Row selection: axes[0..2] linear x y z, axes[3..5] angular,
 /// world axes (a frame task) or the momentum/CoM axes.
 struct TaskConfig {
@@ -79,12 +88,8 @@ struct TaskConfig {
   std::array<double, 6> kp = {0, 0, 0, 0, 0, 0};
   std::array<double, 6> kd = {0, 0, 0, 0, 0, 0};
   /// kPosture: per-joint gains (kp_joint * kp[0]) and row weights; default 1.
-  std::array<double, kMaxConfigJoints> joint_gain_scale{};
-  std::array<double, kMaxConfigJoints> joint_weight{};
-  TaskConfig() {
-    joint_gain_scale.fill(1.0);
-    joint_weight.fill(1.0);
-  }
+  std::array<double, kMaxConfigJoints> joint_gain_scale = kOnePerConfigJoint;
+  std::array<double, kMaxConfigJoints> joint_weight = kOnePerConfigJoint;
 };
 
 struct ContactConfig {

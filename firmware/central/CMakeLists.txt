@@ -15,15 +15,38 @@ add_library(wbc::central_posture_hold ALIAS wbc_central_posture_hold)
 target_link_libraries(wbc_central_posture_hold PUBLIC wbc::central wbc::default_robot_model wbc::model_fixed
                       PRIVATE wbc::warnings)
 
+# The default robot's configuration (CAN layout + whole-body setup): built in
+# from the checked-in configuration image (boards/default_robot/generated/,
+# written by wbc-config-gen), so every build, the cross builds included,
+# runs the whole-body pipeline without a YAML reader (docs/configuration.md).
+add_library(wbc_central_default_robot STATIC default_robot_config.cpp)
+add_library(wbc::central_default_robot ALIAS wbc_central_default_robot)
+target_link_libraries(wbc_central_default_robot PUBLIC wbc::central_whole_body
+                      PRIVATE wbc::default_robot_config_image wbc::warnings)
+
 add_executable(wbc-central central_main.cpp)
-target_link_libraries(wbc-central PRIVATE wbc::central wbc::socketcan wbc::warnings)
+target_link_libraries(wbc-central PRIVATE wbc::central wbc::central_default_robot wbc::socketcan wbc::warnings)
 if(WBC_HOST_TOOLS)
-  target_link_libraries(wbc-central PRIVATE wbc::can_config_yaml)
+  # The same configuration from the YAML files (--config, --controller-config).
+  add_library(wbc_central_default_robot_yaml STATIC default_robot_config_yaml.cpp)
+  add_library(wbc::central_default_robot_yaml ALIAS wbc_central_default_robot_yaml)
+  target_link_libraries(wbc_central_default_robot_yaml
+    PUBLIC wbc::central_whole_body PRIVATE wbc::central_whole_body_yaml wbc::can_config_yaml yaml-cpp wbc::warnings)
+  target_link_libraries(wbc-central PRIVATE wbc::central_default_robot_yaml)
   target_compile_definitions(wbc-central PRIVATE WBC_CENTRAL_HAS_YAML)
-  # --controller whole_body: the whole-body pipeline (whole_body/) from controller.yaml.
-  target_sources(wbc-central PRIVATE central_main_whole_body.cpp)
-  target_link_libraries(wbc-central PRIVATE wbc::central_whole_body_yaml yaml-cpp)
-  target_compile_definitions(wbc-central PRIVATE WBC_CENTRAL_HAS_WHOLE_BODY)
+
+  # The generator of the built-in image and its regeneration target:
+  #   cmake --build <host build dir> --target default_robot_config_image
+  add_executable(wbc-config-gen tools/wbc_config_gen.cpp)
+  target_link_libraries(wbc-config-gen PRIVATE wbc::central_default_robot_yaml wbc::warnings)
+  set(WBC_DEFAULT_ROBOT_CONFIG_ARGS
+      --robot ${PROJECT_SOURCE_DIR}/boards/default_robot/robot.yaml
+      --controller ${PROJECT_SOURCE_DIR}/boards/default_robot/controller.yaml)
+  set(WBC_DEFAULT_ROBOT_CONFIG_IMAGE ${PROJECT_SOURCE_DIR}/boards/default_robot/generated/default_robot_config_image.cpp)
+  add_custom_target(default_robot_config_image
+    COMMAND wbc-config-gen ${WBC_DEFAULT_ROBOT_CONFIG_ARGS} --out ${WBC_DEFAULT_ROBOT_CONFIG_IMAGE}
+    COMMENT "Regenerating the default robot's configuration image from robot.yaml and controller.yaml"
+    VERBATIM)
 endif()
 
 wbc_add_gtest(central_cycle_test SOURCES test/central_cycle_test.cpp LIBS wbc::central wbc::allocation_counter)
@@ -31,11 +54,28 @@ wbc_add_gtest(central_fault_monitor_test SOURCES test/fault_monitor_test.cpp LIB
 wbc_add_gtest(central_posture_hold_test SOURCES test/posture_hold_controller_test.cpp
               LIBS wbc::central_posture_hold wbc::allocation_counter)
 wbc_add_gtest(central_rt_loop_test SOURCES test/rt_loop_test.cpp LIBS wbc::central)
+# The image format and field walk on small structs, and the built-in image
+# decoded on this target (its schema as this compiler lays the structs out).
+wbc_add_gtest(central_config_image_test SOURCES test/config_image_test.cpp LIBS wbc::central_default_robot)
+if(WBC_HOST_TOOLS)
+  # The built-in configuration equals the one the YAML loaders read, member by member.
+  wbc_add_gtest(central_default_robot_config_test SOURCES test/default_robot_config_test.cpp
+                LIBS wbc::central_default_robot wbc::central_default_robot_yaml)
+  if(TARGET central_default_robot_config_test)
+    target_compile_definitions(central_default_robot_config_test PRIVATE WBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  endif()
+endif()
 if(WBC_BUILD_TESTS)
-  # The executable itself, briefly, on the virtual robot (any target with an emulator).
-  add_test(NAME central_runs_on_virtual_robot COMMAND wbc-central --cycles 200 --no-mlock)
+  # The executable itself, briefly, on the virtual robot (any target with an
+  # emulator): the bench layout with the placeholder controller, then the
+  # default: the whole-body pipeline from the built-in configuration (the
+  # only configuration a cross build has; 50 cycles keep it short under qemu).
+  add_test(NAME central_runs_on_virtual_robot COMMAND wbc-central --cycles 200 --no-mlock --bench)
   set_tests_properties(central_runs_on_virtual_robot PROPERTIES LABELS "unit" TIMEOUT 120
                        PASS_REGULAR_EXPRESSION "joints fresh 6 of 6")
+  add_test(NAME central_whole_body_built_in_config COMMAND wbc-central --cycles 50 --no-mlock)
+  set_tests_properties(central_whole_body_built_in_config PROPERTIES LABELS "unit" TIMEOUT 120
+                       PASS_REGULAR_EXPRESSION "built-in configuration.*IMU over CAN.*joints fresh 30 of 30.*sensor frames accepted [1-9][0-9]+, rejected 0; IMU valid.*whole-body ticks 50, ")
   if(WBC_HOST_TOOLS AND NOT WBC_SANITIZED_BUILD)  # end-to-end CLI runs: host preset only (WbcPlatform.cmake)
     # The whole-body pipeline from the default robot's files on the virtual
     # robot (its joints are independent plants, not a standing humanoid: this
@@ -48,9 +88,16 @@ if(WBC_BUILD_TESTS)
                          PASS_REGULAR_EXPRESSION "IMU over CAN.*joints fresh 30 of 30.*sensor frames accepted [1-9][0-9]+, rejected 0; IMU valid")
   endif()
   if(WBC_HOST_TOOLS)
+    # The checked-in image is what the generator writes from the files now.
+    add_test(NAME central_default_robot_config_image_is_fresh
+             COMMAND wbc-config-gen ${WBC_DEFAULT_ROBOT_CONFIG_ARGS} --check ${WBC_DEFAULT_ROBOT_CONFIG_IMAGE})
+    set_tests_properties(central_default_robot_config_image_is_fresh PROPERTIES LABELS "unit" TIMEOUT 60)
+  endif()
+  if(WBC_HOST_TOOLS)
     # Without CAN sockets (this machine, CI) the SocketCAN path refuses with the bus's name.
     add_test(NAME central_socketcan_refuses_missing_interface
-             COMMAND wbc-central --cycles 1 --no-mlock --bus socketcan --config ${PROJECT_SOURCE_DIR}/boards/default_robot/robot.yaml)
+             COMMAND wbc-central --cycles 1 --no-mlock --bus socketcan --config ${PROJECT_SOURCE_DIR}/boards/default_robot/robot.yaml
+                     --controller-config ${PROJECT_SOURCE_DIR}/boards/default_robot/controller.yaml)
     set_tests_properties(central_socketcan_refuses_missing_interface PROPERTIES LABELS "unit" TIMEOUT 60
                          PASS_REGULAR_EXPRESSION "wbc-central: bus can0: ")
   endif()

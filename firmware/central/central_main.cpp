@@ -4,13 +4,21 @@
 // series-elastic joints and the configured sensor boards, advanced by one
 // period per cycle; with --bus socketcan on the robot's SocketCAN interfaces
 // (named as the configuration's buses).
-//   wbc-central [--cycles N] [--period-us P] [--fifo PRIO] [--cpu C] [--no-mlock] [--config robot.yaml]
-//               [--controller placeholder|whole_body] [--controller-config controller.yaml]
-//               [--bus virtual|socketcan]
+//   wbc-central [--cycles N] [--period-us P] [--fifo PRIO] [--cpu C] [--no-mlock]
+//               [--config robot.yaml --controller-config controller.yaml | --bench]
+//               [--controller whole_body|placeholder] [--bus virtual|socketcan]
 // Each cycle: wait for the absolute deadline, advance the virtual robot by one
 // period, then CentralCycle::RunCycle (order documented in central_cycle.hpp).
-// whole_body (host builds): the simulator's WholeBodyRobotController for the
-// default robot, IMU and sole F/T from the sensor boards' frames.
+// The configuration: without files, the default robot's built-in one (the
+// configuration image generated from boards/default_robot/robot.yaml and
+// controller.yaml, default_robot_config.hpp: the only one a cross build
+// has); host builds can read the files instead (--config for the CAN layout
+// and the standing posture, --controller-config for the whole-body setup).
+// --bench: two buses of three joints, placeholder controller only.
+// The controller: whole_body (default) is the simulator's
+// WholeBodyRobotController for the default robot, IMU and sole F/T from the
+// sensor boards' frames; placeholder holds the joints (interim, kept for
+// bring-up).
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -18,14 +26,13 @@
 #include <string>
 
 #include "firmware/central/central_cycle.hpp"
+#include "firmware/central/default_robot_config.hpp"
 #include "firmware/central/rt_loop.hpp"
 #include "firmware/central/virtual_robot.hpp"
 #include "hal/socketcan/socketcan_bus.hpp"
 #if defined(WBC_CENTRAL_HAS_YAML)
+#include "firmware/central/default_robot_config_yaml.hpp"
 #include "firmware/protocol/can_config_yaml.hpp"
-#endif
-#if defined(WBC_CENTRAL_HAS_WHOLE_BODY)
-#include "firmware/central/central_main_whole_body.hpp"
 #endif
 
 namespace {
@@ -46,9 +53,9 @@ wbc::protocol::CanConfig BenchConfig() {
 }
 
 int Usage() {
-  std::fprintf(stderr, "usage: wbc-central [--cycles N] [--period-us P] [--fifo PRIO] [--cpu C] [--no-mlock] "
-                       "[--config robot.yaml]\n                   [--controller placeholder|whole_body] "
-                       "[--controller-config controller.yaml] [--bus virtual|socketcan]\n");
+  std::fprintf(stderr, "usage: wbc-central [--cycles N] [--period-us P] [--fifo PRIO] [--cpu C] [--no-mlock]\n"
+                       "                   [--config robot.yaml --controller-config controller.yaml | --bench]\n"
+                       "                   [--controller whole_body|placeholder] [--bus virtual|socketcan]\n");
   return 2;
 }
 
@@ -58,7 +65,8 @@ int main(int argc, char** argv) {
   long cycles = 1000;
   long period_us = 1000;
   wbc::central::RealTimeOptions rt;
-  std::string config_path, controller_name = "placeholder", controller_config, bus_kind = "virtual";
+  std::string config_path, controller_name, controller_config, bus_kind = "virtual";
+  bool bench = false;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     auto value = [&](long& out) {
@@ -78,6 +86,8 @@ int main(int argc, char** argv) {
       rt.cpu = static_cast<int>(v);
     } else if (arg == "--no-mlock") {
       rt.lock_memory = false;
+    } else if (arg == "--bench") {
+      bench = true;
     } else if (arg == "--config" && i + 1 < argc) {
       config_path = argv[++i];
     } else if (arg == "--controller" && i + 1 < argc) {
@@ -90,29 +100,62 @@ int main(int argc, char** argv) {
       return Usage();
     }
   }
-  wbc::protocol::CanConfig config = BenchConfig();
-  if (!config_path.empty()) {
-#if defined(WBC_CENTRAL_HAS_YAML)
-    std::string error;
-    if (!wbc::protocol::LoadCanConfig(config_path, config, error)) {
-      std::fprintf(stderr, "wbc-central: %s\n", error.c_str());
+  if (controller_name.empty()) controller_name = bench ? "placeholder" : "whole_body";
+  if (controller_name != "placeholder" && controller_name != "whole_body") return Usage();
+  if (bus_kind != "virtual" && bus_kind != "socketcan") return Usage();
+  if (bench && (!config_path.empty() || !controller_config.empty() || controller_name != "placeholder")) {
+    std::fprintf(stderr, "wbc-central: --bench is the placeholder controller's six-joint layout, without files\n");
+    return 1;
+  }
+
+  // The configuration: the bench layout, the files, or the built-in image.
+  // Everything is allocated before the loop starts (and then locked).
+  auto robot_config = std::make_unique<wbc::central::DefaultRobotConfig>();
+  std::string config_source;
+  if (bench) {
+    robot_config->can = BenchConfig();
+    config_source = "bench layout (2 buses x 3 joints)";
+  } else if (config_path.empty() && controller_config.empty()) {
+    const char* image_error = nullptr;
+    if (!wbc::central::LoadBuiltInConfig(*robot_config, image_error)) {
+      std::fprintf(stderr, "wbc-central: built-in configuration: %s\n", image_error);
       return 1;
     }
+    config_source = "built-in configuration (boards/default_robot/generated/default_robot_config_image.cpp)";
+  } else {
+#if defined(WBC_CENTRAL_HAS_YAML)
+    std::string error;
+    if (controller_config.empty()) {
+      // The CAN layout alone (the placeholder controller needs no more).
+      if (controller_name == "whole_body") {
+        std::fprintf(stderr, "wbc-central: --controller whole_body from files needs --config and "
+                             "--controller-config (or neither: the built-in configuration)\n");
+        return 1;
+      }
+      if (!wbc::protocol::LoadCanConfig(config_path, robot_config->can, error)) {
+        std::fprintf(stderr, "wbc-central: %s\n", error.c_str());
+        return 1;
+      }
+    } else if (config_path.empty() ||
+               !wbc::central::LoadDefaultRobotConfig(config_path, controller_config, *robot_config, error)) {
+      std::fprintf(stderr, "wbc-central: %s\n",
+                   config_path.empty() ? "--controller-config needs --config robot.yaml too" : error.c_str());
+      return 1;
+    }
+    config_source = config_path + (controller_config.empty() ? "" : " + " + controller_config);
 #else
-    std::fprintf(stderr, "wbc-central: this build has no YAML reader; --config is a host-build option\n");
+    std::fprintf(stderr, "wbc-central: this build has no YAML reader: --config and --controller-config are host-build "
+                         "options; without them the built-in configuration is used\n");
     return 1;
 #endif
   }
+  const wbc::protocol::CanConfig& config = robot_config->can;
   const std::string invalid = wbc::protocol::ValidateCanConfig(config);
   if (!invalid.empty()) {
     std::fprintf(stderr, "wbc-central: invalid CAN configuration: %s\n", invalid.c_str());
     return 1;
   }
 
-  if (controller_name != "placeholder" && controller_name != "whole_body") return Usage();
-  if (bus_kind != "virtual" && bus_kind != "socketcan") return Usage();
-
-  // Everything is allocated before the loop starts (and then locked).
   wbc::central::VirtualRobot robot(config);
   std::vector<wbc::hal::CanBus*> buses = robot.CentralBuses();
   wbc::hal::LinuxSocketCanOs socket_os;
@@ -137,27 +180,17 @@ int main(int argc, char** argv) {
                                                                  : &linux_clock;
   const double rate_hz = 1e6 / static_cast<double>(period_us);
   wbc::central::PlaceholderHoldController placeholder(200.0f, 5.0f);
-  std::unique_ptr<wbc::central::RobotController> whole_body;
+  std::unique_ptr<wbc::central::WholeBodyRobotController<wbc::central::DefaultRobotConfig::Model>> whole_body;
   std::unique_ptr<wbc::central::CentralCycle> cycle_owner;
   if (controller_name == "whole_body") {
-#if defined(WBC_CENTRAL_HAS_WHOLE_BODY)
-    if (config_path.empty() || controller_config.empty()) {
-      std::fprintf(stderr, "wbc-central: --controller whole_body needs --config robot.yaml and --controller-config\n");
-      return 1;
-    }
     std::string error;
-    whole_body = wbc::central::MakeWholeBodyController(config, config_path, controller_config, error);
+    whole_body = wbc::central::MakeWholeBodyController(*robot_config, error);
     if (!whole_body) {
-      std::fprintf(stderr, "wbc-central: %s\n", error.c_str());
+      std::fprintf(stderr, "wbc-central: %s: %s\n", config_source.c_str(), error.c_str());
       return 1;
     }
     cycle_owner = std::make_unique<wbc::central::CentralCycle>(config, buses, *whole_body, wbc::central::CentralSensors{},
                                                                clock, rate_hz);
-#else
-    (void)clock;
-    std::fprintf(stderr, "wbc-central: this build has no whole-body pipeline (host builds with YAML only)\n");
-    return 1;
-#endif
   } else {
     cycle_owner = std::make_unique<wbc::central::CentralCycle>(config, buses, placeholder, rate_hz);
   }
@@ -165,10 +198,11 @@ int main(int argc, char** argv) {
   const wbc::central::RealTimeReport report = wbc::central::ApplyRealTimeOptions(rt);
   std::fputs(report.messages.c_str(), stdout);
   if (whole_body) {
-    std::printf("controller: WholeBodyRobotController (whole-body QP, %s), IMU %s\n", controller_config.c_str(),
+    std::printf("controller: WholeBodyRobotController (whole-body QP, %s), IMU %s\n", config_source.c_str(),
                 cycle.BusImuReceiver() != nullptr ? "over CAN" : "MISSING (no sensor board configured)");
   } else {
-    std::printf("controller: PLACEHOLDER hold controller (joint hold; --controller whole_body for the pipeline)\n");
+    std::printf("controller: PLACEHOLDER hold controller (joint hold; --controller whole_body for the pipeline), %s\n",
+                config_source.c_str());
   }
 
   const uint64_t period_ns = static_cast<uint64_t>(period_us) * 1000u;
@@ -197,5 +231,12 @@ int main(int argc, char** argv) {
   std::printf("sensor frames accepted %llu, rejected %u; IMU %s\n",
               static_cast<unsigned long long>(s.sensor_frames_accepted), s.sensor_frames_rejected.Rejected(),
               cycle.LastInput().imu.valid ? "valid" : "not valid");
+  if (whole_body) {
+    const wbc::central::WholeBodyRobotStatistics& w = whole_body->Statistics();
+    std::printf("whole-body ticks %llu, waiting %llu, QP failures %llu, faulted joint-ticks %llu, max QP iterations %d\n",
+                static_cast<unsigned long long>(w.ticks), static_cast<unsigned long long>(w.waiting_ticks),
+                static_cast<unsigned long long>(w.qp_failures), static_cast<unsigned long long>(w.faulted_joint_ticks),
+                w.max_iterations);
+  }
   return fresh == cycle.Joints().size() ? 0 : 1;
 }
