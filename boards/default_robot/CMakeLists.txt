@@ -18,6 +18,9 @@ wbc_add_selftest_image(default_robot_model_selftest SOURCES test/default_robot_m
 # bytes, generated/default_robot_config_image.cpp, written by wbc-config-gen
 # and checked in: the cross builds have no YAML reader). Decoded by
 # firmware/central/default_robot_config.cpp; the host test
-# central_default_robot_config_image_is_fresh proves it is current.
-add_library(wbc_default_robot_config_image STATIC generated/default_robot_config_image.cpp)
-add_library(wbc::default_robot_config_image ALIAS wbc_default_robot_config_image)
+# central_default_robot_config_image_is_fresh proves it is current. Linux
+# targets only (the central controller's).
+if(NOT WBC_BAREMETAL)
+  add_library(wbc_default_robot_config_image STATIC generated/default_robot_config_image.cpp)
+  add_library(wbc::default_robot_config_image ALIAS wbc_default_robot_config_image)
+endif()

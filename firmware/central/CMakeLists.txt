@@ -75,7 +75,7 @@ if(WBC_BUILD_TESTS)
                        PASS_REGULAR_EXPRESSION "joints fresh 6 of 6")
   add_test(NAME central_whole_body_built_in_config COMMAND wbc-central --cycles 50 --no-mlock)
   set_tests_properties(central_whole_body_built_in_config PROPERTIES LABELS "unit" TIMEOUT 120
-                       PASS_REGULAR_EXPRESSION "built-in configuration.*IMU over CAN.*joints fresh 30 of 30.*sensor frames accepted [1-9][0-9]+, rejected 0; IMU valid.*whole-body ticks 50, ")
+                       PASS_REGULAR_EXPRESSION "built-in configuration.*IMU over CAN.*joints fresh 30 of 30.*sensor frames accepted [1-9][0-9]+, rejected 0. IMU valid.*whole-body ticks 50, ")
   if(WBC_HOST_TOOLS AND NOT WBC_SANITIZED_BUILD)  # end-to-end CLI runs: host preset only (WbcPlatform.cmake)
     # The whole-body pipeline from the default robot's files on the virtual
     # robot (its joints are independent plants, not a standing humanoid: this
@@ -85,7 +85,7 @@ if(WBC_BUILD_TESTS)
                      --config ${PROJECT_SOURCE_DIR}/boards/default_robot/robot.yaml
                      --controller-config ${PROJECT_SOURCE_DIR}/boards/default_robot/controller.yaml)
     set_tests_properties(central_whole_body_on_virtual_robot PROPERTIES LABELS "unit" TIMEOUT 120
-                         PASS_REGULAR_EXPRESSION "IMU over CAN.*joints fresh 30 of 30.*sensor frames accepted [1-9][0-9]+, rejected 0; IMU valid")
+                         PASS_REGULAR_EXPRESSION "IMU over CAN.*joints fresh 30 of 30.*sensor frames accepted [1-9][0-9]+, rejected 0. IMU valid")
   endif()
   if(WBC_HOST_TOOLS)
     # The checked-in image is what the generator writes from the files now.

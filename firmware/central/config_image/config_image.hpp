@@ -82,6 +82,8 @@ void HashShape(const T& sample, Fnv64& fnv) {
   } else if constexpr (std::is_floating_point_v<T>) {
     fnv.Byte('f');
     fnv.Word(sizeof(T));
+  } else if constexpr (std::is_same_v<T, char>) {
+    fnv.Byte('c');  // text: signed on x86-64, unsigned on aarch64, the same bytes
   } else if constexpr (std::is_integral_v<T>) {
     fnv.Byte(std::is_signed_v<T> ? 'i' : 'u');
     fnv.Word(sizeof(T));
