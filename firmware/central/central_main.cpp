@@ -15,7 +15,8 @@
 // has); host builds can read the files instead (--config for the CAN layout
 // and the standing posture, --controller-config for the whole-body setup).
 // --bench: two buses of three joints, placeholder controller only.
-// The controller: whole_body (default) is the simulator's
+// The controller: whole_body (the default, except with --bench or with
+// --config alone, which run the placeholder) is the simulator's
 // WholeBodyRobotController for the default robot, IMU and sole F/T from the
 // sensor boards' frames; placeholder holds the joints (interim, kept for
 // bring-up).
@@ -100,7 +101,12 @@ int main(int argc, char** argv) {
       return Usage();
     }
   }
-  if (controller_name.empty()) controller_name = bench ? "placeholder" : "whole_body";
+  // The default controller: the whole-body pipeline wherever its configuration
+  // is there (built in, or both files); the CAN layout alone (--config) or
+  // the bench layout run the placeholder, as before.
+  if (controller_name.empty()) {
+    controller_name = bench || (!config_path.empty() && controller_config.empty()) ? "placeholder" : "whole_body";
+  }
   if (controller_name != "placeholder" && controller_name != "whole_body") return Usage();
   if (bus_kind != "virtual" && bus_kind != "socketcan") return Usage();
   if (bench && (!config_path.empty() || !controller_config.empty() || controller_name != "placeholder")) {
