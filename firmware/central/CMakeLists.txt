@@ -92,6 +92,19 @@ if(WBC_BUILD_TESTS)
     add_test(NAME central_default_robot_config_image_is_fresh
              COMMAND wbc-config-gen ${WBC_DEFAULT_ROBOT_CONFIG_ARGS} --check ${WBC_DEFAULT_ROBOT_CONFIG_IMAGE})
     set_tests_properties(central_default_robot_config_image_is_fresh PROPERTIES LABELS "unit" TIMEOUT 60)
+    # ... and that check fails when a file changed: a copy of controller.yaml
+    # with another force_loop_kp (1 put before its value) against the checked-in image.
+    set(_wbc_controller_yaml ${PROJECT_SOURCE_DIR}/boards/default_robot/controller.yaml)
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_wbc_controller_yaml})
+    file(READ ${_wbc_controller_yaml} _wbc_controller_text)
+    string(REPLACE "force_loop_kp: " "force_loop_kp: 1" _wbc_controller_text "${_wbc_controller_text}")
+    file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/controller_changed_gain.yaml "${_wbc_controller_text}")
+    add_test(NAME central_default_robot_config_image_stale_is_refused
+             COMMAND wbc-config-gen --robot ${PROJECT_SOURCE_DIR}/boards/default_robot/robot.yaml
+                     --controller ${CMAKE_CURRENT_BINARY_DIR}/controller_changed_gain.yaml
+                     --check ${WBC_DEFAULT_ROBOT_CONFIG_IMAGE})
+    set_tests_properties(central_default_robot_config_image_stale_is_refused PROPERTIES LABELS "unit" TIMEOUT 60
+                         PASS_REGULAR_EXPRESSION "differs from what .* give now: regenerate it")
   endif()
   if(WBC_HOST_TOOLS)
     # Without CAN sockets (this machine, CI) the SocketCAN path refuses with the bus's name.
