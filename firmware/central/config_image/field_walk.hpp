@@ -79,6 +79,8 @@ constexpr std::size_t PlainCount() {
 /// The number of members of aggregate T (see the header comment).
 template <class T>
 constexpr std::size_t FieldCount() {
+  static_assert(std::is_class_v<T>, "a config member must be arithmetic, an enum, an array, std::string, std::vector, "
+                                    "a fixed-size Eigen matrix or an aggregate of those (no pointers)");
   static_assert(std::is_aggregate_v<T>, "a configuration struct must be an aggregate (no constructors, public members)");
   constexpr std::size_t braced = detail::BracedCount<T>();
   if constexpr (detail::BracedThenPlain<T>(std::make_index_sequence<braced>{})) {
