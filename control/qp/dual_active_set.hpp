@@ -108,6 +108,7 @@ class Workspace {
   bool Dependent() const;
   int MostViolated(const Problem<Cap>& p);
   void Append(int code);
+  void OrderEqualities(const Problem<Cap>& p);
   void Drop(Index position);
   Status CertifyInfeasible(const Problem<Cap>& p, int code);
   Status Finish(const Problem<Cap>& p, Status status, Solution<Cap>& solution);
@@ -128,10 +129,14 @@ class Workspace {
   typename Cap::MatrixNN J0_;  // U^-1, the J of an empty active set
   typename Cap::MatrixNN J_;   // J = U^-1 Q
   typename Cap::MatrixNN R_;   // active normals in J coordinates: J'N = [R; 0]
-  typename Cap::VectorN x_, x_center_, g_eff_, d_, z_, r_, u_, h_, work_, work2_;
+  typename Cap::VectorN x_, x_center_, g_eff_, d_, z_, r_, u_, h_, work_, work2_, nz_value_;
   typename Cap::IndexN active_;       // codes: -1-i equality i, else an inequality side
   typename Cap::IndexN warm_active_;  // inequality sides active at the end of the last solve
   Eigen::Matrix<int, Cap::kMaxEq, 1> skipped_eq_;
+  Eigen::Matrix<int, Cap::kMaxEq, 1> eq_order_;  // equalities by their last nonzero column
+  Eigen::Matrix<int, Cap::kMaxEq, 1> eq_key_;
+  typename Cap::IndexN col_end_;
+  typename Cap::IndexN nz_index_;  // ComputeD: the nonzero columns of a row  // one past the last row where J's column k can be nonzero
   typename Cap::VectorI activity_, row_norm_;
   Eigen::Matrix<std::uint8_t, kMaxSides, 1> is_active_;
 };
@@ -142,12 +147,16 @@ void Workspace<Cap>::Init(int max_vars, int max_eq, int max_ineq) {
   internal::InitStorage(J0_, max_vars, max_vars);
   internal::InitStorage(J_, max_vars, max_vars);
   internal::InitStorage(R_, max_vars, max_vars);
-  for (auto* v : {&x_, &x_center_, &g_eff_, &d_, &z_, &r_, &u_, &h_, &work_, &work2_}) {
+  for (auto* v : {&x_, &x_center_, &g_eff_, &d_, &z_, &r_, &u_, &h_, &work_, &work2_, &nz_value_}) {
     internal::InitStorage(*v, max_vars, 1);
   }
   internal::InitStorage(active_, max_vars, 1);
   internal::InitStorage(warm_active_, max_vars, 1);
   internal::InitStorage(skipped_eq_, max_eq, 1);
+  internal::InitStorage(eq_order_, max_eq, 1);
+  internal::InitStorage(eq_key_, max_eq, 1);
+  internal::InitStorage(col_end_, max_vars, 1);
+  internal::InitStorage(nz_index_, max_vars, 1);
   internal::InitStorage(activity_, max_ineq, 1);
   internal::InitStorage(row_norm_, max_ineq, 1);
   internal::InitStorage(is_active_, 2 * (max_ineq + max_vars), 1);
@@ -185,16 +194,31 @@ void Workspace<Cap>::ComputeD(const Problem<Cap>& p, int code) {
   // a_k times row k of J costs nnz n instead of the dense product's n^2. The
   // row access is strided (~3x the cost per multiply-add of the dense
   // product), hence the cut at a quarter.
+  // The sparse sum gathers a's nonzeros once, then takes for each column of
+  // J (contiguous) the short dot product with them; a column whose nonzero
+  // rows (col_end_) end above a's first nonzero gives 0 without a product.
   const auto multiply = [&](const auto& a) {
     Index nnz = 0;
-    for (Index k = 0; k < n_; ++k) nnz += (a(k) != Scalar(0)) ? 1 : 0;
+    for (Index k = 0; k < n_; ++k) {
+      if (a(k) != Scalar(0)) {
+        nz_index_(nnz) = static_cast<int>(k);
+        nz_value_(nnz) = a(k);
+        ++nnz;
+      }
+    }
     if (4 * nnz > n_) {
       d_.head(n_).noalias() = J.transpose() * a.transpose();
       return;
     }
-    d_.head(n_).setZero();
+    const Index first = nnz > 0 ? nz_index_(0) : n_;
+    const Index stride = J_.outerStride();
     for (Index k = 0; k < n_; ++k) {
-      if (a(k) != Scalar(0)) d_.head(n_) += a(k) * J.row(k).transpose();
+      Scalar sum = 0;
+      if (col_end_(k) > first) {
+        const Scalar* column = J_.data() + k * stride;
+        for (Index t = 0; t < nnz; ++t) sum += column[nz_index_(t)] * nz_value_(t);
+      }
+      d_(k) = sum;
     }
   };
   if (code < 0) {
@@ -219,7 +243,7 @@ bool Workspace<Cap>::Dependent() const {
 
 template <class Cap>
 void Workspace<Cap>::Append(int code) {
-  internal::AppendConstraint(J_, R_, d_, h_, work_, n_, q_);
+  internal::AppendConstraint(J_, R_, d_, h_, work_, col_end_, n_, q_);
   active_(q_) = code;
   if (code >= 0) is_active_(code) = 1;
   ++q_;
@@ -229,12 +253,34 @@ template <class Cap>
 void Workspace<Cap>::Drop(Index position) {
   const int code = active_(position);
   if (code >= 0) is_active_(code) = 0;
-  internal::RemoveConstraint(J_, R_, h_, n_, q_, position);
+  internal::RemoveConstraint(J_, R_, h_, col_end_, n_, q_, position);
   for (Index j = position; j + 1 < q_; ++j) {
     active_(j) = active_(j + 1);
     u_(j) = u_(j + 1);
   }
   --q_;
+}
+
+// The equalities are added in the order of their last nonzero column (ties
+// by index): with a block-diagonal U (J0 = U^-1 block diagonal) a row over
+// the first block only, like a whole-body QP's contact rows over q̈,
+// reflects only that block of J (AppendConstraint), and its rows are added
+// before the dense ones mix the blocks. Any order gives the same face; only
+// which of two dependent rows is skipped can change. Insertion sort: at most
+// me^2 / 2 comparisons, no heap, deterministic.
+template <class Cap>
+void Workspace<Cap>::OrderEqualities(const Problem<Cap>& p) {
+  for (Index i = 0; i < me_; ++i) {
+    Index last = n_;
+    while (last > 0 && p.A_eq(i, last - 1) == Scalar(0)) --last;
+    eq_key_(i) = static_cast<int>(last);
+    Index j = i;
+    while (j > 0 && eq_key_(eq_order_(j - 1)) > eq_key_(i)) {
+      eq_order_(j) = eq_order_(j - 1);
+      --j;
+    }
+    eq_order_(j) = static_cast<int>(i);
+  }
 }
 
 // x and u on the current face, from the factors alone (h = J'g, kept
@@ -387,6 +433,7 @@ Status Workspace<Cap>::Solve(const Problem<Cap>& problem, const Options<Scalar>&
     }
   }
 
+  OrderEqualities(problem);
   Scalar diag_scale = 0;
   if (Factor(problem, Scalar(0), &diag_scale)) {
     return Finish(problem, SolveFace(problem, nullptr, options.warm_start), solution);
@@ -427,6 +474,7 @@ Status Workspace<Cap>::SolveFace(const Problem<Cap>& p, const typename Cap::Vect
   using std::abs;
   using std::max;
   J_.topLeftCorner(n_, n_) = J0_.topLeftCorner(n_, n_);
+  for (Index k = 0; k < n_; ++k) col_end_(k) = static_cast<int>(k + 1);  // J0 is upper triangular
   if (g == nullptr && p.cost_form == CostForm::kFactor) {
     h_.head(n_) = -p.factor_rhs.head(n_);  // J0'g = R^-T (-R' factor_rhs)
   } else {
@@ -437,7 +485,8 @@ Status Workspace<Cap>::SolveFace(const Problem<Cap>& p, const typename Cap::Vect
   round_iterations_ = 0;
   is_active_.head(2 * (mi_ + n_)).setZero();
   skipped_eq_count_ = 0;
-  for (Index i = 0; i < me_; ++i) {
+  for (Index e = 0; e < me_; ++e) {
+    const Index i = eq_order_(e);
     const int code = static_cast<int>(-1 - i);
     ComputeD(p, code);
     if (Dependent()) {

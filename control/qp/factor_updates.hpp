@@ -21,36 +21,53 @@ namespace wbc::qp::internal {
 /// overwritten): reflects d(q..n-1) onto its first entry, applies the same
 /// reflection to J's columns q..n-1 and to h = J'g, and writes R's column q.
 /// The caller has checked that d(q..n-1) is not (numerically) zero, so q < n.
-template <class MatrixJ, class MatrixR, class VectorD, class VectorH, class VectorW>
-void AppendConstraint(MatrixJ& J, MatrixR& R, VectorD& d, VectorH& h, VectorW& work,
+///
+/// col_end(k) is one past the last row where J's column k can be nonzero
+/// (J0 = U^-1 is upper triangular: k + 1). The reflection only mixes the
+/// columns q..e-1, e one past d's last nonzero (beyond it v is zero), and
+/// only over the rows where one of them is nonzero: a whole-body QP whose U
+/// is block diagonal (the q̈, τ and ρ tasks do not share columns) and whose
+/// equality rows are sparse reflects blocks of J instead of all n rows and
+/// n - q columns. Same reflection, same J to rounding (the skipped
+/// operations are 0 = 0 - tau 0).
+template <class MatrixJ, class MatrixR, class VectorD, class VectorH, class VectorW, class VectorE>
+void AppendConstraint(MatrixJ& J, MatrixR& R, VectorD& d, VectorH& h, VectorW& work, VectorE& col_end,
                       Eigen::Index n, Eigen::Index q) {
   using Scalar = typename MatrixJ::Scalar;
-  const Eigen::Index tail = n - q;
+  using Index = Eigen::Index;
+  Index end = n;
+  while (end > q + 1 && d(end - 1) == Scalar(0)) --end;
+  const Index tail = end - q;
   if (tail > 1) {
+    Index rows = 0;
+    for (Index k = q; k < end; ++k) rows = std::max<Index>(rows, static_cast<Index>(col_end(k)));
     Scalar tau;
     Scalar beta;
     auto d_tail = d.segment(q, tail);
     d_tail.makeHouseholderInPlace(tau, beta);
-    auto J_tail = J.block(0, q, n, tail);
+    auto J_tail = J.block(0, q, rows, tail);
     J_tail.applyHouseholderOnTheRight(d.segment(q + 1, tail - 1), tau, work.data());
     auto h_tail = h.segment(q, tail);
     h_tail.applyHouseholderOnTheLeft(d.segment(q + 1, tail - 1), tau, work.data());
     d(q) = beta;
+    for (Index k = q; k < end; ++k) col_end(k) = static_cast<typename VectorE::Scalar>(rows);
   }
   R.col(q).head(q + 1) = d.head(q + 1);
 }
 
 /// Removes the active constraint at position k of q: shifts R's columns
 /// k+1..q-1 left and rotates the Hessenberg part back to triangular, rotating
-/// J's columns and h = J'g alike.
-template <class MatrixJ, class MatrixR, class VectorH>
-void RemoveConstraint(MatrixJ& J, MatrixR& R, VectorH& h, Eigen::Index n, Eigen::Index q,
+/// J's columns (over the rows where either can be nonzero, col_end as in
+/// AppendConstraint) and h = J'g alike.
+template <class MatrixJ, class MatrixR, class VectorH, class VectorE>
+void RemoveConstraint(MatrixJ& J, MatrixR& R, VectorH& h, VectorE& col_end, Eigen::Index n, Eigen::Index q,
                       Eigen::Index k) {
   using Scalar = typename MatrixJ::Scalar;
-  for (Eigen::Index j = k; j + 1 < q; ++j) {
+  using Index = Eigen::Index;
+  for (Index j = k; j + 1 < q; ++j) {
     R.col(j).head(j + 2) = R.col(j + 1).head(j + 2);
   }
-  for (Eigen::Index j = k; j + 1 < q; ++j) {
+  for (Index j = k; j + 1 < q; ++j) {
     const Scalar a = R(j, j);
     const Scalar b = R(j + 1, j);
     if (b == Scalar(0)) continue;
@@ -58,7 +75,7 @@ void RemoveConstraint(MatrixJ& J, MatrixR& R, VectorH& h, Eigen::Index n, Eigen:
     const Scalar c = a / radius;
     const Scalar s = b / radius;
     // Rows j, j+1 of R over the columns j..q-2 that remain.
-    for (Eigen::Index col = j; col + 1 < q; ++col) {
+    for (Index col = j; col + 1 < q; ++col) {
       const Scalar r0 = R(j, col);
       const Scalar r1 = R(j + 1, col);
       R(j, col) = c * r0 + s * r1;
@@ -66,9 +83,11 @@ void RemoveConstraint(MatrixJ& J, MatrixR& R, VectorH& h, Eigen::Index n, Eigen:
     }
     R(j + 1, j) = Scalar(0);
     // J' N = R must still hold: J's columns j, j+1 take the same rotation.
-    auto J_j = J.col(j).head(n);
-    auto J_j1 = J.col(j + 1).head(n);
-    for (Eigen::Index i = 0; i < n; ++i) {
+    const Index rows = std::min<Index>(n, std::max<Index>(col_end(j), col_end(j + 1)));
+    col_end(j) = col_end(j + 1) = static_cast<typename VectorE::Scalar>(rows);
+    auto J_j = J.col(j).head(rows);
+    auto J_j1 = J.col(j + 1).head(rows);
+    for (Index i = 0; i < rows; ++i) {
       const Scalar v0 = J_j(i);
       const Scalar v1 = J_j1(i);
       J_j(i) = c * v0 + s * v1;
@@ -158,6 +177,57 @@ void FoldRowIntoUpperFactorByRows(MatrixUt& Ut, VectorEnd& row_end, VectorV& v, 
     }
     row_end(k) = static_cast<typename VectorEnd::Scalar>(std::max<Index>(end, k + 1));
     v_end = std::max(v_end, end);
+  }
+}
+
+/// Folds a block of m rows at once (A: the rows, column k of A contiguous;
+/// b: their right-hand sides; both destroyed) into the by-rows factor of
+/// FoldRowIntoUpperFactorByRows: one Householder reflection per column k
+/// maps [U_kk; A(0:m, k)] onto [|.|; 0] and is applied to row k of U and to
+/// A over the columns k+1..e-1, e = max(row_end(k), the block's extent).
+/// That is the QR of [U; A] (Golub & Van Loan 5.2): 4 flops per entry of A
+/// and column where the rotations of m single rows take 6 and m hypot
+/// calls, as one GEMV and one rank-1 update per column. temp: n entries. The diagonal stays positive (beta = +|.|, with
+/// U_kk - beta = -sigma / (U_kk + beta) when U_kk > 0, which does not
+/// cancel), so U is the one with a positive diagonal, like the rotations'.
+template <class MatrixUt, class VectorEnd, class MatrixA, class VectorB, class VectorC>
+void FoldRowBlockIntoUpperFactorByRows(MatrixUt& Ut, VectorEnd& row_end, MatrixA& A, VectorB& b, Eigen::Index m,
+                                       Eigen::Index n, VectorC& c_rhs, VectorC& temp) {
+  using Scalar = typename MatrixUt::Scalar;
+  using Index = Eigen::Index;
+  using std::sqrt;
+  if (m <= 0) return;
+  Index a_end = n;
+  while (a_end > 0 && !(A.col(a_end - 1).head(m).array() != Scalar(0)).any()) --a_end;
+  auto b_block = b.head(m);
+  for (Index k = 0; k < a_end; ++k) {
+    auto x = A.col(k).head(m);
+    const Scalar sigma = x.squaredNorm();
+    if (sigma == Scalar(0)) continue;
+    const Scalar alpha = Ut(k, k);
+    const Scalar beta = sqrt(alpha * alpha + sigma);
+    const Scalar v0 = alpha > Scalar(0) ? -sigma / (alpha + beta) : alpha - beta;
+    const Scalar tau = -v0 / beta;
+    x /= v0;  // the reflector's tail, v = [1; x]
+    Ut(k, k) = beta;
+    const Index end = std::max<Index>(static_cast<Index>(row_end(k)), a_end);
+    if (end > k + 1) {
+      // w = tau (U_k,k+1.. + A' v): one GEMV; then a rank-1 update of A.
+      const Index len = end - k - 1;
+      auto A_right = A.block(0, k + 1, m, len);
+      auto u_row = Ut.col(k).segment(k + 1, len);
+      auto w = temp.head(len);
+      w.noalias() = A_right.transpose() * x;
+      w += u_row;
+      w *= tau;
+      u_row -= w;
+      A_right.noalias() -= x * w.transpose();
+    }
+    const Scalar s = tau * (c_rhs(k) + b_block.dot(x));
+    c_rhs(k) -= s;
+    b_block -= s * x;
+    row_end(k) = static_cast<typename VectorEnd::Scalar>(std::max<Index>(end, k + 1));
+    a_end = std::max(a_end, end);
   }
 }
 

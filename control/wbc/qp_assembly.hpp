@@ -139,20 +139,53 @@ void WholeBodyController<Model, kMaxContactsT>::BuildConstraints() {
   ineq_rows_written_ = std::max(ineq_rows_written_, ineq);
 }
 
+// The fold order does not change the factor (R with a positive diagonal is
+// unique), only its cost: rows that are diagonal in X (the regularisation,
+// the posture) go first, each O(1) into the still empty factor rows; then
+// the tasks; then, in kReduced, the τ tasks, whose rows are dense [M_j, -G_j]
+// rows after the substitution (Hopkins (18)). Those are folded as ONE task:
+// w_r |τ|² + w_c |τ - τ_prev|² = (w_r + w_c) |τ - w_c τ_prev / (w_r + w_c)|²
+// + const, the same cost (g and R'R alike) with half the dense rows.
 template <class Model, int kMaxContactsT>
 void WholeBodyController<Model, kMaxContactsT>::BuildCost(int level) {
   qp::BeginLeastSquaresCost(problem_, cost_rows_);
+  const auto is_tau = [](TaskType type) {
+    return type == TaskType::kRegularizeTorque || type == TaskType::kTorqueChange;
+  };
+  const bool merge_tau = Reduced();
   for (int pass = 0; pass < 2; ++pass) {
     for (int i = 0; i < config_.num_tasks; ++i) {
       const TaskConfig& t = config_.tasks[static_cast<std::size_t>(i)];
       if (!t.enabled || !(t.weight > 0.0)) continue;
       const bool reg = IsRegularization(t.type);
-      if ((pass == 0) != reg) continue;
       if (level >= 0 && !reg && t.level != level) continue;
+      if (merge_tau && is_tau(t.type)) continue;
+      const bool diagonal = reg || t.type == TaskType::kPosture;
+      if ((pass == 0) != diagonal) continue;
       const int r = TaskRowsX(i);
       if (r > 0) {
         qp::AddLeastSquaresTask(problem_, rows_x_.topLeftCorner(r, nx_), b_x_.head(r), t.weight, cost_rows_);
       }
+    }
+  }
+  if (merge_tau) {
+    double weight = 0.0;
+    int first = -1;
+    Eigen::Matrix<double, kNj, 1> weighted_target = Eigen::Matrix<double, kNj, 1>::Zero();
+    for (int i = 0; i < config_.num_tasks; ++i) {
+      const TaskConfig& t = config_.tasks[static_cast<std::size_t>(i)];
+      if (!t.enabled || !(t.weight > 0.0) || !is_tau(t.type)) continue;
+      weight += t.weight;
+      if (t.type == TaskType::kTorqueChange) weighted_target += t.weight * tau_previous_;
+      if (first < 0) first = i;
+    }
+    if (first >= 0) {
+      const auto fu = static_cast<std::size_t>(first);
+      bool touches_tau = false;
+      const int r = BuildTaskRows(config_.tasks[fu], refs_[fu], ctx_, task_slot_[fu], rows_z_, b_z_, touches_tau);
+      b_z_.head(kNj) = weighted_target / weight;
+      RowsToX(r, touches_tau);
+      qp::AddLeastSquaresTask(problem_, rows_x_.topLeftCorner(r, nx_), b_x_.head(r), weight, cost_rows_);
     }
   }
   for (int c = 0; c < kMaxContacts; ++c) {

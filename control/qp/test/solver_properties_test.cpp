@@ -6,6 +6,7 @@
 // triangular inverse, the sparse-row products) give the plain paths' answers.
 #include <gtest/gtest.h>
 
+#include <Eigen/LU>
 #include <Eigen/QR>
 #include <cstring>
 #include <memory>
@@ -253,6 +254,138 @@ TEST(SolverProperties, FoldByRowsEqualsTheRowByRowFold) {
     EXPECT_EQ(by_row.solution.num_active, by_rows.solution.num_active);
     EXPECT_LE((by_row.solution.x.head(n) - by_rows.solution.x.head(n)).cwiseAbs().maxCoeff(),
               1e-9 * std::max(1.0, by_row.solution.x.head(n).cwiseAbs().maxCoeff()));
+  }
+}
+
+// The block fold (FoldRowBlockIntoUpperFactorByRows: one Householder
+// reflection per column over a block of rows) must give the rotations' factor
+// and right-hand side: from a factor with untouched (zero) rows, a negative
+// diagonal entry (the one-sided stable formula's other branch), rows that end
+// before the factor's rows (fill-in to row_end), and zero columns in the block.
+TEST(SolverProperties, BlockFoldEqualsTheRotations) {
+  constexpr int n = 40, m = 12;
+  std::mt19937_64 rng(23);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  Eigen::MatrixXd U = Eigen::MatrixXd::Zero(n, n);  // rows 30.. untouched
+  for (int i = 0; i < 30; ++i) {
+    U(i, i) = 1.0 + std::abs(normal(rng));
+    for (int j = i + 1; j < n; ++j) U(i, j) = 0.5 * normal(rng);
+  }
+  U(3, 3) = -U(3, 3);  // a sign the rotations keep (they only rotate)
+  Eigen::VectorXd c = Eigen::VectorXd::Zero(n);
+  for (int i = 0; i < 30; ++i) c(i) = normal(rng);
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(m, n);
+  Eigen::VectorXd b(m);
+  for (int i = 0; i < m; ++i) {
+    for (int j = 0; j < 25; ++j) A(i, j) = (j % 7 == 5) ? 0.0 : normal(rng);  // columns 5, 12, 19 zero
+    b(i) = normal(rng);
+  }
+  // Reference: the rotations, row by row, on U (stored upright).
+  Eigen::MatrixXd U_ref = U;
+  Eigen::VectorXd c_ref = c;
+  Eigen::VectorXd v(n);
+  for (int i = 0; i < m; ++i) {
+    v = A.row(i).transpose();
+    internal::FoldRowIntoUpperFactor(U_ref, v, n, &c_ref, b(i));
+  }
+  // The block fold on U' with the row extents of U.
+  Eigen::MatrixXd Ut = U.transpose();
+  Eigen::VectorXi row_end = Eigen::VectorXi::Zero(n);
+  for (int i = 0; i < 30; ++i) row_end(i) = n;
+  Eigen::MatrixXd A_block = A;
+  Eigen::VectorXd b_block = b;
+  Eigen::VectorXd temp(n);
+  internal::FoldRowBlockIntoUpperFactorByRows(Ut, row_end, A_block, b_block, m, n, c, temp);
+  // Equal up to the sign of each row (the rotations keep U_33 < 0, the
+  // reflections make every diagonal entry positive): compare R'R-invariant
+  // forms, sign-normalised rows.
+  Eigen::MatrixXd U_block = Ut.transpose();
+  for (int i = 0; i < n; ++i) {
+    const double s_ref = U_ref(i, i) < 0 ? -1.0 : 1.0;
+    const double s_blk = U_block(i, i) < 0 ? -1.0 : 1.0;
+    U_ref.row(i) *= s_ref;
+    c_ref(i) *= s_ref;
+    U_block.row(i) *= s_blk;
+    c(i) *= s_blk;
+  }
+  const double scale = U_ref.cwiseAbs().maxCoeff();
+  EXPECT_LE((U_ref.triangularView<Eigen::Upper>().toDenseMatrix() - U_block.triangularView<Eigen::Upper>().toDenseMatrix())
+                .cwiseAbs()
+                .maxCoeff(),
+            1e-12 * scale);
+  EXPECT_EQ(U_block.triangularView<Eigen::StrictlyLower>().toDenseMatrix().cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_LE((c_ref - c).cwiseAbs().maxCoeff(), 1e-12 * std::max(1.0, c_ref.cwiseAbs().maxCoeff()));
+  for (int i = 0; i < 25; ++i) EXPECT_GE(U_block(i, i), 0.0);
+  // The fill reached the untouched rows: their extent is recorded.
+  EXPECT_EQ(row_end(29), n);
+  EXPECT_EQ(row_end(24), n);
+}
+
+// A whole-body QP's shape: a block-diagonal U and sparse equality rows given
+// in an order the solver changes (by last nonzero column, AppendConstraint
+// then reflects only the blocks of J a row touches), with a dependent
+// (repeated) row. The answer must be the dense KKT system's, and the same
+// whatever the order of the rows in the problem.
+TEST(SolverProperties, BlockStructuredEqualitiesGiveTheKktSolution) {
+  constexpr int n = 45, me = 16;
+  using Cap = DynCap;
+  std::mt19937_64 rng(29);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  for (int trial = 0; trial < 5; ++trial) {
+    // H = U'U, U = blockdiag(dense 20, diagonal 15, dense 10).
+    Eigen::MatrixXd U = Eigen::MatrixXd::Zero(n, n);
+    for (int i = 0; i < n; ++i) U(i, i) = 1.0 + uniform(rng);
+    for (int i = 0; i < 20; ++i)
+      for (int j = i + 1; j < 20; ++j) U(i, j) = 0.3 * normal(rng);
+    for (int i = 35; i < n; ++i)
+      for (int j = i + 1; j < n; ++j) U(i, j) = 0.3 * normal(rng);
+    const Eigen::MatrixXd H = U.transpose() * U;
+    Eigen::VectorXd g(n);
+    for (int j = 0; j < n; ++j) g(j) = normal(rng);
+    // Rows 0..5 over the first block, 6..9 over the first two (one τ-like
+    // entry each), 10..14 dense, 15 a copy of row 2 (consistent).
+    Eigen::MatrixXd A = Eigen::MatrixXd::Zero(me, n);
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 20; ++j) A(i, j) = uniform(rng) < 0.6 ? normal(rng) : 0.0;
+    for (int i = 6; i < 10; ++i) {
+      for (int j = 0; j < 20; ++j) A(i, j) = normal(rng);
+      A(i, 20 + 3 * (i - 6)) = -1.0;
+    }
+    for (int i = 10; i < 15; ++i)
+      for (int j = 0; j < n; ++j) A(i, j) = normal(rng);
+    A.row(15) = A.row(2);
+    Eigen::VectorXd x0(n);
+    for (int j = 0; j < n; ++j) x0(j) = normal(rng);
+    const Eigen::VectorXd b = A * x0;
+    // Reference: the KKT system without the repeated row.
+    const int m = me - 1;
+    Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n + m, n + m);
+    K.topLeftCorner(n, n) = H;
+    K.block(0, n, n, m) = A.topRows(m).transpose();
+    K.block(n, 0, m, n) = A.topRows(m);
+    Eigen::VectorXd rhs(n + m);
+    rhs << -g, b.head(m);
+    const Eigen::VectorXd reference = K.fullPivLu().solve(rhs).head(n);
+    // The rows as given, and reversed (dense rows first).
+    for (bool reversed : {false, true}) {
+      Bundle<Cap> s(n, me, 0);
+      s.problem.Reset(n, me, 0);
+      s.problem.cost_form = CostForm::kHessian;
+      s.problem.H.topLeftCorner(n, n) = H;
+      s.problem.g.head(n) = g;
+      for (int i = 0; i < me; ++i) {
+        const int from = reversed ? me - 1 - i : i;
+        s.problem.A_eq.row(i).head(n) = A.row(from);
+        s.problem.b_eq(i) = b(from);
+      }
+      Options<double> options;
+      ASSERT_EQ(s.workspace.Solve(s.problem, options, s.solution), Status::kOptimal) << "trial " << trial;
+      EXPECT_LE((s.solution.x.head(n) - reference).cwiseAbs().maxCoeff(),
+                1e-9 * std::max(1.0, reference.cwiseAbs().maxCoeff()))
+          << "trial " << trial << (reversed ? " reversed" : "");
+      EXPECT_EQ(s.solution.num_active, me - 1);  // the repeated row is skipped
+    }
   }
 }
 

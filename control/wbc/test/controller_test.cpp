@@ -176,6 +176,10 @@ TEST(wbc_controller, BothFormulationsGiveTheSameTorquesAndForces) {
       c->SetTaskEnabled(ids.torque_change, true);
       c->SetFrameReference(ids.r_hand, Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.35, -0.25, 1.0));
       ASSERT_EQ(c->Solve().status, SolveStatus::kOk);
+      // A second tick: the torque change now pulls towards a nonzero τ_prev
+      // (kReduced folds it with the torque regularisation as one task).
+      c->SetState(q, v);
+      ASSERT_EQ(c->Solve().status, SolveStatus::kOk);
     }
     const auto& a = full->outputs();
     const auto& b = reduced->outputs();
