@@ -105,6 +105,21 @@ if(WBC_BUILD_TESTS)
                      --check ${WBC_DEFAULT_ROBOT_CONFIG_IMAGE})
     set_tests_properties(central_default_robot_config_image_stale_is_refused PROPERTIES LABELS "unit" TIMEOUT 60
                          PASS_REGULAR_EXPRESSION "differs from what .* give now: regenerate it")
+    # An image file on the board (--config-image): written by the generator,
+    # run by wbc-central; a file that is not an image is refused by name.
+    add_test(NAME central_config_image_file_written
+             COMMAND wbc-config-gen ${WBC_DEFAULT_ROBOT_CONFIG_ARGS} --binary ${CMAKE_CURRENT_BINARY_DIR}/default_robot.wbci)
+    set_tests_properties(central_config_image_file_written PROPERTIES LABELS "unit" TIMEOUT 60
+                         FIXTURES_SETUP central_config_image_file)
+    add_test(NAME central_whole_body_from_image_file
+             COMMAND wbc-central --cycles 20 --no-mlock --config-image ${CMAKE_CURRENT_BINARY_DIR}/default_robot.wbci)
+    set_tests_properties(central_whole_body_from_image_file PROPERTIES LABELS "unit" TIMEOUT 60
+                         FIXTURES_REQUIRED central_config_image_file
+                         PASS_REGULAR_EXPRESSION "configuration image .*default_robot.wbci.*joints fresh 30 of 30.*whole-body ticks 20, ")
+    add_test(NAME central_refuses_a_file_that_is_no_image
+             COMMAND wbc-central --cycles 1 --no-mlock --config-image ${PROJECT_SOURCE_DIR}/boards/default_robot/robot.yaml)
+    set_tests_properties(central_refuses_a_file_that_is_no_image PROPERTIES LABELS "unit" TIMEOUT 60
+                         PASS_REGULAR_EXPRESSION "wbc-central: .*robot.yaml: config image: bad magic")
   endif()
   if(WBC_HOST_TOOLS)
     # Without CAN sockets (this machine, CI) the SocketCAN path refuses with the bus's name.

@@ -5,14 +5,15 @@
 // period per cycle; with --bus socketcan on the robot's SocketCAN interfaces
 // (named as the configuration's buses).
 //   wbc-central [--cycles N] [--period-us P] [--fifo PRIO] [--cpu C] [--no-mlock]
-//               [--config robot.yaml --controller-config controller.yaml | --bench]
+//               [--config robot.yaml --controller-config controller.yaml | --config-image FILE | --bench]
 //               [--controller whole_body|placeholder] [--bus virtual|socketcan]
 // Each cycle: wait for the absolute deadline, advance the virtual robot by one
 // period, then CentralCycle::RunCycle (order documented in central_cycle.hpp).
 // The configuration: without files, the default robot's built-in one (the
 // configuration image generated from boards/default_robot/robot.yaml and
 // controller.yaml, default_robot_config.hpp: the only one a cross build
-// has); host builds can read the files instead (--config for the CAN layout
+// has), or an image file (--config-image, written by wbc-config-gen
+// --binary: a gain changed without rebuilding); host builds can read the files instead (--config for the CAN layout
 // and the standing posture, --controller-config for the whole-body setup).
 // --bench: two buses of three joints, placeholder controller only.
 // The controller: whole_body (the default, except with --bench or with
@@ -55,7 +56,7 @@ wbc::protocol::CanConfig BenchConfig() {
 
 int Usage() {
   std::fprintf(stderr, "usage: wbc-central [--cycles N] [--period-us P] [--fifo PRIO] [--cpu C] [--no-mlock]\n"
-                       "                   [--config robot.yaml --controller-config controller.yaml | --bench]\n"
+                       "                   [--config robot.yaml --controller-config controller.yaml | --config-image FILE | --bench]\n"
                        "                   [--controller whole_body|placeholder] [--bus virtual|socketcan]\n");
   return 2;
 }
@@ -66,7 +67,7 @@ int main(int argc, char** argv) {
   long cycles = 1000;
   long period_us = 1000;
   wbc::central::RealTimeOptions rt;
-  std::string config_path, controller_name, controller_config, bus_kind = "virtual";
+  std::string config_path, controller_name, controller_config, image_path, bus_kind = "virtual";
   bool bench = false;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
@@ -93,6 +94,8 @@ int main(int argc, char** argv) {
       config_path = argv[++i];
     } else if (arg == "--controller" && i + 1 < argc) {
       controller_name = argv[++i];
+    } else if (arg == "--config-image" && i + 1 < argc) {
+      image_path = argv[++i];
     } else if (arg == "--controller-config" && i + 1 < argc) {
       controller_config = argv[++i];
     } else if (arg == "--bus" && i + 1 < argc) {
@@ -109,8 +112,13 @@ int main(int argc, char** argv) {
   }
   if (controller_name != "placeholder" && controller_name != "whole_body") return Usage();
   if (bus_kind != "virtual" && bus_kind != "socketcan") return Usage();
-  if (bench && (!config_path.empty() || !controller_config.empty() || controller_name != "placeholder")) {
+  if (bench && (!config_path.empty() || !controller_config.empty() || !image_path.empty() ||
+                controller_name != "placeholder")) {
     std::fprintf(stderr, "wbc-central: --bench is the placeholder controller's six-joint layout, without files\n");
+    return 1;
+  }
+  if (!image_path.empty() && (!config_path.empty() || !controller_config.empty())) {
+    std::fprintf(stderr, "wbc-central: --config-image is the whole configuration: no --config/--controller-config with it\n");
     return 1;
   }
 
@@ -121,6 +129,13 @@ int main(int argc, char** argv) {
   if (bench) {
     robot_config->can = BenchConfig();
     config_source = "bench layout (2 buses x 3 joints)";
+  } else if (!image_path.empty()) {
+    std::string error;
+    if (!wbc::central::LoadConfigImageFile(image_path, *robot_config, error)) {
+      std::fprintf(stderr, "wbc-central: %s\n", error.c_str());
+      return 1;
+    }
+    config_source = "configuration image " + image_path;
   } else if (config_path.empty() && controller_config.empty()) {
     const char* image_error = nullptr;
     if (!wbc::central::LoadBuiltInConfig(*robot_config, image_error)) {

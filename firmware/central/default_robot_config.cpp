@@ -2,6 +2,8 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
+#include <vector>
 
 #include "firmware/central/config_image/config_image.hpp"
 
@@ -16,6 +18,33 @@ namespace wbc::central {
 bool LoadBuiltInConfig(DefaultRobotConfig& config, const char*& error) {
   return config_image::Decode(robots::default_robot::kConfigImage, robots::default_robot::kConfigImageSize, config,
                               error);
+}
+
+bool LoadConfigImageFile(const std::string& path, DefaultRobotConfig& config, std::string& error) {
+  constexpr std::size_t kMaxImageBytes = 16u << 20;
+  std::FILE* file = std::fopen(path.c_str(), "rb");
+  if (file == nullptr) {
+    error = path + ": cannot open";
+    return false;
+  }
+  std::vector<std::uint8_t> image;
+  std::uint8_t chunk[4096];
+  std::size_t n = 0;
+  while ((n = std::fread(chunk, 1, sizeof(chunk), file)) > 0 && image.size() <= kMaxImageBytes) {
+    image.insert(image.end(), chunk, chunk + n);
+  }
+  const bool read_error = std::ferror(file) != 0;
+  std::fclose(file);
+  if (read_error || image.size() > kMaxImageBytes) {
+    error = path + (read_error ? ": read error" : ": larger than a configuration image can be (16 MiB)");
+    return false;
+  }
+  const char* image_error = nullptr;
+  if (!config_image::Decode(image.data(), image.size(), config, image_error)) {
+    error = path + ": " + image_error;
+    return false;
+  }
+  return true;
 }
 
 bool CanIndexOfModelJoints(const protocol::CanConfig& can,

@@ -28,6 +28,11 @@ struct DefaultRobotConfig {
 /// image's problem (a stale image after a config struct changed: regenerate).
 bool LoadBuiltInConfig(DefaultRobotConfig& config, const char*& error);
 
+/// The same from an image file on the board (`wbc-config-gen --binary`):
+/// a lab changes a gain without rebuilding the firmware. False with
+/// "path: problem" (cannot open, over 16 MiB, or the image's refusal).
+bool LoadConfigImageFile(const std::string& path, DefaultRobotConfig& config, std::string& error);
+
 /// Model joint k -> its flat CAN index (bus order, then position on the bus:
 /// CentralCycle::JointIndex); false with the joint no bus carries.
 bool CanIndexOfModelJoints(const protocol::CanConfig& can,

@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cstdio>
 #include <cstring>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -190,6 +192,32 @@ TEST(ConfigImage, BuiltInImageDecodesOnThisTarget) {
   EXPECT_EQ(std::memcmp(image.data(), robots::default_robot::kConfigImage, image.size()), 0);
   std::string why;
   EXPECT_NE(MakeWholeBodyController(*config, why), nullptr) << why;
+}
+
+// The board's image file (wbc-central --config-image): the built-in image
+// written out reads back equal; a missing or truncated file is refused by name.
+TEST(ConfigImage, ImageFileReadsBackAndRefusesBadFiles) {
+  const std::string path = ::testing::TempDir() + "central_config_image_test.wbci";
+  auto write = [&](std::size_t bytes) {
+    std::FILE* f = std::fopen(path.c_str(), "wb");
+    ASSERT_NE(f, nullptr);
+    ASSERT_EQ(std::fwrite(robots::default_robot::kConfigImage, 1, bytes, f), bytes);
+    std::fclose(f);
+  };
+  auto built_in = std::make_unique<DefaultRobotConfig>();
+  const char* image_error = nullptr;
+  ASSERT_TRUE(LoadBuiltInConfig(*built_in, image_error)) << image_error;
+  write(robots::default_robot::kConfigImageSize);
+  auto from_file = std::make_unique<DefaultRobotConfig>();
+  std::string error;
+  ASSERT_TRUE(LoadConfigImageFile(path, *from_file, error)) << error;
+  EXPECT_EQ(FirstDifference(*built_in, *from_file), "");
+  write(robots::default_robot::kConfigImageSize - 1);
+  EXPECT_FALSE(LoadConfigImageFile(path, *from_file, error));
+  EXPECT_EQ(error, path + ": config image: the header's payload size differs from the image's");
+  std::remove(path.c_str());
+  EXPECT_FALSE(LoadConfigImageFile(path, *from_file, error));
+  EXPECT_EQ(error, path + ": cannot open");
 }
 
 }  // namespace

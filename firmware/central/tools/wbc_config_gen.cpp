@@ -3,8 +3,10 @@
 // builds without YAML readers (docs/configuration.md).
 //   wbc-config-gen --robot robot.yaml --controller controller.yaml --out FILE
 //   wbc-config-gen --robot robot.yaml --controller controller.yaml --check FILE
+//   wbc-config-gen --robot robot.yaml --controller controller.yaml --binary FILE
 // --out writes FILE (only when its text changes); --check exits 1 when FILE
-// differs from what --out would write (the checked-in file is stale).
+// differs from what --out would write (the checked-in file is stale);
+// --binary writes the image itself, for wbc-central --config-image on a board.
 // Host tool: reads the YAML with the loaders the host wbc-central uses.
 #include <cstdio>
 #include <fstream>
@@ -54,14 +56,15 @@ std::string Source(const std::vector<std::uint8_t>& image) {
 }
 
 int Usage() {
-  std::fprintf(stderr, "usage: wbc-config-gen --robot robot.yaml --controller controller.yaml (--out FILE | --check FILE)\n");
+  std::fprintf(stderr, "usage: wbc-config-gen --robot robot.yaml --controller controller.yaml "
+                       "(--out FILE | --check FILE | --binary FILE)\n");
   return 2;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string robot_yaml, controller_yaml, out_path, check_path;
+  std::string robot_yaml, controller_yaml, out_path, check_path, binary_path;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string arg = argv[i];
     if (arg == "--robot") {
@@ -72,20 +75,32 @@ int main(int argc, char** argv) {
       out_path = argv[i + 1];
     } else if (arg == "--check") {
       check_path = argv[i + 1];
+    } else if (arg == "--binary") {
+      binary_path = argv[i + 1];
     } else {
       return Usage();
     }
   }
-  if (argc % 2 != 1 || robot_yaml.empty() || controller_yaml.empty() || out_path.empty() == check_path.empty()) {
-    return Usage();
-  }
+  const int outputs = (out_path.empty() ? 0 : 1) + (check_path.empty() ? 0 : 1) + (binary_path.empty() ? 0 : 1);
+  if (argc % 2 != 1 || robot_yaml.empty() || controller_yaml.empty() || outputs != 1) return Usage();
   auto config = std::make_unique<wbc::central::DefaultRobotConfig>();
   std::string error;
   if (!wbc::central::LoadDefaultRobotConfig(robot_yaml, controller_yaml, *config, error)) {
     std::fprintf(stderr, "wbc-config-gen: %s\n", error.c_str());
     return 1;
   }
-  const std::string text = Source(wbc::central::config_image::Encode(*config));
+  const std::vector<std::uint8_t> image = wbc::central::config_image::Encode(*config);
+  if (!binary_path.empty()) {
+    std::ofstream out(binary_path, std::ios::binary | std::ios::trunc);
+    out.write(reinterpret_cast<const char*>(image.data()), static_cast<std::streamsize>(image.size()));
+    if (!out) {
+      std::fprintf(stderr, "wbc-config-gen: %s: cannot write\n", binary_path.c_str());
+      return 1;
+    }
+    std::printf("wbc-config-gen: wrote %s (%zu bytes)\n", binary_path.c_str(), image.size());
+    return 0;
+  }
+  const std::string text = Source(image);
   const std::string& path = out_path.empty() ? check_path : out_path;
   std::string current;
   {
