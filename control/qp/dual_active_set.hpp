@@ -135,8 +135,8 @@ class Workspace {
   Eigen::Matrix<int, Cap::kMaxEq, 1> skipped_eq_;
   Eigen::Matrix<int, Cap::kMaxEq, 1> eq_order_;  // equalities by their last nonzero column
   Eigen::Matrix<int, Cap::kMaxEq, 1> eq_key_;
-  typename Cap::IndexN col_end_;
-  typename Cap::IndexN nz_index_;  // ComputeD: the nonzero columns of a row  // one past the last row where J's column k can be nonzero
+  typename Cap::IndexN col_end_;   // one past the last row where J's column k can be nonzero
+  typename Cap::IndexN nz_index_;  // ComputeD: the nonzero columns of a row
   typename Cap::VectorI activity_, row_norm_;
   Eigen::Matrix<std::uint8_t, kMaxSides, 1> is_active_;
 };
