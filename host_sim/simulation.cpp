@@ -306,7 +306,8 @@ Simulation::Simulation(const codegen::RobotModel& model, const protocol::CanConf
     if (csv_ == nullptr) throw std::runtime_error("cannot write " + options.out_dir + "/log.csv");
     std::fprintf(csv_,
                  "t_s,com_x,com_y,com_z,cop_x,cop_y,dcm_x,dcm_y,base_z,base_roll,base_pitch,l_fz,r_fz,l_foot_x,l_foot_y,"
-                 "r_foot_x,r_foot_y,l_knee_q,l_knee_tau,r_knee_q,r_knee_tau,l_ankle_pitch_tau,states_rejected\n");
+                 "r_foot_x,r_foot_y,l_knee_q,l_knee_tau,r_knee_q,r_knee_tau,l_ankle_pitch_tau,states_rejected,"
+                 "l_cop_x,l_cop_y,r_cop_x,r_cop_y\n");
   }
   summary_.scenario = scenario.name;
   summary_.placeholder = scenario.placeholder;

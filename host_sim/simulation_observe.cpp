@@ -28,6 +28,7 @@ void Simulation::Observe() {
   Eigen::Vector3d force = Eigen::Vector3d::Zero(), torque = Eigen::Vector3d::Zero();
   Eigen::Vector3d feet[2];
   double yaw_feet[2] = {0.0, 0.0};
+  Eigen::Vector2d foot_cop[2];
   std::vector<Eigen::Vector2d> support;  // contact points of the loaded feet, world xy
   for (int s = 0; s < 2; ++s) {
     const codegen::Frame& f = model_.frames[static_cast<size_t>(sole_frames_[s])];
@@ -42,6 +43,11 @@ void Simulation::Observe() {
       for (const Eigen::Vector3d& p_F : f.contact_points) support.push_back((pf + Rf * (f.X_BF.p + f.X_BF.R * p_F)).head<2>());
     }
     yaw_feet[s] = std::atan2(Rf(1, 0), Rf(0, 0));
+    // Each sole's own CoP (world xy on the sole's horizontal plane; NaN
+    // unloaded), for the log: it splits the CoP tracking error into the
+    // force distribution between the feet and each foot's CoP.
+    foot_cop[s] = {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
+    if (c.force_W.z() > 20.0) foot_cop[s] = feet[s].head<2>() + Eigen::Vector2d(-c.torque_W.y(), c.torque_W.x()) / c.force_W.z();
   }
   const double z0 = 0.5 * (feet[0].z() + feet[1].z());
   Eigen::Vector2d cop = Eigen::Vector2d::Zero();
@@ -136,11 +142,12 @@ void Simulation::Observe() {
     };
     const auto lk = static_cast<size_t>(joint("l_knee_pitch")), rk = static_cast<size_t>(joint("r_knee_pitch"));
     const auto la = static_cast<size_t>(joint("l_ankle_pitch"));
-    std::fprintf(csv_, "%.4f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.3f,%.3f,%.6f,%.6f,%.6f,%.6f,%.6f,%.3f,%.6f,%.3f,%.3f,%u\n",
+    std::fprintf(csv_, "%.4f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.3f,%.3f,%.6f,%.6f,%.6f,%.6f,%.6f,%.3f,%.6f,%.3f,%.3f,%u,%.6f,%.6f,%.6f,%.6f\n",
                  t, com.x(), com.y(), com.z(), cop.x(), cop.y(), dcm.x(), dcm.y(), p_base.z(), roll, pitch, l.force_W.z(), r.force_W.z(),
                  feet[0].x(), feet[0].y(), feet[1].x(), feet[1].y(), q_[lk], actuators_[lk].JointTorqueNm(), q_[rk],
                  actuators_[rk].JointTorqueNm(), actuators_[la].JointTorqueNm(),
-                 cycle_->Statistics().states_rejected.Rejected());
+                 cycle_->Statistics().states_rejected.Rejected(), foot_cop[0].x(), foot_cop[0].y(), foot_cop[1].x(),
+                 foot_cop[1].y());
   }
 }
 

@@ -29,6 +29,7 @@
 
 #include "control/behaviour/feng_integrators.hpp"
 #include "control/behaviour/footstep_plan.hpp"
+#include "control/behaviour/landing_load.hpp"
 #include "control/behaviour/min_jerk.hpp"
 #include "control/behaviour/step_state_machine.hpp"
 #include "control/behaviour/swing_trajectory.hpp"
@@ -73,6 +74,11 @@ struct WalkingConfig {
   // only while its sole carries this (LoadedContacts, estimator_contacts.hpp):
   // an unloaded landed foot slides. 0 N: every foot not swinging.
   double estimator_contact_force_N = 200.0;
+  // The QP's split between the feet right after a heel strike from the
+  // measured sole forces (landing_load.hpp); applied by the whole-body
+  // controller's walk mode. Off by default: measured, it did not lower the
+  // CoP tracking error (docs/balance-walking.md, "CoP tracking").
+  LandingLoadConfig landing_load{};
 };
 
 struct WalkingMeasurement {

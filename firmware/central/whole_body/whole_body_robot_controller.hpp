@@ -217,6 +217,7 @@ class WholeBodyRobotController final : public RobotController {
   behaviour::WalkingMeasurement walk_measured_{};
   behaviour::WalkingReferences walk_refs_{};
   std::array<bool, 2> foot_in_contact_{true, true};
+  double time_since_heel_strike_s_ = -1.0;  // the landing window (LandingLoad); < 0: none
   int task_swing_[2] = {-1, -1};
   int task_pelvis_ = -1;  // the pelvis orientation, walk mode only
   int contact_[2] = {-1, -1};

@@ -112,7 +112,11 @@ void WholeBodyRobotController<Model>::EndWalk() {
     if (contact_[s] >= 0) wbc_->SetContactActive(contact_[s], true);
     foot_in_contact_[static_cast<std::size_t>(s)] = true;
   }
-  if (task_split_ >= 0) wbc_->SetTaskEnabled(task_split_, true);
+  if (task_split_ >= 0) {
+    wbc_->SetTaskEnabled(task_split_, true);
+    wbc_->SetTaskWeight(task_split_, setup_.controller.tasks[static_cast<std::size_t>(task_split_)].weight);
+  }
+  time_since_heel_strike_s_ = -1.0;
   if (task_pelvis_ >= 0) wbc_->SetTaskEnabled(task_pelvis_, false);
   setup_.support_fraction_left = 0.5;
   com_offset_.setZero();
@@ -157,6 +161,10 @@ void WholeBodyRobotController<Model>::SetWalkReferences(const RobotInput& input)
   if (r.events & behaviour::kLiftOff) ++stats_.walk_steps_started;
   if (r.events & (behaviour::kHeelStrikeEarly | behaviour::kHeelStrikeOnTime | behaviour::kHeelStrikeLate)) {
     ++stats_.walk_heel_strikes;
+    time_since_heel_strike_s_ = 0.0;
+  } else if (time_since_heel_strike_s_ >= 0.0) {
+    time_since_heel_strike_s_ += setup_.controller.dt;
+    if (r.phase != behaviour::StepPhase::kDoubleSupport) time_since_heel_strike_s_ = -1.0;
   }
   if (r.events & behaviour::kTouchdownMissed) ++stats_.walk_touchdowns_missed;
   const double dcm_error = (r.momentum.xi - r.dcm.xi).template head<2>().norm();
@@ -201,6 +209,17 @@ void WholeBodyRobotController<Model>::SetWalkReferences(const RobotInput& input)
     SetSwingCompliance(s, swinging && r.swing_touching);
   }
   ApplyContacts(r.contacts);
+  // Through the first instants of a landing the QP's split follows the
+  // soles' measured one, fading out (LandingLoad, landing_load.hpp).
+  if (task_split_ >= 0) {
+    const behaviour::LandingLoadTarget landing =
+        behaviour::LandingLoad(setup_.walking.landing_load, time_since_heel_strike_s_, walk_measured_.sole_force_z_N);
+    wbc_->SetTaskEnabled(task_split_, landing.active);
+    if (landing.active) {
+      wbc_->SetTaskWeight(task_split_, landing.weight);
+      wbc_->SetWeightDistribution(task_split_, landing.share_left);
+    }
+  }
   if (r.phase == behaviour::StepPhase::kDone) {
     ++walks_finished_;
     EndWalk();
