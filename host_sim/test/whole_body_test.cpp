@@ -119,16 +119,24 @@ TEST(SimWholeBody, WalksAFewSteps) {
   // The last step lands beside the other foot: the feet move (steps - 1) strides.
   EXPECT_NEAR(s.feet_travel_m[0], 0.175 * (sc.steps - 1), 0.03);
   EXPECT_NEAR(s.feet_travel_m[1], 0.0, 0.03);
-  // 21.7 mm with the swing tracking of the actuator feed-forward and the
-  // pelvis task (44 mm before them: docs/balance-walking.md).
+  // 27.3 mm (21.7 mm with the angular_momentum weight 0.001; 44 mm before the
+  // actuator feed-forward and the pelvis task: docs/balance-walking.md).
   EXPECT_LT(Statistic(s, "walk_dcm_error_max_m"), 0.035);
   // The measured CoP stays on the feet (the contact points' hull; ODE's contacts sit on the
   // sole boxes, within millimetres of it): a CoP or polygon computed off the feet fails this.
-  // 18.5 mm inside now (1 mm before the tracking fix).
+  // 17.8 mm inside now (18.5 mm with the angular_momentum weight 0.001, 1 mm
+  // before the tracking fix).
   EXPECT_GT(s.cop_margin_min_m, 0.005);
-  std::printf("walk %d steps: feet moved %.3f m, DCM error max %.4f m rms %.4f m, CoP margin min %.4f m\n", sc.steps,
-              s.feet_travel_m[0], Statistic(s, "walk_dcm_error_max_m"), Statistic(s, "walk_dcm_error_rms_m"),
-              s.cop_margin_min_m);
+  // CoP tracking (Feng Fig. 4): the measured CoP against the one the QP
+  // commands; the heel strikes dominate (docs/balance-walking.md, "CoP
+  // tracking"; 13.4 mm rms, 88 mm max measured on the host build). A
+  // commanded CoP traced in another frame or instant fails this.
+  EXPECT_GT(s.cop_tracking_error_rms_m, 0.0);
+  EXPECT_LT(s.cop_tracking_error_rms_m, 0.02);
+  std::printf("walk %d steps: feet moved %.3f m, DCM error max %.4f m rms %.4f m, CoP margin min %.4f m, "
+              "CoP tracking max %.4f m rms %.4f m\n",
+              sc.steps, s.feet_travel_m[0], Statistic(s, "walk_dcm_error_max_m"), Statistic(s, "walk_dcm_error_rms_m"),
+              s.cop_margin_min_m, s.cop_tracking_error_max_m, s.cop_tracking_error_rms_m);
 }
 
 TEST(SimWholeBody, BadControllerFileNamesTheFile) {
