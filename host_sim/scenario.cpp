@@ -222,6 +222,9 @@ Scenario LoadScenario(const std::string& path) {
       Read(w, "late_heel_strike_force", sc.late_heel_strike_force_N);
       Read(w, "terrain_footholds", sc.terrain_footholds);
       Read(w, "touchdown_force", sc.touchdown_force_N);
+      Read(w, "partial_footholds", sc.partial_footholds);
+      if (w["touchdown_tilt_deg"]) sc.touchdown_tilt_rad = w["touchdown_tilt_deg"].as<double>() * M_PI / 180.0;
+      Read(w, "estimator_edge_margin", sc.estimator_edge_margin_m);
       if (!(sc.touchdown_force_N >= 0.0)) throw std::runtime_error(Where(path, w) + "walk.touchdown_force: a force >= 0 N");
       if (!(sc.late_heel_strike_force_N > 0.0)) {
         throw std::runtime_error(Where(path, w) + "walk.late_heel_strike_force: a force above 0 N");

@@ -122,10 +122,14 @@ struct Scenario {
   // Unmodelled terrain (docs/balance-walking.md, "Unmodelled terrain"): the
   // footholds ahead follow the ground plane measured under the stance sole
   // (behaviour::TerrainFootholdConfig), and a swing sole that touches down
-  // is let tilt onto what it hit (WalkingConfig::touchdown_force_N). Off by
-  // default (flat-ground walks as before); the terrain scenarios turn both on.
-  bool terrain_footholds = false;
-  double touchdown_force_N = 0.0;  ///< touchdown compliance of the swing foot; 0: off
+  // is let tilt onto what it hit (WalkingConfig::touchdown_force_N); a sole
+  // on an edge gets a smaller CoP box (partial_foothold.hpp). On by default,
+  // as in behaviour::WalkingConfig.
+  bool terrain_footholds = true;
+  double touchdown_force_N = 30.0;  ///< touchdown compliance of the swing foot; 0: off
+  double touchdown_tilt_rad = -1.0;  ///< compliance only with the sole tilted this much; < 0: WalkingConfig's
+  bool partial_footholds = true;     ///< CoP box of a sole on an edge shrinks
+  double estimator_edge_margin_m = -1.0;  ///< WalkingConfig::estimator_edge_margin_m; < 0: its default
 };
 
 /// Reads the `rates:` and `sim:` sections (and can.board_period_us) of robot.yaml.

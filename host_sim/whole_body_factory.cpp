@@ -55,6 +55,11 @@ void UseWholeBodyController(SimulationOptions& options, const std::string& contr
       setup.walking.machine.late_heel_strike_force_N = context.scenario->late_heel_strike_force_N;
       setup.walking.terrain.enabled = context.scenario->terrain_footholds;
       setup.walking.touchdown_force_N = context.scenario->touchdown_force_N;
+      if (context.scenario->touchdown_tilt_rad >= 0.0) setup.walking.touchdown_tilt_rad = context.scenario->touchdown_tilt_rad;
+      setup.walking.partial_foothold.enabled = context.scenario->partial_footholds;
+      if (context.scenario->estimator_edge_margin_m >= 0.0) {
+        setup.walking.estimator_edge_margin_m = context.scenario->estimator_edge_margin_m;
+      }
     }
     auto c = std::make_unique<Controller>(setup, context.can_index);
     if (!c->ConfigOk()) throw std::runtime_error(std::string("whole-body controller: ") + c->ConfigError());
@@ -214,6 +219,7 @@ void UseWholeBodyController(SimulationOptions& options, const std::string& contr
       out.push_back({"walk_steps_started", static_cast<double>(s.walk_steps_started)});
       out.push_back({"walk_heel_strikes", static_cast<double>(s.walk_heel_strikes)});
       out.push_back({"walk_touchdowns_missed", static_cast<double>(s.walk_touchdowns_missed)});
+      out.push_back({"walk_cop_boxes_shrunk", static_cast<double>(s.walk_cop_boxes_shrunk)});
       out.push_back({"walk_dcm_error_max_m", s.walk_dcm_error_max_m});
       out.push_back({"walk_dcm_error_rms_m", std::sqrt(s.walk_dcm_error_sq_sum / static_cast<double>(s.walk_ticks))});
     }

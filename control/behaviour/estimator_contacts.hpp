@@ -11,9 +11,12 @@
 // foot further. So a foot counts only while its sole measures at least
 // min_force_N; when no foot does, the machine's contacts are kept (the
 // estimator always has a foot while one is down).
+#include <Eigen/Core>
 #include <array>
 #include <cmath>
 #include <cstddef>
+
+#include "control/behaviour/partial_foothold.hpp"
 
 namespace wbc::behaviour {
 
@@ -29,6 +32,32 @@ inline std::array<bool, 2> LoadedContacts(const std::array<bool, 2>& in_contact,
     loaded[i] = in_contact[i] && std::isfinite(f) && f >= min_force_N;
   }
   return loaded[0] || loaded[1] ? loaded : in_contact;
+}
+
+/// The same rule, and a loaded sole must also stand on its area: its
+/// measured CoP (sole F/T, sole frame) at least edge_margin_m inside its
+/// sole rectangle. A sole whose CoP sits on an edge rotates about that edge
+/// (the trailing foot tipping back onto its heel, a foot across a step's
+/// edge): its origin moves, and as a fixed point it would drag the base
+/// velocity, hence the DCM, with it. One rule for flat and rough ground.
+/// A non-finite CoP counts as on the edge; edge_margin_m <= 0 or non-finite:
+/// the CoP is not looked at. When no foot qualifies, in_contact is kept.
+inline std::array<bool, 2> LoadedContacts(const std::array<bool, 2>& in_contact,
+                                          const std::array<double, 2>& sole_force_z_N,
+                                          const std::array<Eigen::Vector2d, 2>& cop_measured_S,
+                                          const std::array<CopBox, 2>& sole_S, double min_force_N,
+                                          double edge_margin_m) {
+  const std::array<bool, 2> loaded = LoadedContacts(in_contact, sole_force_z_N, min_force_N);
+  if (!(std::isfinite(edge_margin_m) && edge_margin_m > 0.0)) return loaded;
+  std::array<bool, 2> standing{};
+  for (std::size_t i = 0; i < 2; ++i) {
+    const Eigen::Vector2d& c = cop_measured_S[i];
+    const CopBox& b = sole_S[i];
+    const bool inside = c.allFinite() && c.x() >= b.x_min + edge_margin_m && c.x() <= b.x_max - edge_margin_m &&
+                        c.y() >= b.y_min + edge_margin_m && c.y() <= b.y_max - edge_margin_m;
+    standing[i] = loaded[i] && inside;
+  }
+  return standing[0] || standing[1] ? standing : loaded;
 }
 
 }  // namespace wbc::behaviour

@@ -22,7 +22,7 @@
 namespace wbc::behaviour {
 
 struct TerrainFootholdConfig {
-  bool enabled = false;
+  bool enabled = true;
   // The deadbands are above what a flat-ground walk measures under its
   // stance soles at lift-off (the estimator's millimetres, a sole rocking
   // on its edge in fast walking: 0.3 m strides at 1.5 s/step fell with

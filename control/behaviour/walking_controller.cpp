@@ -70,6 +70,7 @@ WalkingStatus WalkingController::Start(const FootstepPlan& plan, const WalkingMe
   const WalkingStatus s = Replan(measured, 0);
   if (s != WalkingStatus::kOk) return status_ = s;
   started_ = true;
+  swing_touched_ = false;
   return status_ = WalkingStatus::kOk;
 }
 
@@ -200,6 +201,7 @@ bool WalkingController::Tick(const WalkingMeasurement& measured, double dt_s, Wa
   }
   const FootstepPlan& plan = machine_.Plan();
   if ((mo.events & kLiftOff) != 0u) {
+    swing_touched_ = false;
     if (config_.terrain.enabled) AdaptFootholds(measured, mo.step);
     const Footstep& step = plan[mo.step];
     const std::size_t sw = static_cast<std::size_t>(Index(step.swing_foot));
@@ -256,9 +258,17 @@ bool WalkingController::Tick(const WalkingMeasurement& measured, double dt_s, Wa
     out.swing = s;
     out.pelvis = pelvis_.Evaluate(mo.phase_time_s);
     const double f_swing = measured.sole_force_z_N[static_cast<std::size_t>(Index(mo.swing_foot))];
-    out.swing_touching = config_.touchdown_force_N > 0.0 && std::isfinite(f_swing) &&
-                         f_swing >= config_.touchdown_force_N &&
-                         mo.phase_time_s >= config_.machine.heel_strike_earliest_fraction * mo.phase_duration_s;
+    bool touching = config_.touchdown_force_N > 0.0 && std::isfinite(f_swing) &&
+                    f_swing >= config_.touchdown_force_N &&
+                    mo.phase_time_s >= config_.machine.heel_strike_earliest_fraction * mo.phase_duration_s;
+    if (touching && config_.touchdown_tilt_rad > 0.0) {
+      // Tilted against its reference by what it touched (a flat landing is not).
+      const Eigen::Vector3d z_measured = measured.sole[static_cast<std::size_t>(Index(mo.swing_foot))].q_W * Eigen::Vector3d::UnitZ();
+      const double cos_tilt = std::clamp(z_measured.dot(s.R_W.col(2)), -1.0, 1.0);
+      touching = std::acos(cos_tilt) >= config_.touchdown_tilt_rad;
+    }
+    swing_touched_ = swing_touched_ || touching;
+    out.swing_touching = swing_touched_;
   } else {
     out.pelvis = pelvis_.Evaluate(1e9);  // held at the end of the last turn
   }

@@ -33,6 +33,7 @@
 #include "control/behaviour/min_jerk.hpp"
 #include "control/behaviour/step_state_machine.hpp"
 #include "control/behaviour/swing_trajectory.hpp"
+#include "control/behaviour/partial_foothold.hpp"
 #include "control/behaviour/terrain_footholds.hpp"
 #include "control/dcm/dcm_tracker.hpp"
 #include "control/dcm/time_varying_dcm_planner.hpp"
@@ -59,8 +60,7 @@ struct WalkingConfig {
   dcm::DcmTrackerGains tracker{};
   StepMachineConfig machine{};
   // Unmodelled terrain: at each lift-off the footholds ahead (the swing's
-  // own included) are moved onto the ground plane under the stance sole
-  // (off by default).
+  // own included) are moved onto the ground plane under the stance sole.
   TerrainFootholdConfig terrain{};
   // Touchdown compliance: once the swinging sole carries touchdown_force_N
   // (after heel_strike_earliest_fraction of the swing, before the heel
@@ -68,8 +68,13 @@ struct WalkingConfig {
   // whole-body pipeline scales the stiffness of the swing task's roll and
   // pitch rows by touchdown_tilt_stiffness_scale, so that the sole tilts
   // onto what it hit instead of being held level. 0 N: off.
-  double touchdown_force_N = 0.0;
+  // touchdown_tilt_rad > 0: and only once the measured sole is tilted this
+  // much against the swing's reference orientation (it hit something not
+  // parallel to it; a flat landing keeps the stiff sole). Latched for the
+  // rest of the swing.
+  double touchdown_force_N = 30.0;
   double touchdown_tilt_stiffness_scale = 0.0;
+  double touchdown_tilt_rad = 0.0;
   // The whole-body pipeline's state estimator uses a foot as a fixed point
   // only while its sole carries this (LoadedContacts, estimator_contacts.hpp):
   // an unloaded landed foot slides. 0 N: every foot not swinging.
@@ -79,6 +84,11 @@ struct WalkingConfig {
   // controller's walk mode. Off by default: measured, it did not lower the
   // CoP tracking error (docs/balance-walking.md, "CoP tracking").
   LandingLoadConfig landing_load{};
+  // ... and while its measured CoP is this far inside its sole (0: not looked at).
+  double estimator_edge_margin_m = 0.01;
+  // A landed sole on an edge: its CoP box shrinks to the supported part
+  // (partial_foothold.hpp; the whole-body pipeline applies it).
+  PartialFootholdConfig partial_foothold{};
 };
 
 struct WalkingMeasurement {
@@ -144,6 +154,7 @@ class WalkingController {
   SwingFootIntegrator swing_integrator_{};
   MinJerkOrientation pelvis_{};
   bool started_ = false;
+  bool swing_touched_ = false;  // touchdown compliance latched in this swing
   double plan_time_s_ = 0.0;
   double last_dt_s_ = 0.0;
   Eigen::Vector3d blend_offset_ = Eigen::Vector3d::Zero();

@@ -113,11 +113,12 @@ inline void LocalWrenchMap(const ContactConfig& c, LocalWrenchMatrix& L) {
 ///   kPoints:  per corner |fx_i|, |fy_i| <= μ fz_i, fz_i >= 0 (bounds), Σ fz_i
 ///             in [fz_min, fz_max];
 ///   kPyramid: ρ >= 0 (bounds; Hopkins (16)), Σ normal in [fz_min, fz_max].
+/// cop_box (kSurface only): a CoP box other than the corners' rectangle.
 /// An inactive contact (LQP (5), taken off) has no variables at all.
 template <class MatC, class VecL, class VecU, class VecX>
 int WriteContactConstraints(const ContactConfig& c, double fz_min, double fz_max, Eigen::Index col,
                             Eigen::Index row, MatC& C, VecL& c_lower, VecU& c_upper, VecX& x_lower,
-                            VecX& x_upper) {
+                            VecX& x_upper, const SoleRectangle* cop_box = nullptr) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   const double mu = c.friction;
   int r = 0;
@@ -128,7 +129,7 @@ int WriteContactConstraints(const ContactConfig& c, double fz_min, double fz_max
   };
   switch (c.model) {
     case ContactModel::kSurface: {
-      const SoleRectangle s = SoleRectangleOf(c);
+      const SoleRectangle s = cop_box != nullptr ? *cop_box : SoleRectangleOf(c);  // a partial foothold's box
       const Eigen::Index fx = col, fy = col + 1, fz = col + 2, mx = col + 3, my = col + 4;
       for (Eigen::Index k = 0; k < 6; ++k) {
         x_lower(col + k) = -kInf;

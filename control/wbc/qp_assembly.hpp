@@ -131,7 +131,8 @@ void WholeBodyController<Model, kMaxContactsT>::BuildConstraints() {
     const double fz_min = std::min(k.min_normal_force, fz_max);
     const int col = ctx_.rho_column[cu] - kNv - kNj + rho_x;
     ineq += WriteContactConstraints(k, fz_min, fz_max, col, ineq, problem_.C, problem_.c_lower,
-                                    problem_.c_upper, problem_.x_lower, problem_.x_upper);
+                                    problem_.c_upper, problem_.x_lower, problem_.x_upper,
+                                    cop_box_set_[cu] ? &cop_box_[cu] : nullptr);
   }
   problem_.num_eq = eq;
   problem_.num_ineq = ineq;

@@ -195,6 +195,29 @@ class WholeBodyController {
     contact_target_[cu] = value > 0.0;
     return true;
   }
+  /// The CoP box of a surface contact (sole frame, within the rectangle of
+  /// its corners): a sole resting on an edge is supported only on part of
+  /// it (docs/balance-walking.md, "Partial footholds"). Refused (counted)
+  /// unless finite, min <= max, and inside the corners' rectangle; kept
+  /// until the next call or ResetContactCopBox.
+  bool SetContactCopBox(int contact, const SoleRectangle& box) {
+    if (contact < 0 || contact >= config_.num_contacts || contact >= kMaxContacts) return Reject();
+    const SoleRectangle full = SoleRectangleOf(config_.contacts[static_cast<std::size_t>(contact)]);
+    const bool finite = std::isfinite(box.x_min) && std::isfinite(box.x_max) && std::isfinite(box.y_min) &&
+                        std::isfinite(box.y_max);
+    if (!finite || box.x_min > box.x_max || box.y_min > box.y_max || box.x_min < full.x_min - 1e-9 ||
+        box.x_max > full.x_max + 1e-9 || box.y_min < full.y_min - 1e-9 || box.y_max > full.y_max + 1e-9)
+      return Reject();
+    cop_box_[static_cast<std::size_t>(contact)] = box;
+    cop_box_set_[static_cast<std::size_t>(contact)] = true;
+    return true;
+  }
+  /// Back to the whole rectangle of the contact's corners.
+  bool ResetContactCopBox(int contact) {
+    if (contact < 0 || contact >= config_.num_contacts || contact >= kMaxContacts) return Reject();
+    cop_box_set_[static_cast<std::size_t>(contact)] = false;
+    return true;
+  }
   bool SetFrameReference(int task, const Eigen::Matrix3d& R_WD, const Eigen::Vector3d& p_WD,
                          const Vector6& velocity = Vector6::Zero(), const Vector6& acceleration = Vector6::Zero()) {
     if (!ValidTask(task) || !R_WD.allFinite() || !p_WD.allFinite() || !velocity.allFinite() ||
@@ -354,6 +377,8 @@ class WholeBodyController {
   std::array<bool, kMaxContacts> contact_target_{};
   std::array<double, kMaxContacts> ramp_{};
   std::array<bool, kMaxContacts> external_ramp_{};  ///< ramp_ set by SetContactRamp
+  std::array<SoleRectangle, kMaxContacts> cop_box_{};  ///< SetContactCopBox, used while cop_box_set_
+  std::array<bool, kMaxContacts> cop_box_set_{};
   int nx_ = 0;
   int layout_signature_ = -1;
   int hierarchy_rows_used_ = 0;

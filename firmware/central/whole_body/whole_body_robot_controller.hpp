@@ -116,6 +116,7 @@ struct WholeBodyRobotStatistics {
   uint64_t walk_steps_started = 0;      ///< lift-offs
   uint64_t walk_heel_strikes = 0;       ///< early, on time or late
   uint64_t walk_touchdowns_missed = 0;
+  uint64_t walk_cop_boxes_shrunk = 0;   ///< partial footholds: CoP box edges moved in (partial_foothold.hpp)
   double walk_dcm_error_max_m = 0.0;    ///< |xi_xy - xi_ref_xy|, the estimate against the plan
   double walk_dcm_error_sq_sum = 0.0;
 };
@@ -188,6 +189,7 @@ class WholeBodyRobotController final : public RobotController {
   void EndWalk();
   void MeasureForWalk(const RobotInput& input);
   void SetSwingCompliance(int foot, bool touching);
+  void UpdatePartialFootholds(const RobotInput& input, const std::array<behaviour::FootContact, 2>& contacts);
   void ApplyContacts(const std::array<behaviour::FootContact, 2>& contacts);
   void Emit(std::vector<hal::JointCommand>& commands, bool safe);
 
@@ -218,6 +220,8 @@ class WholeBodyRobotController final : public RobotController {
   behaviour::WalkingReferences walk_refs_{};
   std::array<bool, 2> foot_in_contact_{true, true};
   double time_since_heel_strike_s_ = -1.0;  // the landing window (LandingLoad); < 0: none
+  std::array<behaviour::PartialFoothold, 2> partial_foothold_{};  // the stance soles' CoP boxes
+  std::array<Eigen::Vector2d, 2> sole_cop_measured_S_{};  // this tick's sole F/T CoPs, sole frames (NaN: none)
   int task_swing_[2] = {-1, -1};
   int task_pelvis_ = -1;  // the pelvis orientation, walk mode only
   int contact_[2] = {-1, -1};

@@ -45,6 +45,10 @@ void WholeBodyRobotController<Model>::MeasureForWalk(const RobotInput& input) {
     m.knee_pitch_rad[su] = knee_joint_[s] >= 0 ? q_j_(knee_joint_[s]) : 0.0;
     m.ankle_pitch_rad[su] = ankle_joint_[s] >= 0 ? q_j_(ankle_joint_[s]) : 0.0;
     m.toe_pitch_rad[su] = 0.0;
+    const double fz = m.sole_force_z_N[su];
+    sole_cop_measured_S_[su] = std::isfinite(fz) && std::abs(fz) > 1e-6
+        ? Eigen::Vector2d(-static_cast<double>(w.torque_S_Nm[1]) / fz, static_cast<double>(w.torque_S_Nm[0]) / fz)
+        : Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
   }
 }
 
@@ -137,13 +141,20 @@ void WholeBodyRobotController<Model>::ApplyContacts(const std::array<behaviour::
     if (contact_[s] >= 0) wbc_->SetContactRamp(contact_[s], std::isfinite(ramp) ? ramp : 0.0);
     foot_in_contact_[static_cast<std::size_t>(s)] = !swinging;
   }
-  // The estimator's fixed feet: only the loaded ones (a landed foot the QP
-  // does not load rebounds and slides, and would drag the base estimate and
-  // the DCM with it: docs/balance-walking.md, issue 8). Not with the terrain
-  // handling: on the unmodelled 5 deg slope and the 1 cm step (seed 1) the
-  // rule made the walk fall, for reasons not found yet.
-  const double min_force_N = setup_.walking.terrain.enabled ? 0.0 : setup_.walking.estimator_contact_force_N;
-  foot_in_contact_ = behaviour::LoadedContacts(foot_in_contact_, walk_measured_.sole_force_z_N, min_force_N);
+  // The estimator's fixed feet: only the loaded ones standing on their
+  // soles (a landed foot the QP does not load rebounds and slides; a sole
+  // loaded on its edge rotates about it: either would drag the base estimate
+  // and the DCM with it; docs/balance-walking.md, issue 8).
+  std::array<behaviour::CopBox, 2> sole_S{};
+  for (int s = 0; s < 2; ++s) {
+    if (contact_[s] < 0) continue;
+    const whole_body::SoleRectangle r =
+        whole_body::SoleRectangleOf(setup_.controller.contacts[static_cast<std::size_t>(contact_[s])]);
+    sole_S[static_cast<std::size_t>(s)] = {r.x_min, r.x_max, r.y_min, r.y_max};
+  }
+  foot_in_contact_ = behaviour::LoadedContacts(foot_in_contact_, walk_measured_.sole_force_z_N, sole_cop_measured_S_,
+                                               sole_S, setup_.walking.estimator_contact_force_N,
+                                               setup_.walking.estimator_edge_margin_m);
 }
 
 template <class Model>
@@ -220,6 +231,7 @@ void WholeBodyRobotController<Model>::SetWalkReferences(const RobotInput& input)
       wbc_->SetWeightDistribution(task_split_, landing.share_left);
     }
   }
+  UpdatePartialFootholds(input, r.contacts);
   if (r.phase == behaviour::StepPhase::kDone) {
     ++walks_finished_;
     EndWalk();
@@ -244,6 +256,34 @@ void WholeBodyRobotController<Model>::SetSwingCompliance(int s, bool touching) {
   wbc_->SetTaskGains(task_swing_[s], kp, nominal.kd);
 }
 
+template <class Model>
+void WholeBodyRobotController<Model>::UpdatePartialFootholds(const RobotInput& /*input*/,
+                                                             const std::array<behaviour::FootContact, 2>& contacts) {
+  // A sole resting on an edge: the CoP the QP commanded on it last tick
+  // against the one its F/T sensor measures (partial_foothold.hpp). A
+  // swinging foot's box is whole again for its next landing.
+  const typename Wbc::Outputs& o = wbc_->outputs();
+  for (int s = 0; s < 2; ++s) {
+    const auto su = static_cast<std::size_t>(s);
+    if (contact_[s] < 0) continue;
+    behaviour::PartialFoothold& pf = partial_foothold_[su];
+    if (contacts[su].mode == behaviour::ContactMode::kSwing) {
+      if (pf.Shrunk()) wbc_->ResetContactCopBox(contact_[s]);
+      const whole_body::SoleRectangle full = whole_body::SoleRectangleOf(setup_.controller.contacts[static_cast<std::size_t>(contact_[s])]);
+      pf.Reset({full.x_min, full.x_max, full.y_min, full.y_max});
+      continue;
+    }
+    const Eigen::Vector2d cop_commanded_S = o.cop[static_cast<std::size_t>(contact_[s])];
+    if (pf.Update(cop_commanded_S, sole_cop_measured_S_[su], walk_measured_.sole_force_z_N[su], setup_.controller.dt,
+                  setup_.walking.partial_foothold)) {
+      const behaviour::CopBox& b = pf.Box();
+      if (wbc_->SetContactCopBox(contact_[s], whole_body::SoleRectangle{b.x_min, b.x_max, b.y_min, b.y_max})) {
+        ++stats_.walk_cop_boxes_shrunk;
+      }
+    }
+  }
+}
+
 // (Clang's -Wpedantic refuses a typedef as the qualifier of an explicit instantiation.)
 template bool WholeBodyRobotController<robots::default_robot::Model>::Walk(const WalkCommand&);
 template void WholeBodyRobotController<robots::default_robot::Model>::MeasureForWalk(const RobotInput&);
@@ -253,5 +293,7 @@ template void WholeBodyRobotController<robots::default_robot::Model>::ApplyConta
     const std::array<behaviour::FootContact, 2>&);
 template void WholeBodyRobotController<robots::default_robot::Model>::SetWalkReferences(const RobotInput&);
 template void WholeBodyRobotController<robots::default_robot::Model>::SetSwingCompliance(int, bool);
+template void WholeBodyRobotController<robots::default_robot::Model>::UpdatePartialFootholds(
+    const RobotInput&, const std::array<behaviour::FootContact, 2>&);
 
 }  // namespace wbc::central
