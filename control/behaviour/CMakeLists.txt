@@ -14,6 +14,7 @@ target_link_libraries(wbc_control_behaviour PUBLIC wbc::eigen wbc::control_math 
 wbc_add_gtest(behaviour_trajectories_test SOURCES test/trajectories_test.cpp LIBS wbc::control_behaviour)
 wbc_add_gtest(behaviour_step_machine_test SOURCES test/step_machine_test.cpp test/terrain_footholds_test.cpp
               test/landing_load_test.cpp
+              test/partial_foothold_test.cpp
               LIBS wbc::control_behaviour)
 wbc_add_gtest(behaviour_stand_test SOURCES test/stand_test.cpp LIBS wbc::control_behaviour wbc::allocation_counter)
 wbc_add_gtest(behaviour_walk_lipm_test SOURCES test/walk_lipm_test.cpp

@@ -309,6 +309,42 @@ TEST(wbc_controller, ContactReleaseAndCreationRampTheForceWithoutAJump) {
   }
 }
 
+// A partial foothold's CoP box (SetContactCopBox): the solved CoP of that
+// sole stays in it; bad boxes are refused; ResetContactCopBox gives the
+// whole sole back.
+TEST(wbc_controller, ContactCopBoxBoundsTheSolvedCop) {
+  ControllerConfig cfg = DefaultConfig(ContactModel::kSurface, Formulation::kFull);
+  auto ctrl = std::make_unique<Controller>(cfg);
+  const auto q = StandingQ();
+  const SoleRectangle full = SoleRectangleOf(cfg.contacts[0]);
+  const double kNaN = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(ctrl->SetContactCopBox(0, {full.x_min - 0.01, full.x_max, full.y_min, full.y_max}));  // outside the sole
+  EXPECT_FALSE(ctrl->SetContactCopBox(0, {0.05, 0.0, full.y_min, full.y_max}));                      // min > max
+  EXPECT_FALSE(ctrl->SetContactCopBox(0, {kNaN, full.x_max, full.y_min, full.y_max}));
+  EXPECT_FALSE(ctrl->SetContactCopBox(7, full));
+  // The toe part only (as on a step's edge): x >= 0.8 of the way to the toe.
+  const double x_edge = full.x_min + 0.8 * (full.x_max - full.x_min);
+  ASSERT_TRUE(ctrl->SetContactCopBox(0, {x_edge, full.x_max, full.y_min, full.y_max}));
+  double cop_x_boxed = 0.0, cop_x_whole = 0.0;
+  for (int i = 0; i < 20; ++i) {
+    ctrl->SetState(q, model::TangentVector<Model, double>::Zero());
+    const auto& o = ctrl->Solve();
+    ASSERT_EQ(o.status, SolveStatus::kOk) << i;
+    ASSERT_GT(o.wrench_local[0](2), 1.0);
+    EXPECT_GE(o.cop[0].x(), x_edge - 1e-6) << i;
+    cop_x_boxed = o.cop[0].x();
+  }
+  ASSERT_TRUE(ctrl->ResetContactCopBox(0));
+  for (int i = 0; i < 20; ++i) {
+    ctrl->SetState(q, model::TangentVector<Model, double>::Zero());
+    const auto& o = ctrl->Solve();
+    ASSERT_EQ(o.status, SolveStatus::kOk) << i;
+    cop_x_whole = o.cop[0].x();
+  }
+  EXPECT_LT(cop_x_whole, x_edge - 1e-3);  // standing, the whole sole's CoP is not on the toe
+  EXPECT_GT(cop_x_boxed, cop_x_whole);
+}
+
 // A step state machine's own ramp drives the bound tick by tick; 0 takes
 // the contact off; SetContactActive gives it back to the built-in ramp.
 TEST(wbc_controller, CallersRampBoundsTheNormalForceAndTakesOffAtZero) {
