@@ -54,12 +54,13 @@ controller:
     # com task's: momentum rows are m times larger than CoM acceleration rows
     # (at 100 the factor's conditioning made the QP fail its KKT check).
     - {name: linear_momentum, type: linear_momentum_rate, weight: 0.03, kd: 0, enabled: false}
-    # angular_momentum at 0.1 (0.001 before): with a weak angular term the QP
-    # moved the contact CoP 10-20 mm away from the DCM law's VRP (the
-    # centroidal moment spent on the torso, pelvis and swing tasks), which the
-    # measured CoP did not follow; THOR's gait CoP tracking rms 11.7 -> 10.0 mm,
-    # max 108 -> 93 mm (docs/balance-walking.md, "CoP tracking").
-    - {name: angular_momentum, type: angular_momentum_rate, weight: 0.1, kd: 1, enabled: false}
+    # angular_momentum at 0.001. At 0.1 the QP keeps the contact CoP nearer
+    # the DCM law's VRP (THOR's gait CoP tracking max 108 -> 93 mm, rms
+    # 11.7 -> 10.0 mm) but the robot pays for it: CoP margin 21 -> 12 mm,
+    # walk_fast DCM max 49 -> 56 mm, push 239 -> 233 N, and the 1 cm step
+    # stands on 0 of 3 seeds instead of 2 (0.01: 1 of 3). Measured trade-off
+    # in docs/balance-walking.md ("CoP tracking").
+    - {name: angular_momentum, type: angular_momentum_rate, weight: 0.001, kd: 1, enabled: false}
     - {name: reg_qdd, type: regularize_acceleration, weight: 1.0e-6}
     - {name: reg_tau, type: regularize_torque, weight: 1.0e-9}
     - {name: reg_force, type: regularize_force, weight: 1.0e-9}
