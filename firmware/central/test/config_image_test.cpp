@@ -14,6 +14,7 @@
 #include "firmware/central/config_image/config_compare.hpp"
 #include "firmware/central/config_image/config_image.hpp"
 #include "firmware/central/default_robot_config.hpp"
+#include "firmware/central/test/perturb_leaf.hpp"
 #include "tests/harness/test_scale.hpp"
 
 namespace wbc::robots::default_robot {
@@ -108,14 +109,7 @@ TEST(ConfigImage, EveryLeafIsCarried) {
   Everything probe = original;
   ForEachLeaf(probe, [&](auto& leaf) {
     const auto saved = leaf;
-    using L = std::remove_cvref_t<decltype(leaf)>;
-    if constexpr (std::is_same_v<L, bool>) {
-      leaf = !leaf;
-    } else if constexpr (std::is_enum_v<L>) {
-      leaf = static_cast<L>(static_cast<int>(leaf) + 1);
-    } else {
-      leaf = static_cast<L>(leaf + 1);
-    }
+    wbc::central::testing::PerturbLeaf(leaf);
     const std::vector<std::uint8_t> image = Encode(probe);
     Everything decoded;
     const char* error = nullptr;

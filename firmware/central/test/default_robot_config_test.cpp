@@ -15,6 +15,7 @@
 #include "firmware/central/config_image/config_compare.hpp"
 #include "firmware/central/default_robot_config.hpp"
 #include "firmware/central/default_robot_config_yaml.hpp"
+#include "firmware/central/test/perturb_leaf.hpp"
 #include "tests/harness/test_scale.hpp"
 
 namespace wbc::central {
@@ -54,15 +55,8 @@ TEST(DefaultRobotConfig, ComparisonSeesEveryLeaf) {
   int index = 0, checked = 0, missed = 0;
   config_image::ForEachLeaf(*probe, [&](auto& leaf) {
     if (index++ % stride != 0) return;
-    using L = std::remove_cvref_t<decltype(leaf)>;
-    const L saved = leaf;
-    if constexpr (std::is_same_v<L, bool>) {
-      leaf = !leaf;
-    } else if constexpr (std::is_enum_v<L>) {
-      leaf = static_cast<L>(static_cast<int>(leaf) + 1);
-    } else {
-      leaf = static_cast<L>(leaf + 1);
-    }
+    const auto saved = leaf;
+    wbc::central::testing::PerturbLeaf(leaf);
     if (config_image::FirstDifference(*original, *probe).empty()) ++missed;
     leaf = saved;
     ++checked;
