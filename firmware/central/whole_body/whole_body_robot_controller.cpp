@@ -91,6 +91,12 @@ WholeBodyRobotController<Model>::WholeBodyRobotController(const WholeBodyRobotSe
   task_pelvis_ = wbc_->FindTask("pelvis");
   contact_[0] = wbc_->FindContact("l_sole");
   contact_[1] = wbc_->FindContact("r_sole");
+  for (int s = 0; s < 2; ++s) {
+    if (contact_[s] < 0) continue;
+    const whole_body::SoleRectangle r =
+        whole_body::SoleRectangleOf(setup_.controller.contacts[static_cast<std::size_t>(contact_[s])]);
+    sole_box_S_[static_cast<std::size_t>(s)] = {r.x_min, r.x_max, r.y_min, r.y_max};
+  }
   knee_joint_[0] = JointIndex<Model>("l_knee_pitch");
   knee_joint_[1] = JointIndex<Model>("r_knee_pitch");
   ankle_joint_[0] = JointIndex<Model>("l_ankle_pitch");

@@ -189,7 +189,7 @@ class WholeBodyRobotController final : public RobotController {
   void EndWalk();
   void MeasureForWalk(const RobotInput& input);
   void SetSwingCompliance(int foot, bool touching);
-  void UpdatePartialFootholds(const RobotInput& input, const std::array<behaviour::FootContact, 2>& contacts);
+  void UpdatePartialFootholds(const std::array<behaviour::FootContact, 2>& contacts);
   void ApplyContacts(const std::array<behaviour::FootContact, 2>& contacts);
   void Emit(std::vector<hal::JointCommand>& commands, bool safe);
 
@@ -222,6 +222,7 @@ class WholeBodyRobotController final : public RobotController {
   double time_since_heel_strike_s_ = -1.0;  // the landing window (LandingLoad); < 0: none
   std::array<behaviour::PartialFoothold, 2> partial_foothold_{};  // the stance soles' CoP boxes
   std::array<Eigen::Vector2d, 2> sole_cop_measured_S_{};  // this tick's sole F/T CoPs, sole frames (NaN: none)
+  std::array<behaviour::CopBox, 2> sole_box_S_{};  // the whole soles (configuration), sole frames
   int task_swing_[2] = {-1, -1};
   int task_pelvis_ = -1;  // the pelvis orientation, walk mode only
   int contact_[2] = {-1, -1};

@@ -145,15 +145,8 @@ void WholeBodyRobotController<Model>::ApplyContacts(const std::array<behaviour::
   // soles (a landed foot the QP does not load rebounds and slides; a sole
   // loaded on its edge rotates about it: either would drag the base estimate
   // and the DCM with it; docs/balance-walking.md, issue 8).
-  std::array<behaviour::CopBox, 2> sole_S{};
-  for (int s = 0; s < 2; ++s) {
-    if (contact_[s] < 0) continue;
-    const whole_body::SoleRectangle r =
-        whole_body::SoleRectangleOf(setup_.controller.contacts[static_cast<std::size_t>(contact_[s])]);
-    sole_S[static_cast<std::size_t>(s)] = {r.x_min, r.x_max, r.y_min, r.y_max};
-  }
   foot_in_contact_ = behaviour::LoadedContacts(foot_in_contact_, walk_measured_.sole_force_z_N, sole_cop_measured_S_,
-                                               sole_S, setup_.walking.estimator_contact_force_N,
+                                               sole_box_S_, setup_.walking.estimator_contact_force_N,
                                                setup_.walking.estimator_edge_margin_m);
 }
 
@@ -231,7 +224,7 @@ void WholeBodyRobotController<Model>::SetWalkReferences(const RobotInput& input)
       wbc_->SetWeightDistribution(task_split_, landing.share_left);
     }
   }
-  UpdatePartialFootholds(input, r.contacts);
+  UpdatePartialFootholds(r.contacts);
   if (r.phase == behaviour::StepPhase::kDone) {
     ++walks_finished_;
     EndWalk();
@@ -257,8 +250,7 @@ void WholeBodyRobotController<Model>::SetSwingCompliance(int s, bool touching) {
 }
 
 template <class Model>
-void WholeBodyRobotController<Model>::UpdatePartialFootholds(const RobotInput& /*input*/,
-                                                             const std::array<behaviour::FootContact, 2>& contacts) {
+void WholeBodyRobotController<Model>::UpdatePartialFootholds(const std::array<behaviour::FootContact, 2>& contacts) {
   // A sole resting on an edge: the CoP the QP commanded on it last tick
   // against the one its F/T sensor measures (partial_foothold.hpp). A
   // swinging foot's box is whole again for its next landing.
@@ -269,8 +261,7 @@ void WholeBodyRobotController<Model>::UpdatePartialFootholds(const RobotInput& /
     behaviour::PartialFoothold& pf = partial_foothold_[su];
     if (contacts[su].mode == behaviour::ContactMode::kSwing) {
       if (pf.Shrunk()) wbc_->ResetContactCopBox(contact_[s]);
-      const whole_body::SoleRectangle full = whole_body::SoleRectangleOf(setup_.controller.contacts[static_cast<std::size_t>(contact_[s])]);
-      pf.Reset({full.x_min, full.x_max, full.y_min, full.y_max});
+      pf.Reset(sole_box_S_[su]);
       continue;
     }
     const Eigen::Vector2d cop_commanded_S = o.cop[static_cast<std::size_t>(contact_[s])];
@@ -294,6 +285,6 @@ template void WholeBodyRobotController<robots::default_robot::Model>::ApplyConta
 template void WholeBodyRobotController<robots::default_robot::Model>::SetWalkReferences(const RobotInput&);
 template void WholeBodyRobotController<robots::default_robot::Model>::SetSwingCompliance(int, bool);
 template void WholeBodyRobotController<robots::default_robot::Model>::UpdatePartialFootholds(
-    const RobotInput&, const std::array<behaviour::FootContact, 2>&);
+    const std::array<behaviour::FootContact, 2>&);
 
 }  // namespace wbc::central
