@@ -57,15 +57,6 @@ std::string ObjectivesLine(const TuningSpec& spec, const std::vector<double>& f)
   return s;
 }
 
-bool Dominates(const std::vector<double>& a, const std::vector<double>& b) {
-  bool better = false;
-  for (size_t i = 0; i < a.size(); ++i) {
-    if (a[i] > b[i]) return false;
-    if (a[i] < b[i]) better = true;
-  }
-  return better;
-}
-
 /// Default vs tuned on one scenario set: per run and overall, into report.md.
 void ReportSet(std::ostream& md, const TuningSpec& spec, const Evaluator& evaluator, Distributed& dist,
                const std::vector<double>& x_default, const std::vector<double>& x_tuned, ScenarioSet set,
@@ -101,10 +92,7 @@ void ReportSet(std::ostream& md, const TuningSpec& spec, const Evaluator& evalua
     }
   }
   md << "\nMean over the set: default " << ObjectivesLine(spec, f_default) << "; tuned "
-     << ObjectivesLine(spec, f_tuned) << ". The tuned configuration "
-     << (Dominates(f_tuned, f_default) ? "dominates the default (no objective worse, one better)"
-         : Dominates(f_default, f_tuned) ? "is dominated by the default"
-                                          : "trades one objective against another with the default")
+     << ObjectivesLine(spec, f_tuned) << ". The tuned configuration " << VerdictAgainstDefault(f_tuned, f_default)
      << ".\n";
 }
 

@@ -25,4 +25,10 @@ void WriteFrontSvg(const std::string& path, const TuningSpec& spec, const Tuning
 /// (by the front's spread when there is no default or it is 0).
 size_t ChooseCompromise(const TuningState& state, const std::vector<size_t>& front);
 
+/// How the tuned configuration's objectives compare with the default's, for
+/// report.md: "scores the same as the default" (the optimiser found nothing
+/// better to choose), "dominates the default (...)", "is dominated by the
+/// default" or "trades one objective against another with the default".
+std::string VerdictAgainstDefault(const std::vector<double>& f_tuned, const std::vector<double>& f_default);
+
 }  // namespace wbc::tune

@@ -185,12 +185,20 @@ Metrics RunScenario(const RobotContext& robot, const ScenarioRun& run, const std
   const double duration = scenario.duration_s;
   set("fall", summary.fell ? 1.0 + std::clamp((duration - summary.fall_time_s) / duration, 0.0, 1.0) : 0.0);
   set("cop_margin", margin_samples > 0 ? margin_sum / static_cast<double>(margin_samples) : 0.0);
-  double ticks = 0.0, failures = 0.0;
+  // The walk's own statistics (0 when the run does not walk): the DCM against
+  // the plan's, not against where it stood, which com_rms / dcm_rms measure.
+  double ticks = 0.0, failures = 0.0, steps_started = 0.0, touchdowns_missed = 0.0;
   for (const auto& [name, value] : summary.controller_statistics) {
     if (name == "ticks") ticks = value;
     if (name == "qp_failures") failures = value;
+    if (name == "walk_dcm_error_rms_m") set("walk_dcm_rms", value);
+    if (name == "walk_dcm_error_max_m") set("walk_dcm_max", value);
+    if (name == "walk_steps_started") steps_started = value;
+    if (name == "walk_touchdowns_missed") touchdowns_missed = value;
   }
   set("qp_failures", ticks > 0 ? failures / ticks : 0.0);
+  set("steps_missed", steps_started > 0 ? touchdowns_missed / steps_started : 0.0);
+  set("cop_tracking_rms", summary.cop_tracking_error_rms_m);
   return m;
 }
 

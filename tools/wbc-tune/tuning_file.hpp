@@ -48,9 +48,10 @@ struct ScenarioRun {
 };
 
 /// Per-run metrics an objective can weigh (docs/tuning.md defines each).
-inline constexpr const char* kMetricNames[] = {"joint_rms",  "com_rms", "com_max",        "cop_rms",
-                                               "dcm_rms",    "dcm_max", "fall",           "cop_margin",
-                                               "qp_failures"};
+inline constexpr const char* kMetricNames[] = {"joint_rms",     "com_rms",      "com_max",       "cop_rms",
+                                               "dcm_rms",       "dcm_max",      "fall",          "cop_margin",
+                                               "qp_failures",   "walk_dcm_rms", "walk_dcm_max",  "steps_missed",
+                                               "cop_tracking_rms"};
 inline constexpr int kNumMetrics = static_cast<int>(sizeof(kMetricNames) / sizeof(kMetricNames[0]));
 int MetricIndex(const std::string& name);  ///< -1 when unknown
 

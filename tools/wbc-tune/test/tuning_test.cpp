@@ -16,6 +16,7 @@
 #include "control/teleop/synthetic_motion.hpp"
 #include "tools/wbc-tune/controller_template.hpp"
 #include "tools/wbc-tune/evaluator.hpp"
+#include "tools/wbc-tune/report.hpp"
 #include "tools/wbc-tune/scenario_run.hpp"
 #include "tools/wbc-tune/tuner.hpp"
 #include "tools/wbc-tune/tuning_file.hpp"
@@ -221,6 +222,61 @@ TEST(Checkpoint, RoundTripIsBitExactAndChecksTheFile) {
 TEST(ParetoFront, NonDominatedSortedAndDeduplicated) {
   std::vector<Individual> pop = {{{}, {1, 5}}, {{}, {2, 2}}, {{}, {3, 3}}, {{}, {0.5, 9}}, {{}, {2, 2}}, {{}, {4, 1}}};
   EXPECT_EQ(ParetoFront(pop), (std::vector<size_t>{3, 0, 1, 5}));
+}
+
+// The default chosen again (nothing on the front improved on it) must not
+// read as a trade-off.
+TEST(Report, VerdictAgainstTheDefault) {
+  EXPECT_EQ(VerdictAgainstDefault({1, 2}, {1, 2}), "scores the same as the default on every objective");
+  EXPECT_EQ(VerdictAgainstDefault({1, 1.5}, {1, 2}), "dominates the default (no objective worse, one better)");
+  EXPECT_EQ(VerdictAgainstDefault({1, 2.5}, {1, 2}), "is dominated by the default");
+  EXPECT_EQ(VerdictAgainstDefault({0.5, 2.5}, {1, 2}), "trades one objective against another with the default");
+}
+
+/// A scenario run as the tuning file would give it, by name.
+ScenarioRun NamedRun(const std::string& name, double duration_s) {
+  ScenarioRun run;
+  run.name = name;
+  run.path = kSource + "/host_sim/scenarios/" + name + ".yaml";
+  run.duration_s = duration_s;
+  return run;
+}
+
+Metrics RunWithTheDefaultController(const ScenarioRun& run) {
+  const RobotContext robot(kSource + "/boards/default_robot/robot.yaml");
+  return RunScenario(robot, run, kSource + "/boards/default_robot/controller.yaml");
+}
+
+double Metric(const Metrics& m, const char* name) {
+  const int k = MetricIndex(name);
+  EXPECT_GE(k, 0) << name;
+  return k >= 0 ? m[static_cast<size_t>(k)] : std::nan("");
+}
+
+// The walk metrics come from the walk's own statistics: a two-step walk
+// reports a DCM error against its plan and the steps it landed; a run that
+// does not walk reports zero for them (not the distance walked, which the
+// standing metrics com_rms / dcm_rms measure on a walk).
+TEST(ScenarioRun, WalkMetricsComeFromTheWalksStatistics) {
+  ScenarioRun walk = NamedRun("walk_fast_1s", 3.6);
+  walk.steps = 2;
+  const Metrics w = RunWithTheDefaultController(walk);
+  EXPECT_EQ(Metric(w, "fall"), 0.0);
+  EXPECT_GT(Metric(w, "walk_dcm_rms"), 0.0);
+  EXPECT_GE(Metric(w, "walk_dcm_max"), Metric(w, "walk_dcm_rms"));
+  EXPECT_LT(Metric(w, "walk_dcm_max"), 0.1);
+  EXPECT_EQ(Metric(w, "steps_missed"), 0.0);
+  // Commanded against measured CoP: nonzero, and within the sole's size.
+  EXPECT_GT(Metric(w, "cop_tracking_rms"), 0.0);
+  EXPECT_LT(Metric(w, "cop_tracking_rms"), 0.05);
+  // Walking 0.6 m moves the CoM away from where it stood.
+  EXPECT_GT(Metric(w, "com_max"), 0.2);
+
+  const Metrics s = RunWithTheDefaultController(NamedRun("stand", 0.6));
+  EXPECT_EQ(Metric(s, "walk_dcm_rms"), 0.0);
+  EXPECT_EQ(Metric(s, "walk_dcm_max"), 0.0);
+  EXPECT_EQ(Metric(s, "steps_missed"), 0.0);
+  EXPECT_GT(Metric(s, "cop_tracking_rms"), 0.0);
 }
 
 TEST(ForkMap, KeepsOrderAndScoresAFailedChildAsNaN) {
