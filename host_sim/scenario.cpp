@@ -143,7 +143,16 @@ Scenario LoadScenario(const std::string& path) {
       Read(t, "board_width", sc.terrain.board_width_m);
       Read(t, "pivot_height", sc.terrain.pivot_height_m);
       Read(t, "pivot_damping", sc.terrain.board_pivot_damping_Nms);
+      Read(t, "board_mass", sc.terrain.board_mass_kg);
       if (t["pivot_axis"]) sc.terrain.board_pivot_about_x = t["pivot_axis"].as<std::string>() == "x";
+    }
+    if (const YAML::Node sim = root["sim"]) {
+      if (const YAML::Node solver = sim["solver"]) {
+        sc.solver = solver.as<std::string>();
+        if (sc.solver != "exact" && sc.solver != "quick") {
+          throw std::runtime_error(Where(path, solver) + "unknown solver '" + sc.solver + "' (exact, quick)");
+        }
+      }
     }
     if (const YAML::Node pushes = root["pushes"]) {
       for (const auto& p : pushes) {

@@ -99,6 +99,12 @@ struct Scenario {
   bool placeholder = false;  ///< the interim controller cannot do what this scenario asks
   std::string placeholder_reason;
   TerrainSpec terrain;
+  /// `sim: {solver: exact|quick}`: this scenario's ODE solver instead of
+  /// robot.yaml's sim.solver ("" keeps it). The balance board needs the exact
+  /// one (docs/simulator.md, "Terrain"): 20 quickstep iterations do not
+  /// converge on the chain world-hinge-plank-contacts-robot, and the robot's
+  /// joints chatter with the error.
+  std::string solver;
   std::vector<Push> pushes;
   std::vector<PostureKeyframe> keyframes;
   std::vector<FaultSpec> faults;

@@ -142,12 +142,34 @@ void Simulation::Observe() {
     };
     const auto lk = static_cast<size_t>(joint("l_knee_pitch")), rk = static_cast<size_t>(joint("r_knee_pitch"));
     const auto la = static_cast<size_t>(joint("l_ankle_pitch"));
-    std::fprintf(csv_, "%.4f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.3f,%.3f,%.6f,%.6f,%.6f,%.6f,%.6f,%.3f,%.6f,%.3f,%.3f,%u,%.6f,%.6f,%.6f,%.6f\n",
+    std::fprintf(csv_, "%.4f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.3f,%.3f,%.6f,%.6f,%.6f,%.6f,%.6f,%.3f,%.6f,%.3f,%.3f,%u,%.6f,%.6f,%.6f,%.6f",
                  t, com.x(), com.y(), com.z(), cop.x(), cop.y(), dcm.x(), dcm.y(), p_base.z(), roll, pitch, l.force_W.z(), r.force_W.z(),
                  feet[0].x(), feet[0].y(), feet[1].x(), feet[1].y(), q_[lk], actuators_[lk].JointTorqueNm(), q_[rk],
                  actuators_[rk].JointTorqueNm(), actuators_[la].JointTorqueNm(),
                  cycle_->Statistics().states_rejected.Rejected(), foot_cop[0].x(), foot_cop[0].y(), foot_cop[1].x(),
                  foot_cop[1].y());
+    // The soles' contacts and roll, the ankle rolls, and the balance board's
+    // plank (hinge angle and rate; its roll and pitch in the world, which the
+    // hinge holds to one axis): what a sole stands on and what it is given.
+    const auto lr = static_cast<size_t>(joint("l_ankle_roll")), rr = static_cast<size_t>(joint("r_ankle_roll"));
+    double sole_roll[2] = {0.0, 0.0};
+    for (int s = 0; s < 2; ++s) {
+      const codegen::Frame& f = model_.frames[static_cast<size_t>(sole_frames_[s])];
+      Eigen::Matrix3d Rf;
+      Eigen::Vector3d pf;
+      world_->BodyPose(f.body, Rf, pf);
+      const Eigen::Matrix3d R_WS = Rf * f.X_BF.R;
+      sole_roll[s] = std::atan2(R_WS(2, 1), R_WS(2, 2));
+    }
+    double board_angle = 0.0, board_rate = 0.0;
+    Eigen::Matrix3d R_Wb = Eigen::Matrix3d::Identity();
+    Eigen::Vector3d w_Wb = Eigen::Vector3d::Zero();
+    world_->BoardState(board_angle, board_rate, R_Wb, w_Wb);
+    std::fprintf(csv_, ",%d,%d,%.6f,%.6f,%.6f,%.3f,%.6f,%.3f,%.6f,%.6f,%.6f,%.6f,%.6f\n",
+                 world_->FootWrench(sole_frames_[0]).contacts, world_->FootWrench(sole_frames_[1]).contacts,
+                 sole_roll[0], sole_roll[1], q_[lr], actuators_[lr].JointTorqueNm(), q_[rr],
+                 actuators_[rr].JointTorqueNm(), board_angle, board_rate, std::atan2(R_Wb(2, 1), R_Wb(2, 2)),
+                 -std::asin(std::clamp(R_Wb(2, 0), -1.0, 1.0)), w_Wb.x());
   }
 }
 

@@ -160,6 +160,11 @@ void UseWholeBodyController(SimulationOptions& options, const std::string& contr
       out.push_back({"cop_cmd_rel_y", y});
     }
     out.push_back({"qp_status", static_cast<double>(o.status)});
+    // The QP's ankle roll torques (what the joint boards are asked for).
+    for (int k = 0; k < DefaultModel::kNumJoints; ++k) {
+      const std::string name = DefaultModel::kJoints[static_cast<std::size_t>(k)].name;
+      if (name == "l_ankle_roll" || name == "r_ankle_roll") out.push_back({name + "_tau_cmd", o.tau(k)});
+    }
     // Task-space tracking in the controller's own frame (its estimate): the
     // pelvis and torso tilt, and for the swinging sole the acceleration the
     // QP's q̈ gives (J q̈ + J̇v) beside the task's PD + feed-forward demand.

@@ -199,6 +199,34 @@ TEST(SimRun, EveryScenarioFileLoads) {
   }
 }
 
+TEST(SimRun, AScenarioCanChooseTheSolver) {
+  // sim: {solver: ...} in a scenario overrides robot.yaml's sim.solver; the
+  // balance-board scenarios ask for the exact one (docs/simulator.md).
+  const std::string file = ::testing::TempDir() + "/solver_scenario.yaml";
+  std::ofstream(file) << "name: solver_scenario\nsim: {solver: exact}\n";
+  Scenario s = LoadScenario(file);
+  EXPECT_EQ(s.solver, "exact");
+  EXPECT_EQ(LoadScenario(kSource + "/host_sim/scenarios/walk_balance_board.yaml").solver, "exact");
+  EXPECT_EQ(LoadScenario(kSource + "/host_sim/scenarios/stand.yaml").solver, "");
+  const Inputs& in = Shared();
+  for (const char* solver : {"exact", "quick", ""}) {
+    SimSettings settings = in.settings;
+    settings.exact_solver = false;
+    Scenario st = Stand(0.1);
+    st.solver = solver;
+    Simulation sim(in.model, in.can, settings, st, SimulationOptions{});
+    EXPECT_EQ(sim.World().Options().exact_solver, std::string(solver) == "exact") << solver;
+  }
+  // A solver ODE does not have is refused with the file and line.
+  std::ofstream(file) << "name: solver_scenario\nsim:\n  solver: lcp\n";
+  try {
+    (void)LoadScenario(file);
+    ADD_FAILURE() << "an unknown solver was accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("solver_scenario.yaml:3"), std::string::npos) << e.what();
+  }
+}
+
 TEST(SimRun, AHardShoveIsAFallAndIsReportedAsOne) {
   // The fall detector must be able to say yes: 400 N for 0.3 s (120 N s,
   // about 2 m/s of CoM velocity) is far beyond what stiff joints absorb.

@@ -481,6 +481,20 @@ Eigen::Vector3d OdeWorld::CenterOfMassVelocity() const {
   return sum / total_mass_;
 }
 
+bool OdeWorld::BoardState(double& hinge_angle_rad, double& hinge_rate_rad_per_s, Eigen::Matrix3d& R_W_board,
+                          Eigen::Vector3d& w_W_board) const {
+  const Impl& w = *impl_;
+  if (w.board == nullptr) return false;
+  hinge_angle_rad = dJointGetHingeAngle(w.board_hinge);
+  hinge_rate_rad_per_s = dJointGetHingeAngleRate(w.board_hinge);
+  const dReal* R = dBodyGetRotation(w.board);
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) R_W_board(r, c) = R[4 * r + c];
+  }
+  w_W_board = V(dBodyGetAngularVel(w.board));
+  return true;
+}
+
 FootContact OdeWorld::FootWrench(int frame) const {
   FootContact out;
   const codegen::Frame& f = model_.frames[static_cast<size_t>(frame)];

@@ -125,9 +125,14 @@ class OdeWorld {
   double TotalMass() const { return total_mass_; }
   /// Contact wrench on the body that holds `frame` (a sole), about that frame.
   FootContact FootWrench(int frame) const;
+  /// The balance board's plank (terrain kBalanceBoard): the hinge's angle and
+  /// rate, the plank's orientation and angular velocity (world); false without one.
+  bool BoardState(double& hinge_angle_rad, double& hinge_rate_rad_per_s, Eigen::Matrix3d& R_W_board,
+                  Eigen::Vector3d& w_W_board) const;
   /// Every contact force of the last step on bodies other than the feet (a fall touches down).
   int NonFootContacts() const { return non_foot_contacts_; }
   const codegen::RobotModel& Model() const { return model_; }
+  const WorldOptions& Options() const { return options_; }
 
  private:
   struct Impl;
