@@ -1,7 +1,7 @@
 # Hopkins et al. 2015, Fig. 8: stand on a plank that rolls on a pivot under
 # its centre. The whole-body controller (DCM balance) stays on it; the interim
 # controller (--controller posture_hold) has no balance feedback and falls at
-# about 5 s.
+# 6.56 s (--duration 15).
 name: balance_board
 description: stand on a balance board pivoting side to side (THOR Fig. 8)
 duration: 5
