@@ -218,6 +218,8 @@ void UseWholeBodyController(SimulationOptions& options, const std::string& contr
     out.push_back({"faulted_joint_ticks", static_cast<double>(s.faulted_joint_ticks)});
     out.push_back({"estimator_rejections", static_cast<double>(s.estimator_rejections)});
     const auto& wbc = static_cast<Controller&>(c);
+    // Ticks whose QP was infeasible with the joint bounds, solved without them.
+    out.push_back({"joint_limit_relaxations", static_cast<double>(wbc.WholeBody().outputs().joint_limit_relaxations)});
     if (s.walk_ticks > 0) {
       out.push_back({"walks_finished", static_cast<double>(wbc.WalksFinished())});
       out.push_back({"walks_refused", static_cast<double>(wbc.WalksRefused())});

@@ -121,6 +121,12 @@ struct ControllerConfig {
   bool position_limits = true;
   bool velocity_limits = true;
   bool torque_limits = true;
+  /// A QP made infeasible by the joint position/velocity bounds (against the
+  /// hard contacts) is solved again with the bounds that exclude q̈ = 0 as
+  /// soft rows of joint_limit_soft_weight, then with no joint bound hard
+  /// (priority_cascade.hpp); off: such a tick is a failed tick (safe output).
+  bool relax_joint_limits = false;
+  double joint_limit_soft_weight = 100.0;
   double torque_limit_scale = 1.0;    ///< of Model::kJoints[i].torque_limit
   double velocity_limit_scale = 1.0;  ///< of Model::kJoints[i].velocity_limit
   /// Safe output on a failed tick: the last good torques and wrenches times

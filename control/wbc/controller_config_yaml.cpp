@@ -240,7 +240,8 @@ class Reader {
     const YAML::Node n = root["controller"];
     const std::string key = "controller";
     CheckKeys(n, key, {"formulation", "priorities", "strict_mode", "slack_tolerance", "dt", "position_limit_horizon",
-                       "position_limits", "velocity_limits", "torque_limits", "torque_limit_scale",
+                       "position_limits", "velocity_limits", "torque_limits", "relax_joint_limits",
+                       "joint_limit_soft_weight", "torque_limit_scale",
                        "velocity_limit_scale", "safe_decay", "max_qp_iterations", "warm_start", "contacts", "tasks"});
     if (n["formulation"]) {
       cfg.formulation = Enum(n["formulation"], key + ".formulation",
@@ -272,6 +273,9 @@ class Reader {
     boolean("position_limits", cfg.position_limits);
     boolean("velocity_limits", cfg.velocity_limits);
     boolean("torque_limits", cfg.torque_limits);
+    boolean("relax_joint_limits", cfg.relax_joint_limits);
+    number("joint_limit_soft_weight", cfg.joint_limit_soft_weight);
+    if (!(cfg.joint_limit_soft_weight > 0.0)) Fail(key + ".joint_limit_soft_weight", "must be positive");
     boolean("warm_start", cfg.warm_start);
     if (n["max_qp_iterations"]) cfg.max_qp_iterations = Integer(n["max_qp_iterations"], key + ".max_qp_iterations");
     if (!(cfg.dt > 0.0)) Fail(key + ".dt", "must be positive");

@@ -10,8 +10,9 @@
 //     priorities: weighted | strict
 //     strict_mode: equality | slack
 //     slack_tolerance, dt, position_limit_horizon, torque_limit_scale,
-//     velocity_limit_scale, safe_decay: numbers
-//     position_limits, velocity_limits, torque_limits, warm_start: booleans
+//     velocity_limit_scale, safe_decay, joint_limit_soft_weight: numbers
+//     position_limits, velocity_limits, torque_limits, relax_joint_limits,
+//     warm_start: booleans
 //     max_qp_iterations: integer
 //     contacts:
 //       - name: l_sole

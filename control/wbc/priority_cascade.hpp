@@ -10,8 +10,40 @@
 
 namespace wbc::whole_body {
 
+// The joint acceleration bounds (Hopkins (14) and the velocity limits) are
+// hard, and so are the sole contacts: with both feet held, the legs' joint
+// accelerations follow from the base's, and a joint near its limit with its
+// velocity towards it can ask for a deceleration that the contacts, the
+// torque limits and the other bounds cannot give. Such a QP is certified
+// infeasible; rather than the safe output (decaying torques), the tick is
+// solved again with the bounds that exclude q̈ = 0 (the joints that must
+// decelerate) turned into soft rows and the others kept hard, so no other
+// joint slides past its limit meanwhile; if that is still infeasible, with
+// no joint bound hard, so the tick fails only if the contacts and torque
+// limits alone are infeasible. The tick is flagged and counted
+// (Outputs::joint_limits_relaxed, joint_limit_relaxations).
 template <class Model, int kMaxContactsT>
 bool WholeBodyController<Model, kMaxContactsT>::SolveProblem() {
+  joint_limit_relaxation_ = 0;
+  if (SolveOnce()) return true;
+  const bool bounded = config_.relax_joint_limits && (config_.position_limits || config_.velocity_limits);
+  bool ok = false;
+  for (int level = 1; level <= 2 && bounded && !ok && outputs_.qp_status == qp::Status::kInfeasible; ++level) {
+    joint_limit_relaxation_ = level;
+    // The failed solve's working set belongs to the other problem.
+    workspace_.ClearWarmStart();
+    ok = SolveOnce();
+  }
+  joint_limit_relaxation_ = 0;
+  if (ok) {
+    outputs_.joint_limits_relaxed = true;
+    ++outputs_.joint_limit_relaxations;
+  }
+  return ok;
+}
+
+template <class Model, int kMaxContactsT>
+bool WholeBodyController<Model, kMaxContactsT>::SolveOnce() {
   hierarchy_rows_used_ = 0;
   qp_options_.max_iterations = config_.max_qp_iterations;
   qp_options_.warm_start = config_.warm_start;

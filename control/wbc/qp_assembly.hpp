@@ -80,7 +80,10 @@ void WholeBodyController<Model, kMaxContactsT>::BuildConstraints() {
   }
   // Joint acceleration bounds: position limits through the horizon T,
   // q_min <= q + T q̇ + T² q̈ <= q_max (Hopkins (14)), and velocity limits
-  // over one period, |q̇ + dt q̈| <= q̇_max.
+  // over one period, |q̇ + dt q̈| <= q̇_max. In the relaxed solves of a tick
+  // whose first was infeasible (SolveProblem, priority_cascade.hpp) the bounds
+  // that exclude q̈ = 0 (level 1), then all (level 2), are not imposed;
+  // BuildCost turns the former into soft rows.
   const double T = config_.position_limit_horizon;
   for (int j = 0; j < kNj; ++j) {
     const model::JointData& jd = Model::kJoints[static_cast<std::size_t>(j)];
@@ -102,6 +105,10 @@ void WholeBodyController<Model, kMaxContactsT>::BuildConstraints() {
       lo = plo;
       hi = phi;
     }
+    joint_qdd_lower_(j) = lo;
+    joint_qdd_upper_(j) = hi;
+    const bool demands_acceleration = lo > 0.0 || hi < 0.0;
+    if (joint_limit_relaxation_ == 2 || (joint_limit_relaxation_ == 1 && demands_acceleration)) continue;
     problem_.x_lower(kB + j) = lo;
     problem_.x_upper(kB + j) = hi;
   }
@@ -198,6 +205,21 @@ void WholeBodyController<Model, kMaxContactsT>::BuildCost(int level) {
     b_x_.head(6) = -f.bias;
     qp::AddLeastSquaresTask(problem_, rows_x_.topLeftCorner(6, nx_), b_x_.head(6),
                             config_.contacts[cu].no_acceleration_weight, cost_rows_);
+  }
+  // The relaxed solves: a joint whose bounds exclude q̈ = 0 (it is heading
+  // into its limit faster than the horizon T allows) is pulled to the
+  // nearest bound by a soft row, so it still decelerates as hard as the
+  // contacts let it.
+  if (joint_limit_relaxation_ > 0) {
+    for (int j = 0; j < kNj; ++j) {
+      const double lo = joint_qdd_lower_(j), hi = joint_qdd_upper_(j);
+      if (!(lo > 0.0) && !(hi < 0.0)) continue;
+      rows_x_.topLeftCorner(1, nx_).setZero();
+      rows_x_(0, kB + j) = 1.0;
+      b_x_(0) = lo > 0.0 ? lo : hi;
+      qp::AddLeastSquaresTask(problem_, rows_x_.topLeftCorner(1, nx_), b_x_.head(1), config_.joint_limit_soft_weight,
+                              cost_rows_);
+    }
   }
   qp::EndLeastSquaresCost(problem_, cost_rows_);
 }

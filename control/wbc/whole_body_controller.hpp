@@ -28,6 +28,13 @@
 // each level's optimum is kept as an equality or slack-bounded inequality for
 // the next, Ivaldi's stack of tasks).
 //
+// ControllerConfig::relax_joint_limits: a QP made infeasible by
+// the joint position/velocity acceleration bounds (a joint at its limit with
+// its velocity towards it, its deceleration contradicting the hard contacts)
+// is solved again with those bounds soft (then, if still infeasible, with no
+// joint bound hard); Outputs::joint_limits_relaxed flags the tick
+// and Outputs::joint_limit_relaxations counts them.
+//
 // Safe output (a failed tick: invalid state, QP not optimal, non-finite
 // result): τ and the contact wrenches are the last good ones times
 // safe_decay^k after k failed ticks in a row, q̈ = 0, Outputs::safe_output
@@ -108,6 +115,11 @@ class WholeBodyController {
     int levels = 0;            ///< QPs solved this tick
     bool safe_output = false;  ///< τ etc. are the documented safe output
     bool hierarchy_truncated = false;  ///< a level's rows did not fit kMaxHierarchyRows
+    /// This tick's QP with the joint position/velocity acceleration bounds
+    /// was infeasible (they contradicted the hard contacts); τ etc. come
+    /// from a solve with them soft (priority_cascade.hpp).
+    bool joint_limits_relaxed = false;
+    unsigned joint_limit_relaxations = 0;  ///< such ticks since construction
     int failed_ticks_in_row = 0;
     unsigned rejected_inputs = 0;  ///< states and references refused since construction
   };
@@ -359,6 +371,9 @@ class WholeBodyController {
   void BuildCost(int level);
 
   // The strict cascade (priority_cascade.hpp).
+  /// One build and solve (the cascade in strict mode) at the relaxation
+  /// level joint_limit_relaxation_.
+  bool SolveOnce();
   bool LevelHasTasks(int level) const;
   bool RunQp(bool clear_warm);
   /// Ivaldi's stack of tasks: level k's achieved task values become
@@ -382,6 +397,11 @@ class WholeBodyController {
   int nx_ = 0;
   int layout_signature_ = -1;
   int hierarchy_rows_used_ = 0;
+  /// 0: all joint acceleration bounds hard; 1: those that exclude q̈ = 0
+  /// soft (rows in BuildCost), the others hard; 2: none hard.
+  int joint_limit_relaxation_ = 0;
+  JointVector joint_qdd_lower_ = JointVector::Zero();  ///< this tick's joint acceleration bounds
+  JointVector joint_qdd_upper_ = JointVector::Zero();
   // Rows of A_eq and C written since construction: the per-tick reset
   // zeroes only these (the rest were never written and are still zero).
   int eq_rows_written_ = 0;

@@ -32,6 +32,7 @@ auto WholeBodyController<Model, kMaxContactsT>::Solve() -> const Outputs& {
 template <class Model, int kMaxContactsT>
 bool WholeBodyController<Model, kMaxContactsT>::PrepareTick() {
   outputs_.hierarchy_truncated = false;
+  outputs_.joint_limits_relaxed = false;
   outputs_.iterations = 0;
   outputs_.levels = 0;
   AdvanceRamps();
@@ -56,6 +57,7 @@ void WholeBodyController<Model, kMaxContactsT>::Validate() {
   if (config_.num_tasks < 0 || config_.num_tasks > kMaxTasks) return SetError("num_tasks out of range");
   if (!(config_.dt > 0.0)) return SetError("dt must be positive");
   if (!(config_.position_limit_horizon > 0.0)) return SetError("position_limit_horizon must be positive");
+  if (!(config_.joint_limit_soft_weight > 0.0)) return SetError("joint_limit_soft_weight must be positive");
   if (!(config_.safe_decay >= 0.0 && config_.safe_decay <= 1.0)) return SetError("safe_decay outside [0, 1]");
   for (int c = 0; c < config_.num_contacts; ++c) {
     const ContactConfig& k = config_.contacts[static_cast<std::size_t>(c)];

@@ -101,6 +101,29 @@ TEST(wbc_realtime, FullTickAllocatesNothingAndRepeatsBitForBit) {
   }
 }
 
+TEST(wbc_realtime, RelaxedJointLimitTickAllocatesNothing) {
+  // A knee heading into its limit with both soles held: the tick's first QP
+  // is infeasible and the second solve (no joint bounds, soft rows) runs.
+  for (Formulation f : {Formulation::kFull, Formulation::kReduced}) {
+    ControllerConfig cfg = Config(ContactModel::kSurface, f, Priorities::kWeighted);
+    cfg.relax_joint_limits = true;
+    auto ctrl = std::make_unique<Controller>(cfg);
+    auto q = Q();
+    q(Model::kNq - Model::kNumJoints + 3) = 0.05;  // l_knee_pitch, lower limit 0
+    model::TangentVector<Model, double> v = model::TangentVector<Model, double>::Zero();
+    v(Model::kNv - Model::kNumJoints + 3) = -7.0;
+    v(Model::kNv - Model::kNumJoints + 9) = 7.0;
+    ctrl->SetState(q, v);
+    ctrl->Solve();  // warm-up
+    wbc::testing::AllocationCounter tick_counter;
+    ctrl->SetState(q, v);
+    const auto& o = ctrl->Solve();
+    EXPECT_EQ(tick_counter.Count(), 0u);
+    EXPECT_EQ(o.status, SolveStatus::kOk);
+    EXPECT_TRUE(o.joint_limits_relaxed);
+  }
+}
+
 // Stack depth: the tick on a thread whose stack we own, painted beforehand.
 struct StackJob {
   Controller* ctrl;
