@@ -60,7 +60,7 @@ static_assert(FieldCount<Inner>() == 2);
 static_assert(FieldCount<WithCArray>() == 3);
 static_assert(FieldCount<WithEigen>() == 3);
 static_assert(FieldCount<Everything>() == 9);
-static_assert(FieldCount<whole_body::ControllerConfig>() == 18);
+static_assert(FieldCount<whole_body::ControllerConfig>() == 20);
 
 Everything Modified() {
   Everything e;
