@@ -25,6 +25,7 @@ TEST(wbc_config_yaml, DefaultRobotControllerYamlLoadsAndStands) {
   EXPECT_DOUBLE_EQ(cfg.contacts[1].corners[1][1], -0.06);  // from robot.yaml through the model
   EXPECT_EQ(cfg.formulation, Formulation::kFull);
   EXPECT_GE(cfg.num_tasks, 10);
+  EXPECT_FALSE(cfg.relax_joint_limits);  // off by default (docs/whole-body-controller.md)
   auto ctrl = std::make_unique<WholeBodyController<Model, 2>>(cfg);
   ASSERT_TRUE(ctrl->ConfigOk()) << ctrl->ConfigError();
   const int posture = ctrl->FindTask("posture");
@@ -36,6 +37,16 @@ TEST(wbc_config_yaml, DefaultRobotControllerYamlLoadsAndStands) {
   const auto& o = ctrl->Solve();
   EXPECT_EQ(o.status, SolveStatus::kOk);
   EXPECT_NEAR(o.wrench_local[0](2) + o.wrench_local[1](2), Model::kTotalMass * model::kStandardGravity, 1e-2);
+}
+
+TEST(wbc_config_yaml, JointLimitRelaxationKeys) {
+  ControllerConfig cfg;
+  std::string error;
+  ASSERT_TRUE(ParseControllerConfig("controller:\n  relax_joint_limits: true\n  joint_limit_soft_weight: 3.5\n",
+                                    "ok.yaml", ModelNamesOf<Model>(), cfg, error))
+      << error;
+  EXPECT_TRUE(cfg.relax_joint_limits);
+  EXPECT_DOUBLE_EQ(cfg.joint_limit_soft_weight, 3.5);
 }
 
 std::string Parse(const std::string& text) {
@@ -66,6 +77,9 @@ TEST(wbc_config_yaml, ErrorsNameFileKeyAndProblem) {
             "bad.yaml: controller.tasks[0].contact: unknown contact 'l_sole' (contacts come before tasks)");
   EXPECT_EQ(Parse("controller:\n  tasks:\n    - {name: p, type: posture}\n    - {name: p, type: posture}\n"),
             "bad.yaml: controller.tasks[1].name: duplicate task name 'p'");
+  EXPECT_EQ(Parse("controller:\n  joint_limit_soft_weight: 0\n"),
+            "bad.yaml: controller.joint_limit_soft_weight: must be positive");
+  EXPECT_EQ(Parse("controller:\n  relax_joint_limits: maybe\n").rfind("bad.yaml: controller.relax_joint_limits:", 0), 0u);
   const std::string syntax = Parse("controller: [1, 2\n");
   EXPECT_EQ(syntax.rfind("bad.yaml:", 0), 0u) << syntax;
   ControllerConfig cfg;
