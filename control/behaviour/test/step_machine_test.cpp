@@ -162,6 +162,81 @@ TEST(BehaviourStepMachine, LandingRampStartsAtTheMeasuredLoad) {
   }
 }
 
+// The landing hold: after the heel strike the landed foot's ramp waits until
+// its sole carried landing_load_force_N for landing_load_time_s without a
+// break (a rebound starts the count again), at most landing_hold_max_s; until
+// then the output gives it as swinging with landing_hold set.
+struct HoldRun {
+  double hold_end_s = -1.0;  // DS time at which the landed foot's ramp first exceeds 0
+  bool held_as_swing = true;  // while held: kSwing, ramp 0, landing_hold, landing_foot right
+  bool trailing_kept = true;  // the other foot's ramp stays 1 while the landed one is held
+  bool struck = false;
+};
+
+template <typename DsForceFn>
+HoldRun DriveLanding(const StepMachineConfig& config, DsForceFn ds_force) {
+  StepStateMachine m;
+  HoldRun run;
+  if (!m.Start(TwoSteps(), config)) return run;
+  StepMachineOutput out;
+  std::size_t landed = 0, trailing = 1;
+  for (int k = 0; k < 3000 && run.hold_end_s < 0.0; ++k) {
+    StepMachineInput in;
+    in.dt_s = kDt;
+    in.sole_force_z_N = {300.0, 300.0};
+    if (m.Phase() == StepPhase::kSingleSupport) {
+      in.sole_force_z_N[static_cast<std::size_t>(Index(out.swing_foot))] = out.phase_time_s >= 1.0 ? 200.0 : 0.0;
+    } else if (run.struck) {
+      in.sole_force_z_N[landed] = ds_force(out.phase_time_s + kDt);
+    }
+    in.knee_pitch_rad = {0.5, 0.5};
+    const Foot swing = out.swing_foot;
+    m.Tick(in, out);
+    if (!run.struck && (out.events & kHeelStrikeOnTime)) {
+      run.struck = true;
+      landed = static_cast<std::size_t>(Index(swing));
+      trailing = 1 - landed;
+    }
+    if (!run.struck) continue;
+    if (out.contacts[landed].ramp > 0.0) {
+      run.hold_end_s = out.phase_time_s;
+    } else {
+      run.held_as_swing = run.held_as_swing && out.contacts[landed].mode == ContactMode::kSwing && out.landing_hold &&
+                          static_cast<std::size_t>(Index(out.landing_foot)) == landed;
+      run.trailing_kept = run.trailing_kept && out.contacts[trailing].ramp == 1.0;
+    }
+  }
+  return run;
+}
+
+TEST(BehaviourStepMachine, LandingHoldWaitsForTheLandedSoleToBeLoaded) {
+  StepMachineConfig config;
+  config.landing_hold_max_s = 0.2;
+  config.landing_load_force_N = 150.0;
+  config.landing_load_time_s = 0.02;
+  // A rebound: 200 N at the strike, 0 N from 5 ms to 0.1 s, then 400 N: the
+  // ramp starts once the 400 N lasted 20 ms, not at the strike's 200 N.
+  const HoldRun rebound = DriveLanding(config, [](double t) { return t < 0.005 ? 200.0 : t < 0.1 ? 0.0 : 400.0; });
+  ASSERT_TRUE(rebound.struck);
+  EXPECT_NEAR(rebound.hold_end_s, 0.12, 3 * kDt);
+  EXPECT_TRUE(rebound.held_as_swing);
+  EXPECT_TRUE(rebound.trailing_kept);
+  // Loaded at once: held for landing_load_time_s only.
+  const HoldRun loaded = DriveLanding(config, [](double) { return 400.0; });
+  EXPECT_NEAR(loaded.hold_end_s, 0.02, 3 * kDt);
+  // Never loaded (a foot in a hole): the ramp starts at landing_hold_max_s.
+  const HoldRun never = DriveLanding(config, [](double) { return 0.0; });
+  EXPECT_NEAR(never.hold_end_s, 0.2, 3 * kDt);
+  EXPECT_TRUE(never.held_as_swing);
+  // A non-finite force is no load.
+  const HoldRun nan = DriveLanding(config, [](double) { return std::nan(""); });
+  EXPECT_NEAR(nan.hold_end_s, 0.2, 3 * kDt);
+  // Off (the default): the ramp starts at the heel strike.
+  const HoldRun off = DriveLanding(StepMachineConfig{}, [](double) { return 0.0; });
+  ASSERT_TRUE(off.struck);
+  EXPECT_LE(off.hold_end_s, 2 * kDt);
+}
+
 TEST(BehaviourStepMachine, PastTheNominalSwingEndALightEdgeLandingCounts) {
   // The foot lands on its heel or toe edge 0.8 s into the 1.0 s swing and
   // carries only 80 N: below heel_strike_force_N (150 N), so it is no heel
