@@ -352,7 +352,8 @@ TEST(BehaviourWalkLipm, ALandedFootThatSlidGetsTheDcmPlanRebuiltOnIt) {
   Disturbance slid;
   slid.slide_landed_m = 0.04;
   slid.landing_replan_m = 0.01;
-  const WalkResult r = Walk(plan, Standing(), "landed foot slid, replan", false, 1e9, 0.0, slid);
+  const WalkResult r = Walk(plan, Standing(), "landed foot slid, replan", true, 1e9, 0.0, slid);
+  EXPECT_EQ(r.allocations, 0u);  // the replan within the transfer allocates nothing either
   EXPECT_TRUE(r.finished);
   EXPECT_EQ(r.heel_strikes, 4);
   EXPECT_EQ(r.landing_replans, 1u);
@@ -382,7 +383,8 @@ TEST(BehaviourWalkLipm, LandingHoldOnFlatGroundEndsOnceTheSoleIsLoaded) {
   ASSERT_TRUE(WalkStraight(Standing(), 4, 0.175, timing, plan));
   Disturbance hold;
   hold.landing_hold_s = 0.2;
-  const WalkResult r = Walk(plan, Standing(), "landing hold, flat", false, 1e9, 0.0, hold);
+  const WalkResult r = Walk(plan, Standing(), "landing hold, flat", true, 1e9, 0.0, hold);
+  EXPECT_EQ(r.allocations, 0u);
   ExpectWalked(r, 4, 0.01);
   EXPECT_GE(r.held_ticks, 4 * 9);   // 4 landings, each at least 20 ms at 2 ms a tick ...
   EXPECT_LE(r.held_ticks, 4 * 12);  // ... and not much more
