@@ -8,6 +8,11 @@ controller:
   strict_mode: equality
   dt: 0.001
   position_limit_horizon: 0.05 # T of Hopkins (14)
+  # A tick whose QP the joint-limit bounds make infeasible against the hard
+  # contacts: re-solved with those bounds soft (true), or the safe output
+  # (false; measured better for push recovery: docs/whole-body-controller.md).
+  relax_joint_limits: false
+  joint_limit_soft_weight: 100
   safe_decay: 0.9
   contacts:
     - name: l_sole

@@ -1,6 +1,7 @@
 // Host-only YAML front end of ControllerConfig (schema in the header).
 #include "control/wbc/controller_config_yaml.hpp"
 
+#include <cmath>
 #include <yaml-cpp/yaml.h>
 
 #include <cstdio>
@@ -23,11 +24,16 @@ class Reader {
   }
 
   double Number(const YAML::Node& n, const std::string& key) const {
+    double value = 0.0;
     try {
-      return n.as<double>();
+      value = n.as<double>();
     } catch (const YAML::Exception&) {
       Fail(key, "expected a number");
     }
+    // YAML's .inf / .nan are numbers to the parser; no setting of the
+    // controller means one (an infinite weight breaks the QP's factor).
+    if (!std::isfinite(value)) Fail(key, "expected a finite number");
+    return value;
   }
   int Integer(const YAML::Node& n, const std::string& key) const {
     try {

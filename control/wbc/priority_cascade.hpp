@@ -20,8 +20,11 @@ namespace wbc::whole_body {
 // decelerate) turned into soft rows and the others kept hard, so no other
 // joint slides past its limit meanwhile; if that is still infeasible, with
 // no joint bound hard, so the tick fails only if the contacts and torque
-// limits alone are infeasible. The tick is flagged and counted
-// (Outputs::joint_limits_relaxed, joint_limit_relaxations).
+// limits alone are infeasible. Level 1 is skipped when no bound excludes
+// q̈ = 0 (it would be the failed QP again). The tick is flagged and counted
+// once its output is used (Finish: Outputs::joint_limits_relaxed,
+// joint_limit_relaxation_level, joint_limit_relaxations); iterations and
+// levels add up over the solves of the tick.
 template <class Model, int kMaxContactsT>
 bool WholeBodyController<Model, kMaxContactsT>::SolveProblem() {
   joint_limit_relaxation_ = 0;
@@ -29,22 +32,21 @@ bool WholeBodyController<Model, kMaxContactsT>::SolveProblem() {
   const bool bounded = config_.relax_joint_limits && (config_.position_limits || config_.velocity_limits);
   bool ok = false;
   for (int level = 1; level <= 2 && bounded && !ok && outputs_.qp_status == qp::Status::kInfeasible; ++level) {
+    if (level == 1 && joints_demanding_acceleration_ == 0) continue;
     joint_limit_relaxation_ = level;
     // The failed solve's working set belongs to the other problem.
     workspace_.ClearWarmStart();
     ok = SolveOnce();
+    if (ok) solved_relaxation_ = level;
   }
   joint_limit_relaxation_ = 0;
-  if (ok) {
-    outputs_.joint_limits_relaxed = true;
-    ++outputs_.joint_limit_relaxations;
-  }
   return ok;
 }
 
 template <class Model, int kMaxContactsT>
 bool WholeBodyController<Model, kMaxContactsT>::SolveOnce() {
   hierarchy_rows_used_ = 0;
+  outputs_.hierarchy_truncated = false;  // a failed solve's cascade is not this one's
   qp_options_.max_iterations = config_.max_qp_iterations;
   qp_options_.warm_start = config_.warm_start;
   if (config_.priorities == Priorities::kWeighted) {

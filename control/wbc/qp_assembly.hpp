@@ -85,6 +85,7 @@ void WholeBodyController<Model, kMaxContactsT>::BuildConstraints() {
   // that exclude q̈ = 0 (level 1), then all (level 2), are not imposed;
   // BuildCost turns the former into soft rows.
   const double T = config_.position_limit_horizon;
+  joints_demanding_acceleration_ = 0;
   for (int j = 0; j < kNj; ++j) {
     const model::JointData& jd = Model::kJoints[static_cast<std::size_t>(j)];
     const double qj = q_(kNq - kNj + j), vj = v_(kB + j);
@@ -108,6 +109,7 @@ void WholeBodyController<Model, kMaxContactsT>::BuildConstraints() {
     joint_qdd_lower_(j) = lo;
     joint_qdd_upper_(j) = hi;
     const bool demands_acceleration = lo > 0.0 || hi < 0.0;
+    if (demands_acceleration) ++joints_demanding_acceleration_;
     if (joint_limit_relaxation_ == 2 || (joint_limit_relaxation_ == 1 && demands_acceleration)) continue;
     problem_.x_lower(kB + j) = lo;
     problem_.x_upper(kB + j) = hi;

@@ -111,14 +111,17 @@ class WholeBodyController {
     std::array<bool, kMaxContacts> active{};           ///< has variables this tick
     SolveStatus status = SolveStatus::kNoState;
     qp::Status qp_status = qp::Status::kInvalidInput;
-    int iterations = 0;        ///< add/drop steps, over all levels
-    int levels = 0;            ///< QPs solved this tick
+    int iterations = 0;        ///< add/drop steps, over all levels and any relaxed re-solve
+    int levels = 0;            ///< QPs solved this tick (a relaxed re-solve adds its own)
     bool safe_output = false;  ///< τ etc. are the documented safe output
     bool hierarchy_truncated = false;  ///< a level's rows did not fit kMaxHierarchyRows
     /// This tick's QP with the joint position/velocity acceleration bounds
     /// was infeasible (they contradicted the hard contacts); τ etc. come
     /// from a solve with them soft (priority_cascade.hpp).
     bool joint_limits_relaxed = false;
+    /// 0: not relaxed; 1: the bounds that excluded q̈ = 0 were soft rows, the
+    /// others hard; 2: no joint bound was hard.
+    int joint_limit_relaxation_level = 0;
     unsigned joint_limit_relaxations = 0;  ///< such ticks since construction
     int failed_ticks_in_row = 0;
     unsigned rejected_inputs = 0;  ///< states and references refused since construction
@@ -400,6 +403,8 @@ class WholeBodyController {
   /// 0: all joint acceleration bounds hard; 1: those that exclude q̈ = 0
   /// soft (rows in BuildCost), the others hard; 2: none hard.
   int joint_limit_relaxation_ = 0;
+  int solved_relaxation_ = 0;               ///< the level this tick's used solve ran at
+  int joints_demanding_acceleration_ = 0;   ///< joints whose bounds exclude q̈ = 0, this tick
   JointVector joint_qdd_lower_ = JointVector::Zero();  ///< this tick's joint acceleration bounds
   JointVector joint_qdd_upper_ = JointVector::Zero();
   // Rows of A_eq and C written since construction: the per-tick reset

@@ -33,6 +33,8 @@ template <class Model, int kMaxContactsT>
 bool WholeBodyController<Model, kMaxContactsT>::PrepareTick() {
   outputs_.hierarchy_truncated = false;
   outputs_.joint_limits_relaxed = false;
+  outputs_.joint_limit_relaxation_level = 0;
+  solved_relaxation_ = 0;
   outputs_.iterations = 0;
   outputs_.levels = 0;
   AdvanceRamps();
@@ -57,7 +59,8 @@ void WholeBodyController<Model, kMaxContactsT>::Validate() {
   if (config_.num_tasks < 0 || config_.num_tasks > kMaxTasks) return SetError("num_tasks out of range");
   if (!(config_.dt > 0.0)) return SetError("dt must be positive");
   if (!(config_.position_limit_horizon > 0.0)) return SetError("position_limit_horizon must be positive");
-  if (!(config_.joint_limit_soft_weight > 0.0)) return SetError("joint_limit_soft_weight must be positive");
+  if (!(config_.joint_limit_soft_weight > 0.0 && std::isfinite(config_.joint_limit_soft_weight)))
+    return SetError("joint_limit_soft_weight must be positive and finite");
   if (!(config_.safe_decay >= 0.0 && config_.safe_decay <= 1.0)) return SetError("safe_decay outside [0, 1]");
   for (int c = 0; c < config_.num_contacts; ++c) {
     const ContactConfig& k = config_.contacts[static_cast<std::size_t>(c)];
@@ -235,6 +238,10 @@ void WholeBodyController<Model, kMaxContactsT>::Finish(bool ok) {
   }
   outputs_.status = SolveStatus::kOk;
   outputs_.safe_output = false;
+  // Counted only here, once the relaxed solve's output is known to be used.
+  outputs_.joint_limit_relaxation_level = solved_relaxation_;
+  outputs_.joint_limits_relaxed = solved_relaxation_ > 0;
+  if (solved_relaxation_ > 0) ++outputs_.joint_limit_relaxations;
   outputs_.failed_ticks_in_row = 0;
   outputs_.tau = tau_work_;
   outputs_.qdd = qdd_work_;

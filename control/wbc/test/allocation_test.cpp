@@ -103,7 +103,8 @@ TEST(wbc_realtime, FullTickAllocatesNothingAndRepeatsBitForBit) {
 
 TEST(wbc_realtime, RelaxedJointLimitTickAllocatesNothing) {
   // A knee heading into its limit with both soles held: the tick's first QP
-  // is infeasible and the second solve (no joint bounds, soft rows) runs.
+  // is infeasible and the relaxed re-solve (the knee's bound a soft row, the
+  // other joint bounds hard) runs inside the counted tick.
   for (Formulation f : {Formulation::kFull, Formulation::kReduced}) {
     ControllerConfig cfg = Config(ContactModel::kSurface, f, Priorities::kWeighted);
     cfg.relax_joint_limits = true;
@@ -121,6 +122,7 @@ TEST(wbc_realtime, RelaxedJointLimitTickAllocatesNothing) {
     EXPECT_EQ(tick_counter.Count(), 0u);
     EXPECT_EQ(o.status, SolveStatus::kOk);
     EXPECT_TRUE(o.joint_limits_relaxed);
+    EXPECT_EQ(o.joint_limit_relaxation_level, 1);
   }
 }
 

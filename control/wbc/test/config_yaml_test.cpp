@@ -77,6 +77,9 @@ TEST(wbc_config_yaml, ErrorsNameFileKeyAndProblem) {
             "bad.yaml: controller.tasks[0].contact: unknown contact 'l_sole' (contacts come before tasks)");
   EXPECT_EQ(Parse("controller:\n  tasks:\n    - {name: p, type: posture}\n    - {name: p, type: posture}\n"),
             "bad.yaml: controller.tasks[1].name: duplicate task name 'p'");
+  EXPECT_EQ(Parse("controller:\n  joint_limit_soft_weight: .inf\n"),
+            "bad.yaml: controller.joint_limit_soft_weight: expected a finite number");
+  EXPECT_EQ(Parse("controller:\n  dt: .nan\n"), "bad.yaml: controller.dt: expected a finite number");
   EXPECT_EQ(Parse("controller:\n  joint_limit_soft_weight: 0\n"),
             "bad.yaml: controller.joint_limit_soft_weight: must be positive");
   EXPECT_EQ(Parse("controller:\n  relax_joint_limits: maybe\n").rfind("bad.yaml: controller.relax_joint_limits:", 0), 0u);

@@ -11,6 +11,8 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <tuple>
+#include <utility>
 
 #include "boards/default_robot/generated/default_robot_model.hpp"
 #include "control/wbc/default_robot_controller.hpp"
@@ -140,6 +142,31 @@ TEST(wbc_joint_limits, KneeIntoItsLimitWithBothSolesHeldIsSolvedWithSoftBoundsAn
       EXPECT_LT(qdd_knee, bound);
       EXPECT_GT(qdd_knee, 0.0);
       EXPECT_GT(qdd_knee, free_ctrl->outputs().qdd(kNv - kNj + kLKnee));
+      // Level 1: only the knee's bound was soft; every other joint's bound
+      // (recomputed here from Hopkins (14) and the velocity limit) held.
+      EXPECT_EQ(o.joint_limit_relaxation_level, 1);
+      const ControllerConfig cfg = Config(f, p);
+      const double T = cfg.position_limit_horizon;
+      for (int j = 0; j < kNj; ++j) {
+        if (j == kLKnee) continue;
+        const model::JointData& jd = Model::kJoints[static_cast<std::size_t>(j)];
+        const double qj = q(Model::kNq - kNj + j), vj = v(kNv - kNj + j);
+        double plo = -1e300, phi = 1e300, vlo = -1e300, vhi = 1e300;
+        if (jd.lower <= jd.upper) {
+          plo = (jd.lower - qj - T * vj) / (T * T);
+          phi = (jd.upper - qj - T * vj) / (T * T);
+        }
+        if (jd.velocity_limit > 0.0) {
+          const double vmax = jd.velocity_limit * cfg.velocity_limit_scale;
+          vlo = (-vmax - vj) / cfg.dt;
+          vhi = (vmax - vj) / cfg.dt;
+        }
+        double lo = std::max(plo, vlo), hi = std::min(phi, vhi);
+        if (lo > hi) std::tie(lo, hi) = std::pair(plo, phi);  // outside a limit: the position bound
+        const double qdd = o.qdd(kNv - kNj + j);
+        EXPECT_GE(qdd, lo - 1e-6) << "joint " << j;
+        EXPECT_LE(qdd, hi + 1e-6) << "joint " << j;
+      }
       // Away from the limit the bounds hold and nothing is relaxed.
       ctrl->SetState(Q(0.4), V(-1.0));
       EXPECT_EQ(ctrl->Solve().status, SolveStatus::kOk);
@@ -163,6 +190,7 @@ TEST(wbc_joint_limits, AQpInfeasibleWithoutTheJointBoundsStillFails) {
   EXPECT_EQ(o.qp_status, qp::Status::kInfeasible);
   EXPECT_TRUE(o.safe_output);
   EXPECT_FALSE(o.joint_limits_relaxed);
+  EXPECT_EQ(o.joint_limit_relaxation_level, 0);
   EXPECT_EQ(o.joint_limit_relaxations, 0u);
 }
 
