@@ -24,6 +24,16 @@ Eigen::Vector3d Vec3(const std::string& file, const YAML::Node& node) {
   return {node[0].as<double>(), node[1].as<double>(), node[2].as<double>()};
 }
 
+/// ODE's solver by name, as robot.yaml's and a scenario's `sim: {solver:}`
+/// both spell it: true for the exact (dWorldStep) one.
+bool ParseExactSolver(const std::string& file, const YAML::Node& node) {
+  const std::string name = node.as<std::string>();
+  if (name != "exact" && name != "quick") {
+    throw std::runtime_error(Where(file, node) + "unknown solver '" + name + "' (exact, quick)");
+  }
+  return name == "exact";
+}
+
 }  // namespace
 
 const char* FaultTypeName(FaultType type) {
@@ -64,7 +74,7 @@ SimSettings LoadSimSettings(const std::string& path) {
       Read(c, "damping", s.contact.damping_Ns_per_m);
       Read(c, "friction", s.contact.friction_coefficient);
       Read(c, "max_contacts_per_pair", s.contact.max_contacts_per_pair);
-      if (sim["solver"]) s.exact_solver = sim["solver"].as<std::string>() != "quick";
+      if (sim["solver"]) s.exact_solver = ParseExactSolver(path, sim["solver"]);
       Read(sim, "quickstep_iterations", s.quickstep_iterations);
       Read(sim, "motor_friction", s.motor_friction_Nms);
       Read(sim, "spring_damping", s.spring_damping_Nms_per_rad);
@@ -137,6 +147,13 @@ Scenario LoadScenario(const std::string& path) {
       Read(t, "step_height", sc.terrain.step_height_m);
       Read(t, "step_depth", sc.terrain.step_depth_m);
       Read(t, "step_count", sc.terrain.step_count);
+      if (sc.terrain.kind == TerrainKind::kSteps &&
+          !(sc.terrain.step_height_m != 0.0 && std::abs(sc.terrain.step_height_m) < 0.5 && sc.terrain.step_count >= 1 &&
+            sc.terrain.step_count <= 20 && sc.terrain.step_depth_m > 0.0)) {
+        throw std::runtime_error(Where(path, t) +
+                                 "steps: step_height within (-0.5, 0.5) m and not 0 (< 0: down), step_count 1..20, "
+                                 "step_depth > 0");
+      }
       Read(t, "debris_count", sc.terrain.debris_count);
       Read(t, "debris_size", sc.terrain.debris_size_m);
       Read(t, "board_length", sc.terrain.board_length_m);
@@ -144,14 +161,21 @@ Scenario LoadScenario(const std::string& path) {
       Read(t, "pivot_height", sc.terrain.pivot_height_m);
       Read(t, "pivot_damping", sc.terrain.board_pivot_damping_Nms);
       Read(t, "board_mass", sc.terrain.board_mass_kg);
+      if (sc.terrain.kind == TerrainKind::kBalanceBoard &&
+          !(sc.terrain.board_mass_kg > 0.0 && sc.terrain.board_length_m > 0.0 && sc.terrain.board_width_m > 0.0)) {
+        throw std::runtime_error(Where(path, t) + "balance_board: board_mass, board_length and board_width must be > 0");
+      }
       if (t["pivot_axis"]) sc.terrain.board_pivot_about_x = t["pivot_axis"].as<std::string>() == "x";
     }
     if (const YAML::Node sim = root["sim"]) {
+      // A scenario overrides the solver only; the rest of the physics is the
+      // robot's (robot.yaml), so any other key here would be silently lost.
+      for (const auto& kv : sim) {
+        const std::string key = kv.first.as<std::string>();
+        if (key != "solver") throw std::runtime_error(Where(path, kv.first) + "sim: unknown key '" + key + "' (solver; the rest is robot.yaml's)");
+      }
       if (const YAML::Node solver = sim["solver"]) {
-        sc.solver = solver.as<std::string>();
-        if (sc.solver != "exact" && sc.solver != "quick") {
-          throw std::runtime_error(Where(path, solver) + "unknown solver '" + sc.solver + "' (exact, quick)");
-        }
+        sc.solver = ParseExactSolver(path, solver) ? "exact" : "quick";
       }
     }
     if (const YAML::Node pushes = root["pushes"]) {

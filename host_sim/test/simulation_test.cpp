@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <utility>
 
 #include "host_sim/simulation.hpp"
 #include "host_sim/support_polygon.hpp"
@@ -209,21 +210,30 @@ TEST(SimRun, AScenarioCanChooseTheSolver) {
   EXPECT_EQ(LoadScenario(kSource + "/host_sim/scenarios/walk_balance_board.yaml").solver, "exact");
   EXPECT_EQ(LoadScenario(kSource + "/host_sim/scenarios/stand.yaml").solver, "");
   const Inputs& in = Shared();
-  for (const char* solver : {"exact", "quick", ""}) {
-    SimSettings settings = in.settings;
-    settings.exact_solver = false;
-    Scenario st = Stand(0.1);
-    st.solver = solver;
-    Simulation sim(in.model, in.can, settings, st, SimulationOptions{});
-    EXPECT_EQ(sim.World().Options().exact_solver, std::string(solver) == "exact") << solver;
+  for (const bool robot_exact : {false, true}) {
+    for (const char* solver : {"exact", "quick", ""}) {
+      SimSettings settings = in.settings;
+      settings.exact_solver = robot_exact;
+      Scenario st = Stand(0.1);
+      st.solver = solver;
+      Simulation sim(in.model, in.can, settings, st, SimulationOptions{});
+      const bool expected = std::string(solver).empty() ? robot_exact : std::string(solver) == "exact";
+      EXPECT_EQ(sim.World().Options().exact_solver, expected) << solver << " over robot exact=" << robot_exact;
+    }
   }
-  // A solver ODE does not have is refused with the file and line.
-  std::ofstream(file) << "name: solver_scenario\nsim:\n  solver: lcp\n";
-  try {
-    (void)LoadScenario(file);
-    ADD_FAILURE() << "an unknown solver was accepted";
-  } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("solver_scenario.yaml:3"), std::string::npos) << e.what();
+  // A solver ODE does not have, or another physics key in a scenario (it
+  // would be lost: the physics is robot.yaml's), is refused with its line.
+  const std::pair<const char*, const char*> refused[] = {
+      {"name: solver_scenario\nsim:\n  solver: lcp\n", "solver_scenario.yaml:3"},
+      {"name: solver_scenario\nsim:\n  solver: exact\n  quickstep_iterations: 40\n", "solver_scenario.yaml:4"}};
+  for (const auto& [text, where] : refused) {
+    std::ofstream(file) << text;
+    try {
+      (void)LoadScenario(file);
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const std::exception& e) {
+      EXPECT_NE(std::string(e.what()).find(where), std::string::npos) << e.what();
+    }
   }
 }
 

@@ -9,6 +9,7 @@
 
 #include <Eigen/Cholesky>
 #include <cmath>
+#include <utility>
 #include <cstdio>
 
 #include "boards/default_robot/generated/default_robot_model.hpp"
@@ -183,6 +184,39 @@ TEST(SimWorld, StandingRobotRestsOnItsFeet) {
   EXPECT_GT(right.force_W.z(), 0.0);
   EXPECT_NEAR(left.torque_W.z(), 0.0, 1e-6);
   EXPECT_EQ(world.NonFootContacts(), 0);
+}
+
+TEST(SimWorld, StepsDownStartOnTheirPlateauAndDropToTheGround) {
+  // step_height < 0: the robot starts step_count × |step_height| up; a sole
+  // 0.5 mm into the plateau touches it, and beyond the last edge the ground
+  // is at 0 (a sole there 0.5 mm into the ground touches, 1 mm above not).
+  TerrainSpec t;
+  t.kind = TerrainKind::kSteps;
+  t.step_height_m = -0.01;
+  t.step_count = 2;
+  t.step_depth_m = 0.3;
+  t.step_start_x_m = 0.4;
+  EXPECT_NEAR(StartGroundHeight(t), 0.02, 1e-15);
+  TerrainSpec up = t;
+  up.step_height_m = 0.01;
+  EXPECT_EQ(StartGroundHeight(up), 0.0);
+  const codegen::RobotModel& model = DefaultRobot();
+  const Eigen::VectorXd q0 = Eigen::VectorXd::Zero(Model::kNumJoints);
+  const int l = model.FindFrame("l_sole");
+  // At x = 0 on the plateau (0.02 m), at x = 0.55 on the middle step
+  // (0.01 m), at x = 1.2 on the ground.
+  for (const auto& [x, ground] : {std::pair{0.0, 0.02}, std::pair{0.55, 0.01}, std::pair{1.2, 0.0}}) {
+    for (const double dz : {-0.0005, 0.001}) {
+      WorldOptions o;
+      o.time_step_s = 5e-4;
+      o.fixed_base = true;
+      o.terrain = t;
+      OdeWorld world(model, o, q0, Eigen::Matrix3d::Identity(),
+                     Eigen::Vector3d(x, 0, BaseHeightForSoles(model, q0, ground) + dz));
+      world.Step();
+      EXPECT_EQ(world.FootWrench(l).contacts, dz < 0.0 ? 4 : 0) << "x " << x << " dz " << dz;
+    }
+  }
 }
 
 TEST(SimWorld, DownhillSlopeStartsOnItsPlateau) {

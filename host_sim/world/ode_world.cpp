@@ -318,6 +318,20 @@ OdeWorld::OdeWorld(const codegen::RobotModel& model, const WorldOptions& options
       break;
     }
     case TerrainKind::kSteps:
+      if (t.step_height_m < 0.0) {
+        // Down: the robot starts on a plateau step_count × |step_height| high
+        // up to x = step_start_x_m; each step after it is |step_height| lower,
+        // the last one the ground itself.
+        const double H = StartGroundHeight(t), drop = -t.step_height_m;
+        static_box({t.step_start_x_m + 3.0, 3.0, H}, {(t.step_start_x_m - 3.0) / 2, 0, H / 2},
+                   Eigen::Matrix3d::Identity());
+        for (int s = 1; s < t.step_count; ++s) {
+          const double h = H - s * drop;
+          const double x0 = t.step_start_x_m + (s - 1) * t.step_depth_m;
+          static_box({t.step_depth_m, 3.0, h}, {x0 + t.step_depth_m / 2, 0, h / 2}, Eigen::Matrix3d::Identity());
+        }
+        break;
+      }
       for (int s = 1; s <= t.step_count; ++s) {
         const double h = s * t.step_height_m;
         const double x0 = t.step_start_x_m + (s - 1) * t.step_depth_m;
@@ -376,6 +390,7 @@ double StartGroundHeight(const TerrainSpec& t) {
   if (t.kind == TerrainKind::kSlope && t.slope_deg < 0.0) {
     return t.ramp_length_m * std::tan(-t.slope_deg * M_PI / 180.0);
   }
+  if (t.kind == TerrainKind::kSteps && t.step_height_m < 0.0) return -t.step_height_m * t.step_count;
   return 0.0;
 }
 
