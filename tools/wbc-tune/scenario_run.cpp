@@ -188,13 +188,18 @@ Metrics RunScenario(const RobotContext& robot, const ScenarioRun& run, const std
   // The walk's own statistics (0 when the run does not walk): the DCM against
   // the plan's, not against where it stood, which com_rms / dcm_rms measure.
   double ticks = 0.0, failures = 0.0, steps_started = 0.0, touchdowns_missed = 0.0;
+  int walk_statistics = 0;  // of the four below: all or none, else a name is wrong
   for (const auto& [name, value] : summary.controller_statistics) {
     if (name == "ticks") ticks = value;
     if (name == "qp_failures") failures = value;
-    if (name == "walk_dcm_error_rms_m") set("walk_dcm_rms", value);
-    if (name == "walk_dcm_error_max_m") set("walk_dcm_max", value);
-    if (name == "walk_steps_started") steps_started = value;
-    if (name == "walk_touchdowns_missed") touchdowns_missed = value;
+    if (name == "walk_dcm_error_rms_m") set("walk_dcm_rms", value), ++walk_statistics;
+    if (name == "walk_dcm_error_max_m") set("walk_dcm_max", value), ++walk_statistics;
+    if (name == "walk_steps_started") steps_started = value, ++walk_statistics;
+    if (name == "walk_touchdowns_missed") touchdowns_missed = value, ++walk_statistics;
+  }
+  if (walk_statistics != 0 && walk_statistics != 4) {
+    throw std::runtime_error("scenario " + run.name + ": the walk reported " + std::to_string(walk_statistics) +
+                             " of its 4 statistics");
   }
   set("qp_failures", ticks > 0 ? failures / ticks : 0.0);
   set("steps_missed", steps_started > 0 ? touchdowns_missed / steps_started : 0.0);

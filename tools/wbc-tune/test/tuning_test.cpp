@@ -20,6 +20,7 @@
 #include "tools/wbc-tune/scenario_run.hpp"
 #include "tools/wbc-tune/tuner.hpp"
 #include "tools/wbc-tune/tuning_file.hpp"
+#include "tests/harness/test_scale.hpp"
 
 namespace wbc::tune {
 namespace {
@@ -28,7 +29,7 @@ const std::string kSource = WBC_SOURCE_DIR;
 const std::string kTiny = std::string(WBC_TUNE_TEST_DIR) + "/tiny.yaml";
 
 std::string Scratch() {
-  const std::string dir = testing::TempDir() + "/wbc_tune_test_" + std::to_string(::getpid());
+  const std::string dir = ::testing::TempDir() + "/wbc_tune_test_" + std::to_string(::getpid());
   std::filesystem::create_directories(dir);
   return dir;
 }
@@ -258,8 +259,10 @@ double Metric(const Metrics& m, const char* name) {
 // does not walk reports zero for them (not the distance walked, which the
 // standing metrics com_rms / dcm_rms measure on a walk).
 TEST(ScenarioRun, WalkMetricsComeFromTheWalksStatistics) {
-  ScenarioRun walk = NamedRun("walk_fast_1s", 3.6);
-  walk.steps = 2;
+  // One step under the sanitizer (the pipeline is ~10x slower there).
+  const int steps = wbc::testing::CasesForThisBuild(2, 1, 1);
+  ScenarioRun walk = NamedRun("walk_fast_1s", 1.6 + steps);
+  walk.steps = steps;
   const Metrics w = RunWithTheDefaultController(walk);
   EXPECT_EQ(Metric(w, "fall"), 0.0);
   EXPECT_GT(Metric(w, "walk_dcm_rms"), 0.0);
@@ -269,8 +272,8 @@ TEST(ScenarioRun, WalkMetricsComeFromTheWalksStatistics) {
   // Commanded against measured CoP: nonzero, and within the sole's size.
   EXPECT_GT(Metric(w, "cop_tracking_rms"), 0.0);
   EXPECT_LT(Metric(w, "cop_tracking_rms"), 0.05);
-  // Walking 0.6 m moves the CoM away from where it stood.
-  EXPECT_GT(Metric(w, "com_max"), 0.2);
+  // Walking 0.3 m a stride moves the CoM away from where it stood.
+  EXPECT_GT(Metric(w, "com_max"), 0.1 * steps);
 
   const Metrics s = RunWithTheDefaultController(NamedRun("stand", 0.6));
   EXPECT_EQ(Metric(s, "walk_dcm_rms"), 0.0);
