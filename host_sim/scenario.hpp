@@ -124,7 +124,7 @@ struct Scenario {
   // The walk's late-touchdown handling (behaviour::WalkingConfig,
   // StepMachineConfig; docs/balance-walking.md): off / 150 N by default.
   bool hold_plan_while_late = false;      ///< the DCM plan waits for a late heel strike
-  double late_heel_strike_force_N = 150.0;  ///< heel-strike threshold past the nominal swing end
+  double late_heel_strike_force_N = 60.0;  ///< heel-strike threshold past the nominal swing end (StepMachineConfig's default)
   // Unmodelled terrain (docs/balance-walking.md, "Unmodelled terrain"): the
   // footholds ahead follow the ground plane measured under the stance sole
   // (behaviour::TerrainFootholdConfig), and a swing sole that touches down

@@ -67,7 +67,15 @@ enum StepEvent : std::uint32_t {
 
 struct StepMachineConfig {
   double heel_strike_force_N = 150.0;
-  double late_heel_strike_force_N = 150.0;  // the threshold once the swing is past its nominal duration (an edge landing)
+  // The threshold once the swing is past its nominal duration. Lower than
+  // heel_strike_force_N because a late sole, still descending at 0.1-0.2 m/s
+  // (the legs' actuators lag the swing reference by ~40 ms), lands on one
+  // corner on stiff ground and comes off again: with converged ODE solvers the
+  // first touch of walk_fast_1s peaked at 124 N and was lost at 150 N (the
+  // robot fell 0.7 s later, docs/balance-walking.md, "A converged contact
+  // solver"). Before the nominal end the higher threshold keeps mid-swing
+  // scuffs out.
+  double late_heel_strike_force_N = 60.0;
   double heel_strike_earliest_fraction = 0.5;
   double on_time_tolerance_s = 0.02;
   double contact_ramp_s = 0.15;

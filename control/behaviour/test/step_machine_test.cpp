@@ -262,6 +262,39 @@ TEST(BehaviourStepMachine, PastTheNominalSwingEndALightEdgeLandingCounts) {
   for (const auto& e : waited.events) EXPECT_EQ(e.second & (kHeelStrikeOnTime | kHeelStrikeLate), 0u);
 }
 
+TEST(BehaviourStepMachine, TheDefaultKeepsALateCornerTouchThatComesOffAgain) {
+  // walk_fast_1s seed 1 with ODE's exact solver (docs/balance-walking.md, "A
+  // converged contact solver"): the left sole landed 0.05 s past its nominal
+  // end on one corner and came off again; its measured force every 10 ms from
+  // the first touch was 110, 124, 104, 80, 61, 46, 36, 29, 24, 19, 11 N, then
+  // 0 (it never came back down: the robot fell). The default late threshold
+  // takes that touch, at its first sample; the former default (150 N) lost it.
+  constexpr double kTouch_s = 1.05;  // 1.0 s nominal swing
+  auto force = [](double, const StepMachineOutput& o) {
+    static constexpr double kMeasured_N[] = {110.0, 124.0, 104.0, 80.0, 61.0, 46.0, 36.0, 29.0, 24.0, 19.0, 11.0};
+    const double since = o.phase_time_s - kTouch_s;
+    if (since < 0.0) return 0.0;
+    const int i = static_cast<int>(since / 0.01);
+    return i < 11 ? kMeasured_N[i] : 0.0;
+  };
+  const StepMachineConfig defaults;
+  ASSERT_LT(defaults.late_heel_strike_force_N, 110.0);
+  ASSERT_GT(defaults.heel_strike_force_N, 124.0);  // before the nominal end it would not count
+  StepStateMachine m;
+  ASSERT_TRUE(m.Start(TwoSteps(), defaults));
+  const MachineRun run = Drive(m, 3.0, force, NoJoints);
+  ASSERT_GE(run.events.size(), 2u);
+  EXPECT_EQ(run.events[1].second, kHeelStrikeLate | kStepStart);
+  EXPECT_NEAR(run.events[1].first, 0.5 + kTouch_s, 3.0 * kDt);
+
+  StepMachineConfig former = defaults;
+  former.late_heel_strike_force_N = 150.0;
+  StepStateMachine lost;
+  ASSERT_TRUE(lost.Start(TwoSteps(), former));
+  const MachineRun waited = Drive(lost, 3.0, force, NoJoints);
+  for (const auto& e : waited.events) EXPECT_EQ(e.second & (kHeelStrikeOnTime | kHeelStrikeLate), 0u);
+}
+
 TEST(BehaviourStepMachine, LoadsEarlyInTheSwingAreIgnoredAndAMissedTouchdownIsReported) {
   StepStateMachine m;
   StepMachineConfig config;
