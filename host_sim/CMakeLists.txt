@@ -55,8 +55,8 @@ if(WBC_BUILD_TESTS)
     set_tests_properties(sim_cli_push_whole_body PROPERTIES LABELS "unit" TIMEOUT 300
                          PASS_REGULAR_EXPRESSION "stood: did not fall.*\n.*CoM error")
     # Push recovery in double support with the DCM balance (issue 8): the
-    # largest 0.1 s shove at the torso survived is 212.1 N (21.2 N s, found by
-    # bisection, docs/balance-walking.md); this keeps a margin below it.
+    # largest 0.1 s shove at the torso survived is 239.1 N (bisection,
+    # docs/simulator.md); this keeps a margin below it.
     # The interim posture-hold controller falls at 171 N.
     add_test(NAME sim_cli_push_recovery_whole_body
              COMMAND wbc-sim --scenario push --push-force 180 --duration 4 --no-capture
@@ -64,7 +64,7 @@ if(WBC_BUILD_TESTS)
     set_tests_properties(sim_cli_push_recovery_whole_body PROPERTIES LABELS "unit" TIMEOUT 300
                          PASS_REGULAR_EXPRESSION "stood: did not fall")
     # The same shove in single support (stand_single: on the left foot from
-    # 3.7 s): the largest survived is 200.0 N (bisection, docs/balance-walking.md);
+    # 3.7 s): the largest survived is 204.6 N (bisection, docs/simulator.md);
     # this keeps a margin below it.
     add_test(NAME sim_cli_push_recovery_single_support
              COMMAND wbc-sim --scenario stand_single --push-force 170 --push-direction 1,0,0 --push-body torso
@@ -78,6 +78,13 @@ if(WBC_BUILD_TESTS)
     add_test(NAME sim_cli_walk_fast_1s
              COMMAND wbc-sim --scenario walk_fast_1s --no-capture --out ${CMAKE_BINARY_DIR}/sim_cli_walk_fast_1s)
     set_tests_properties(sim_cli_walk_fast_1s PROPERTIES LABELS "unit" TIMEOUT 300
+                         PASS_REGULAR_EXPRESSION "walks_finished: 1\n.*\n.*\n.*walk_heel_strikes: 6\n(.*\n)*.*stood: did not fall")
+    # The same walk on ODE's exact (converged) contact solver: the walk must not
+    # depend on the 20-iteration solver's softness (it fell at 3.64 s before the
+    # 60 N late heel strike; docs/balance-walking.md, "A converged contact solver").
+    add_test(NAME sim_cli_walk_fast_1s_exact
+             COMMAND wbc-sim --scenario walk_fast_1s_exact --no-capture --out ${CMAKE_BINARY_DIR}/sim_cli_walk_fast_1s_exact)
+    set_tests_properties(sim_cli_walk_fast_1s_exact PROPERTIES LABELS "unit" TIMEOUT 300
                          PASS_REGULAR_EXPRESSION "walks_finished: 1\n.*\n.*\n.*walk_heel_strikes: 6\n(.*\n)*.*stood: did not fall")
   endif()
 endif()
