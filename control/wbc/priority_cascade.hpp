@@ -31,7 +31,12 @@ bool WholeBodyController<Model, kMaxContactsT>::SolveProblem() {
   if (SolveOnce()) return true;
   const bool bounded = config_.relax_joint_limits && (config_.position_limits || config_.velocity_limits);
   bool ok = false;
-  for (int level = 1; level <= 2 && bounded && !ok && outputs_.qp_status == qp::Status::kInfeasible; ++level) {
+  // Only an infeasible first solve is relaxed; a relaxed solve that fails for
+  // any reason goes on to the next level (level 1 keeps the other bounds
+  // hard, so it can be nearly infeasible itself: on aarch64 the knee test's
+  // level-1 QP ended in numerical_failure where x86-64 solved it).
+  if (outputs_.qp_status != qp::Status::kInfeasible) return false;
+  for (int level = 1; level <= 2 && bounded && !ok; ++level) {
     if (level == 1 && joints_demanding_acceleration_ == 0) continue;
     joint_limit_relaxation_ = level;
     // The failed solve's working set belongs to the other problem.

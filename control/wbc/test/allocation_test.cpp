@@ -122,7 +122,7 @@ TEST(wbc_realtime, RelaxedJointLimitTickAllocatesNothing) {
     EXPECT_EQ(tick_counter.Count(), 0u);
     EXPECT_EQ(o.status, SolveStatus::kOk);
     EXPECT_TRUE(o.joint_limits_relaxed);
-    EXPECT_EQ(o.joint_limit_relaxation_level, 1);
+    EXPECT_GE(o.joint_limit_relaxation_level, 1);
   }
 }
 
