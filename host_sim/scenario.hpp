@@ -125,7 +125,7 @@ struct Scenario {
   // StepMachineConfig; docs/balance-walking.md): off / 150 N by default.
   bool hold_plan_while_late = false;      ///< the DCM plan waits for a late heel strike
   double late_heel_strike_force_N = 60.0;  ///< heel-strike threshold past the nominal swing end (StepMachineConfig's default)
-  // Unmodelled terrain (docs/balance-walking.md, "Unmodelled terrain"): the
+  // Unmodelled terrain (docs/unmodelled-terrain.md): the
   // footholds ahead follow the ground plane measured under the stance sole
   // (behaviour::TerrainFootholdConfig), and a swing sole that touches down
   // is let tilt onto what it hit (WalkingConfig::touchdown_force_N); a sole

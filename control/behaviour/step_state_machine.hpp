@@ -85,7 +85,7 @@ struct StepMachineConfig {
   // (the commanded CoP then follows the touchdown). <= 0: starts at 0.
   double full_ramp_force_N = 0.0;
   double late_wait_s = 1.0;
-  // Landing hold (docs/balance-walking.md, "Unmodelled terrain"): after a
+  // Landing hold (docs/unmodelled-terrain.md): after a
   // heel strike the landed foot's contact ramp starts only once its sole has
   // carried landing_load_force_N for landing_load_time_s (a heel strike is
   // one tick over its threshold: on a step's edge the sole then rebounds and,

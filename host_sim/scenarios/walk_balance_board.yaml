@@ -12,6 +12,6 @@ terrain: {type: balance_board, pivot_axis: y, pivot_height: 0.06, board_length: 
 # on it in single support, and the robot falls at 4.87 s; the exact solver
 # does not (docs/simulator.md, "The world"; docs/balance-walking.md).
 sim: {solver: exact}
-# terrain_footholds, touchdown_force: docs/balance-walking.md, "Unmodelled terrain".
+# terrain_footholds, touchdown_force: docs/unmodelled-terrain.md.
 walk: {type: straight, steps: 4, step_length: 0.1, step_duration: 3.5, transfer_fraction: 0.2, apex: 0.09, start: 1.0,
        terrain_footholds: true, touchdown_force: 30}

@@ -1,6 +1,6 @@
 # walk_fast_1s with ODE's exact (converged) contact solver: the walks must not
 # depend on the 20-iteration quickstep solver's soft, unconverged contacts
-# (issue 8; docs/balance-walking.md, "A converged contact solver"). Before the
+# (issue 8; docs/unmodelled-terrain.md, "A converged contact solver"). Before the
 # late heel-strike threshold came down to 60 N this fell at 3.64 s (seeds 1-3).
 name: walk_fast_1s_exact
 description: "walk 6 steps of 0.3 m at 1.0 s per step, exact contact solver"

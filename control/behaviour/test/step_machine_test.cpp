@@ -263,7 +263,7 @@ TEST(BehaviourStepMachine, PastTheNominalSwingEndALightEdgeLandingCounts) {
 }
 
 TEST(BehaviourStepMachine, TheDefaultKeepsALateCornerTouchThatComesOffAgain) {
-  // walk_fast_1s seed 1 with ODE's exact solver (docs/balance-walking.md, "A
+  // walk_fast_1s seed 1 with ODE's exact solver (docs/unmodelled-terrain.md, "A
   // converged contact solver"): the left sole landed 0.05 s past its nominal
   // end on one corner and came off again; its measured force every 10 ms from
   // the first touch was 110, 124, 104, 80, 61, 46, 36, 29, 24, 19, 11 N, then
