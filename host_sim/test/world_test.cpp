@@ -186,6 +186,22 @@ TEST(SimWorld, StandingRobotRestsOnItsFeet) {
   EXPECT_EQ(world.NonFootContacts(), 0);
 }
 
+/// Contact points of each sole (left, right) after one step of a fixed-base
+/// robot in its zero posture over `terrain`, its soles at height `ground`
+/// + dz at x.
+std::pair<int, int> SoleContactsOver(const TerrainSpec& terrain, double x, double ground, double dz) {
+  const codegen::RobotModel& model = DefaultRobot();
+  const Eigen::VectorXd q0 = Eigen::VectorXd::Zero(Model::kNumJoints);
+  WorldOptions o;
+  o.time_step_s = 5e-4;
+  o.fixed_base = true;
+  o.terrain = terrain;
+  OdeWorld world(model, o, q0, Eigen::Matrix3d::Identity(),
+                 Eigen::Vector3d(x, 0, BaseHeightForSoles(model, q0, ground) + dz));
+  world.Step();
+  return {world.FootWrench(model.FindFrame("l_sole")).contacts, world.FootWrench(model.FindFrame("r_sole")).contacts};
+}
+
 TEST(SimWorld, StepsDownStartOnTheirPlateauAndDropToTheGround) {
   // step_height < 0: the robot starts step_count × |step_height| up; a sole
   // 0.5 mm into the plateau touches it, and beyond the last edge the ground
@@ -200,21 +216,11 @@ TEST(SimWorld, StepsDownStartOnTheirPlateauAndDropToTheGround) {
   TerrainSpec up = t;
   up.step_height_m = 0.01;
   EXPECT_EQ(StartGroundHeight(up), 0.0);
-  const codegen::RobotModel& model = DefaultRobot();
-  const Eigen::VectorXd q0 = Eigen::VectorXd::Zero(Model::kNumJoints);
-  const int l = model.FindFrame("l_sole");
   // At x = 0 on the plateau (0.02 m), at x = 0.55 on the middle step
   // (0.01 m), at x = 1.2 on the ground.
   for (const auto& [x, ground] : {std::pair{0.0, 0.02}, std::pair{0.55, 0.01}, std::pair{1.2, 0.0}}) {
     for (const double dz : {-0.0005, 0.001}) {
-      WorldOptions o;
-      o.time_step_s = 5e-4;
-      o.fixed_base = true;
-      o.terrain = t;
-      OdeWorld world(model, o, q0, Eigen::Matrix3d::Identity(),
-                     Eigen::Vector3d(x, 0, BaseHeightForSoles(model, q0, ground) + dz));
-      world.Step();
-      EXPECT_EQ(world.FootWrench(l).contacts, dz < 0.0 ? 4 : 0) << "x " << x << " dz " << dz;
+      EXPECT_EQ(SoleContactsOver(t, x, ground, dz).first, dz < 0.0 ? 4 : 0) << "x " << x << " dz " << dz;
     }
   }
 }
@@ -232,19 +238,10 @@ TEST(SimWorld, DownhillSlopeStartsOnItsPlateau) {
   TerrainSpec up = t;
   up.slope_deg = 5.0;
   EXPECT_EQ(StartGroundHeight(up), 0.0);
-  const codegen::RobotModel& model = DefaultRobot();
-  const Eigen::VectorXd q0 = Eigen::VectorXd::Zero(Model::kNumJoints);
-  const int l = model.FindFrame("l_sole"), r = model.FindFrame("r_sole");
   for (const double dz : {-0.0005, 0.001}) {
-    WorldOptions o;
-    o.time_step_s = 5e-4;
-    o.fixed_base = true;
-    o.terrain = t;
-    OdeWorld world(model, o, q0, Eigen::Matrix3d::Identity(),
-                   Eigen::Vector3d(0, 0, BaseHeightForSoles(model, q0, H) + dz));
-    world.Step();
-    EXPECT_EQ(world.FootWrench(l).contacts, dz < 0.0 ? 4 : 0) << dz;
-    EXPECT_EQ(world.FootWrench(r).contacts, dz < 0.0 ? 4 : 0) << dz;
+    const auto [left, right] = SoleContactsOver(t, 0.0, H, dz);
+    EXPECT_EQ(left, dz < 0.0 ? 4 : 0) << dz;
+    EXPECT_EQ(right, dz < 0.0 ? 4 : 0) << dz;
   }
 }
 

@@ -189,11 +189,17 @@ void ExpectWalked(const WalkResult& r, int steps, double dcm_max_m) {
   EXPECT_LT(r.final_com_error_m, 0.03);
 }
 
-TEST(BehaviourWalkLipm, ThorGaitTenSteps) {
-  // Hopkins V-B: 0.175 m stride, 3.5 s steps, 0.09 m apex.
+/// THOR's step timing (Hopkins V-B: 3.5 s steps, 0.7 s of them double support).
+GaitTiming ThorTiming() {
   GaitTiming timing;
   timing.transfer_duration_s = 0.7;
   timing.swing_duration_s = 2.8;
+  return timing;
+}
+
+TEST(BehaviourWalkLipm, ThorGaitTenSteps) {
+  // Hopkins V-B: 0.175 m stride, 3.5 s steps, 0.09 m apex.
+  GaitTiming timing = ThorTiming();
   timing.swing_apex_m = 0.09;
   FootstepPlan plan;
   ASSERT_TRUE(WalkStraight(Standing(), 10, 0.175, timing, plan));
@@ -234,9 +240,7 @@ TEST(BehaviourWalkLipm, ThorGaitWithABiasForceAndASidewaysPush) {
   // 15 N pull saturates it and leaves a 14 mm steady error) and a 10 N s push
   // to the left in the single support of the fourth step (the right foot
   // stands, the push is away from it: the hard side).
-  GaitTiming timing;
-  timing.transfer_duration_s = 0.7;
-  timing.swing_duration_s = 2.8;
+  GaitTiming timing = ThorTiming();
   timing.swing_apex_m = 0.09;
   FootstepPlan plan;
   ASSERT_TRUE(WalkStraight(Standing(), 10, 0.175, timing, plan));
@@ -344,9 +348,7 @@ TEST(BehaviourWalkLipm, ALandedFootThatSlidGetsTheDcmPlanRebuiltOnIt) {
   // (an unloaded sole on a step's edge): once its contact ramp is full the
   // DCM plan is rebuilt from where it is (landing_replan_distance_m), once;
   // a walk whose feet stay put, or the rule off, replans only at the onsets.
-  GaitTiming timing;
-  timing.transfer_duration_s = 0.7;
-  timing.swing_duration_s = 2.8;
+  GaitTiming timing = ThorTiming();
   FootstepPlan plan;
   ASSERT_TRUE(WalkStraight(Standing(), 4, 0.175, timing, plan));
   Disturbance slid;
@@ -376,9 +378,7 @@ TEST(BehaviourWalkLipm, LandingHoldOnFlatGroundEndsOnceTheSoleIsLoaded) {
   // its sole carried 150 N for 20 ms: on the point-mass plant the held foot
   // reads the touchdown load (0.3 m g), so each hold lasts ~20 ms and the
   // walk is the same walk.
-  GaitTiming timing;
-  timing.transfer_duration_s = 0.7;
-  timing.swing_duration_s = 2.8;
+  GaitTiming timing = ThorTiming();
   FootstepPlan plan;
   ASSERT_TRUE(WalkStraight(Standing(), 4, 0.175, timing, plan));
   Disturbance hold;
