@@ -28,6 +28,7 @@ void Simulation::Observe() {
   Eigen::Vector3d force = Eigen::Vector3d::Zero(), torque = Eigen::Vector3d::Zero();
   Eigen::Vector3d feet[2];
   double yaw_feet[2] = {0.0, 0.0};
+  double sole_roll[2] = {0.0, 0.0};  // each sole frame's roll in the world, for the log
   Eigen::Vector2d foot_cop[2];
   std::vector<Eigen::Vector2d> support;  // contact points of the loaded feet, world xy
   for (int s = 0; s < 2; ++s) {
@@ -43,6 +44,8 @@ void Simulation::Observe() {
       for (const Eigen::Vector3d& p_F : f.contact_points) support.push_back((pf + Rf * (f.X_BF.p + f.X_BF.R * p_F)).head<2>());
     }
     yaw_feet[s] = std::atan2(Rf(1, 0), Rf(0, 0));
+    const Eigen::Matrix3d R_WS = Rf * f.X_BF.R;
+    sole_roll[s] = std::atan2(R_WS(2, 1), R_WS(2, 2));
     // Each sole's own CoP (world xy on the sole's horizontal plane; NaN
     // unloaded), for the log: it splits the CoP tracking error into the
     // force distribution between the feet and each foot's CoP.
@@ -152,21 +155,12 @@ void Simulation::Observe() {
     // plank (hinge angle and rate; its roll and pitch in the world, which the
     // hinge holds to one axis): what a sole stands on and what it is given.
     const auto lr = static_cast<size_t>(joint("l_ankle_roll")), rr = static_cast<size_t>(joint("r_ankle_roll"));
-    double sole_roll[2] = {0.0, 0.0};
-    for (int s = 0; s < 2; ++s) {
-      const codegen::Frame& f = model_.frames[static_cast<size_t>(sole_frames_[s])];
-      Eigen::Matrix3d Rf;
-      Eigen::Vector3d pf;
-      world_->BodyPose(f.body, Rf, pf);
-      const Eigen::Matrix3d R_WS = Rf * f.X_BF.R;
-      sole_roll[s] = std::atan2(R_WS(2, 1), R_WS(2, 2));
-    }
     double board_angle = 0.0, board_rate = 0.0;
     Eigen::Matrix3d R_Wb = Eigen::Matrix3d::Identity();
     Eigen::Vector3d w_Wb = Eigen::Vector3d::Zero();
     world_->BoardState(board_angle, board_rate, R_Wb, w_Wb);
     std::fprintf(csv_, ",%d,%d,%.6f,%.6f,%.6f,%.3f,%.6f,%.3f,%.6f,%.6f,%.6f,%.6f,%.6f\n",
-                 world_->FootWrench(sole_frames_[0]).contacts, world_->FootWrench(sole_frames_[1]).contacts,
+                 l.contacts, r.contacts,
                  sole_roll[0], sole_roll[1], q_[lr], actuators_[lr].JointTorqueNm(), q_[rr],
                  actuators_[rr].JointTorqueNm(), board_angle, board_rate, std::atan2(R_Wb(2, 1), R_Wb(2, 2)),
                  -std::asin(std::clamp(R_Wb(2, 0), -1.0, 1.0)), w_Wb.x());

@@ -1,10 +1,12 @@
 #include "host_sim/whole_body_factory.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <stdexcept>
+#include <string_view>
 
 #include "control/behaviour/footstep_plan_yaml.hpp"
 #include "firmware/central/whole_body/whole_body_setup_yaml.hpp"
@@ -85,7 +87,15 @@ void UseWholeBodyController(SimulationOptions& options, const std::string& contr
       std::fprintf(stderr, "wbc-sim: the stance change was refused (a change still running, or walking)\n");
     }
   };
-  options.controller_trace = [](central::RobotController& c, std::vector<std::pair<std::string, double>>& out) {
+  // The ankle rolls' joint indices, looked up once (the trace runs every 10 ms).
+  std::array<int, 2> ankle_roll{-1, -1};
+  for (int k = 0; k < DefaultModel::kNumJoints; ++k) {
+    const std::string_view name = DefaultModel::kJoints[static_cast<std::size_t>(k)].name;
+    if (name == "l_ankle_roll") ankle_roll[0] = k;
+    if (name == "r_ankle_roll") ankle_roll[1] = k;
+  }
+  options.controller_trace = [ankle_roll](central::RobotController& c,
+                                          std::vector<std::pair<std::string, double>>& out) {
     const auto& wbc = static_cast<Controller&>(c);
     const bool walking = wbc.Mode() == central::BehaviourMode::kWalk;
     const auto& w = wbc.WalkRefs();
@@ -161,10 +171,8 @@ void UseWholeBodyController(SimulationOptions& options, const std::string& contr
     }
     out.push_back({"qp_status", static_cast<double>(o.status)});
     // The QP's ankle roll torques (what the joint boards are asked for).
-    for (int k = 0; k < DefaultModel::kNumJoints; ++k) {
-      const std::string name = DefaultModel::kJoints[static_cast<std::size_t>(k)].name;
-      if (name == "l_ankle_roll" || name == "r_ankle_roll") out.push_back({name + "_tau_cmd", o.tau(k)});
-    }
+    if (ankle_roll[0] >= 0) out.push_back({"l_ankle_roll_tau_cmd", o.tau(ankle_roll[0])});
+    if (ankle_roll[1] >= 0) out.push_back({"r_ankle_roll_tau_cmd", o.tau(ankle_roll[1])});
     // Task-space tracking in the controller's own frame (its estimate): the
     // pelvis and torso tilt, and for the swinging sole the acceleration the
     // QP's q̈ gives (J q̈ + J̇v) beside the task's PD + feed-forward demand.
