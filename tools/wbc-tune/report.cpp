@@ -147,23 +147,10 @@ size_t ChooseCompromise(const TuningState& state, const std::vector<size_t>& fro
   return best;
 }
 
-namespace {
-
-bool Dominates(const std::vector<double>& a, const std::vector<double>& b) {
-  bool better = false;
-  for (size_t i = 0; i < a.size(); ++i) {
-    if (a[i] > b[i]) return false;
-    if (a[i] < b[i]) better = true;
-  }
-  return better;
-}
-
-}  // namespace
-
 std::string VerdictAgainstDefault(const std::vector<double>& f_tuned, const std::vector<double>& f_default) {
   if (f_tuned == f_default) return "scores the same as the default on every objective";
-  if (Dominates(f_tuned, f_default)) return "dominates the default (no objective worse, one better)";
-  if (Dominates(f_default, f_tuned)) return "is dominated by the default";
+  if (pagmo::pareto_dominance(f_tuned, f_default)) return "dominates the default (no objective worse, one better)";
+  if (pagmo::pareto_dominance(f_default, f_tuned)) return "is dominated by the default";
   return "trades one objective against another with the default";
 }
 
