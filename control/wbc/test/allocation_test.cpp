@@ -24,11 +24,7 @@ using Model = wbc::robots::default_robot::Model;
 using Controller = WholeBodyController<Model, 2>;
 
 ControllerConfig Config(ContactModel cm, Formulation f, Priorities p) {
-  const auto lc = testing::CornersOf<Model>(Model::kContactPoints, Model::kFrame_l_sole);
-  const auto rc = testing::CornersOf<Model>(Model::kContactPoints, Model::kFrame_r_sole);
-  ControllerConfig cfg = testing::StandingConfig(Model::kFrame_l_sole, Model::kFrame_r_sole, lc, rc,
-                                                 Model::kFrame_torso, Model::kFrame_l_palm, Model::kFrame_r_palm,
-                                                 cm, f);
+  ControllerConfig cfg = testing::DefaultRobotStandingConfig<Model>(cm, f);
   cfg.priorities = p;
   cfg.tasks[4].enabled = true;  // l_hand
   cfg.tasks[5].enabled = true;  // r_hand

@@ -24,10 +24,7 @@ constexpr int kNv = Model::kNv;
 constexpr int kNj = Model::kNumJoints;
 
 ControllerConfig DefaultConfig(ContactModel model, Formulation formulation) {
-  const auto lc = testing::CornersOf<Model>(Model::kContactPoints, Model::kFrame_l_sole);
-  const auto rc = testing::CornersOf<Model>(Model::kContactPoints, Model::kFrame_r_sole);
-  return StandingConfig(Model::kFrame_l_sole, Model::kFrame_r_sole, lc, rc, Model::kFrame_torso,
-                        Model::kFrame_l_palm, Model::kFrame_r_palm, model, formulation);
+  return testing::DefaultRobotStandingConfig<Model>(model, formulation);
 }
 
 model::ConfigVector<Model, double> StandingQ() {

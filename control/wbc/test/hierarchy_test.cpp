@@ -26,11 +26,7 @@ struct Experiment {
 /// Hand pulled 0.3 m forward, elbow 0.3 m backward: along the forearm they
 /// conflict (its length is fixed); at rest J̇v = 0, so ẍ* = kp e.
 Experiment RunExperiment(Priorities priorities, StrictMode mode, int hand_level, int elbow_level, Formulation f) {
-  const auto lc = testing::CornersOf<Model>(Model::kContactPoints, Model::kFrame_l_sole);
-  const auto rc = testing::CornersOf<Model>(Model::kContactPoints, Model::kFrame_r_sole);
-  ControllerConfig cfg = testing::StandingConfig(Model::kFrame_l_sole, Model::kFrame_r_sole, lc, rc,
-                                                 Model::kFrame_torso, Model::kFrame_l_palm, Model::kFrame_r_palm,
-                                                 ContactModel::kSurface, f);
+  ControllerConfig cfg = testing::DefaultRobotStandingConfig<Model>(ContactModel::kSurface, f);
   cfg.priorities = priorities;
   cfg.strict_mode = mode;
   TaskConfig elbow = testing::MakeTask("r_elbow", TaskType::kFramePosition, 1.0, 10.0, 0.0);

@@ -28,11 +28,7 @@ constexpr int kNj = Model::kNumJoints;
 constexpr int kLKnee = 3, kRKnee = 9;
 
 ControllerConfig Config(Formulation f, Priorities p) {
-  const auto lc = testing::CornersOf<Model>(Model::kContactPoints, Model::kFrame_l_sole);
-  const auto rc = testing::CornersOf<Model>(Model::kContactPoints, Model::kFrame_r_sole);
-  ControllerConfig cfg = testing::StandingConfig(Model::kFrame_l_sole, Model::kFrame_r_sole, lc, rc,
-                                                 Model::kFrame_torso, Model::kFrame_l_palm, Model::kFrame_r_palm,
-                                                 ContactModel::kSurface, f);
+  ControllerConfig cfg = testing::DefaultRobotStandingConfig<Model>(ContactModel::kSurface, f);
   cfg.priorities = p;
   cfg.relax_joint_limits = true;
   if (p == Priorities::kStrict) {

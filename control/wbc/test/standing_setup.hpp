@@ -148,6 +148,16 @@ std::array<std::array<double, 3>, 4> CornersOf(const std::array<model::ContactPo
   return out;
 }
 
+/// StandingConfig on a model with the default robot's frame names (l_sole,
+/// r_sole, torso, l_palm, r_palm), its soles' contact points as corners.
+template <class Model>
+ControllerConfig DefaultRobotStandingConfig(ContactModel model, Formulation formulation) {
+  return StandingConfig(Model::kFrame_l_sole, Model::kFrame_r_sole,
+                        CornersOf<Model>(Model::kContactPoints, Model::kFrame_l_sole),
+                        CornersOf<Model>(Model::kContactPoints, Model::kFrame_r_sole), Model::kFrame_torso,
+                        Model::kFrame_l_palm, Model::kFrame_r_palm, model, formulation);
+}
+
 /// Semi-implicit Euler step of the model's state with the acceleration a
 /// (base twist in the base frame, quaternion x y z w).
 template <class Model>
