@@ -79,13 +79,6 @@ if(WBC_BUILD_TESTS)
              COMMAND wbc-sim --scenario walk_fast_1s --no-capture --out ${CMAKE_BINARY_DIR}/sim_cli_walk_fast_1s)
     set_tests_properties(sim_cli_walk_fast_1s PROPERTIES LABELS "unit" TIMEOUT 300
                          PASS_REGULAR_EXPRESSION "walks_finished: 1\n.*\n.*\n.*walk_heel_strikes: 6\n(.*\n)*.*stood: did not fall")
-    # The same walk on ODE's exact (converged) contact solver: the walk must not
-    # depend on the 20-iteration solver's softness (it fell at 3.64 s before the
-    # 60 N late heel strike; docs/unmodelled-terrain.md, "A converged contact solver").
-    add_test(NAME sim_cli_walk_fast_1s_exact
-             COMMAND wbc-sim --scenario walk_fast_1s_exact --no-capture --out ${CMAKE_BINARY_DIR}/sim_cli_walk_fast_1s_exact)
-    set_tests_properties(sim_cli_walk_fast_1s_exact PROPERTIES LABELS "unit" TIMEOUT 300
-                         PASS_REGULAR_EXPRESSION "walks_finished: 1\n.*\n.*\n.*walk_heel_strikes: 6\n(.*\n)*.*stood: did not fall")
   endif()
 endif()
 

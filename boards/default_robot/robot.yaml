@@ -204,11 +204,16 @@ sim:
     damping: 2.0e3          # N s/m: about 0.6 of critical for a 15 kg share
     friction: 0.8           # Coulomb coefficient (dContactApprox1: a coefficient, not a force)
     max_contacts_per_pair: 8
-  # quick = dWorldQuickStep (projected Gauss-Seidel): about 7x real time on one core
-  # at 1 kHz here; exact = dWorldStep (Dantzig LCP): 2.6x slower, the model
-  # checks (host_sim/test/world_test.cpp) use it.
-  solver: quick
-  quickstep_iterations: 20  # 40 changes the stand metrics by about 1 mm and costs 1.4x
+  # exact = dWorldStep (Dantzig LCP, solved to convergence); quick =
+  # dWorldQuickStep (projected Gauss-Seidel, quickstep_iterations sweeps). The
+  # default is exact: with 20 sweeps the contacts do not converge, and the
+  # figures the controller is judged by moved with the solver (stand: CoP
+  # tracking 8.9 mm max with 20 sweeps, 3.0 with 40, 1.4 exact; walk_fast_1s
+  # walked on 20 sweeps and fell on a converged solver before its 60 N late
+  # heel strike). Exact costs 1.3-1.9x the CPU of 20 sweeps here (80 sweeps
+  # agree with it within 0.5 mm and cost as much; docs/simulator.md, "Solver").
+  solver: exact
+  quickstep_iterations: 20  # used only with solver: quick
   motor_friction: 2.0       # N m s/rad viscous, at the gearbox output
   spring_damping: 2.0       # N m s/rad in parallel with each series-elastic spring
   # The joint boards' SEA force loop for these actuators (reflected inertia

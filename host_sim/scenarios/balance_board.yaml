@@ -8,5 +8,5 @@ duration: 5
 seed: 1
 terrain: {type: balance_board, pivot_axis: x, pivot_height: 0.06, board_length: 0.6, board_width: 0.5, pivot_damping: 20}
 # The exact solver on the plank (docs/simulator.md, "The world"): with
-# robot.yaml's 20 quickstep iterations the CoP error reaches 28.8 mm, 1.7 mm with it.
+# 20 quickstep iterations (solver: quick) the CoP error reaches 28.8 mm, 1.7 mm with it.
 sim: {solver: exact}

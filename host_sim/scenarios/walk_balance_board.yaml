@@ -7,8 +7,8 @@ description: "walk 4 steps of 0.1 m across a seesaw plank (THOR's balance board,
 duration: 20
 seed: 1
 terrain: {type: balance_board, pivot_axis: y, pivot_height: 0.06, board_length: 1.2, board_width: 0.5, pivot_damping: 20}
-# The plank is a second body between the robot and the world: robot.yaml's 20
-# quickstep iterations leave the lateral DCM estimate chattering by 16 mm (sd)
+# The plank is a second body between the robot and the world: 20
+# quickstep iterations (solver: quick) leave the lateral DCM estimate chattering by 16 mm (sd)
 # on it in single support, and the robot falls at 4.87 s; the exact solver
 # does not (docs/simulator.md, "The world"; docs/balance-walking.md).
 sim: {solver: exact}
