@@ -50,7 +50,12 @@
 // Honesty: before kOptimal is returned, the point passes its own KKT check
 // (kkt_residuals.hpp) or the status is kNumericalFailure; kInfeasible is
 // returned only with a Farkas certificate that holds beyond tolerance; x never
-// holds NaN. Every loop is bounded: the main loop by Options::max_iterations
+// holds NaN. A violated row whose certificate holds only within tolerance is
+// round-off of rows the face already implies (a strict cascade's kept
+// equalities, computed from an optimum that met an inequality to round-off,
+// give exactly that): it is settled for the round, not added, and the face's
+// point and multipliers are recomputed; the final KKT check still judges
+// the answer. Every loop is bounded: the main loop by Options::max_iterations
 // per round, the warm-start repair by the active-set size, the proximal
 // rounds by Options::max_proximal_iterations. No heap in Solve (the
 // allocation test proves it for fixed capacities); the same input and
@@ -110,6 +115,7 @@ class Workspace {
   void Append(int code);
   void OrderEqualities(const Problem<Cap>& p);
   void Drop(Index position);
+  void RepairDualFeasibility(const Problem<Cap>& p);
   Status CertifyInfeasible(const Problem<Cap>& p, int code);
   Status Finish(const Problem<Cap>& p, Status status, Solution<Cap>& solution);
   bool IsFinite(Scalar v) const { return std::abs(v) < options_.infinity; }
@@ -387,8 +393,22 @@ Status Workspace<Cap>::SolveFace(const Problem<Cap>& p, const typename Cap::Vect
     }
   }
   ClosedForm(p);
-  // Warm start repair: a negative multiplier means that side would rather
-  // leave the face; drop the worst and recompute until the pair is dual feasible.
+  RepairDualFeasibility(p);
+  // A dependent equality is redundant if the face already satisfies it.
+  for (int k = 0; k < skipped_eq_count_; ++k) {
+    const Index i = skipped_eq_(k);
+    const Scalar residual = abs(p.A_eq.row(i).head(n_).dot(x_.head(n_)) - p.b_eq(i));
+    const Scalar scale = max(Scalar(1), max(abs(p.b_eq(i)), p.A_eq.row(i).head(n_).cwiseAbs().dot(x_.head(n_).cwiseAbs())));
+    if (residual > options_.feasibility_tolerance * scale) return Status::kInfeasible;
+  }
+  return MainLoop(p);
+}
+
+// A negative multiplier means that side would rather leave the face: drop the
+// worst and recompute until the pair (x, u) is dual feasible (bounded by the
+// active set's size).
+template <class Cap>
+void Workspace<Cap>::RepairDualFeasibility(const Problem<Cap>& p) {
   while (q_ > q_eq_) {
     Index worst = -1;
     Scalar worst_u = 0;
@@ -402,14 +422,6 @@ Status Workspace<Cap>::SolveFace(const Problem<Cap>& p, const typename Cap::Vect
     Drop(worst);
     ClosedForm(p);
   }
-  // A dependent equality is redundant if the face already satisfies it.
-  for (int k = 0; k < skipped_eq_count_; ++k) {
-    const Index i = skipped_eq_(k);
-    const Scalar residual = abs(p.A_eq.row(i).head(n_).dot(x_.head(n_)) - p.b_eq(i));
-    const Scalar scale = max(Scalar(1), max(abs(p.b_eq(i)), p.A_eq.row(i).head(n_).cwiseAbs().dot(x_.head(n_).cwiseAbs())));
-    if (residual > options_.feasibility_tolerance * scale) return Status::kInfeasible;
-  }
-  return MainLoop(p);
 }
 
 template <class Cap>
@@ -451,7 +463,16 @@ Status Workspace<Cap>::MainLoop(const Problem<Cap>& p) {
         z_.head(n_).noalias() = J_.block(0, q_, n_, n2) * d_.segment(q_, n2);
         t2 = max(Scalar(0), -slack) / d_.segment(q_, n2).squaredNorm();
       }
-      if (t1 == kInf && t2 == kInf) return CertifyInfeasible(p, code);
+      if (t1 == kInf && t2 == kInf) {
+        if (CertifyInfeasible(p, code) == Status::kInfeasible) return Status::kInfeasible;
+        // Round-off (see Honesty above): this side is settled for the round
+        // (MostViolated skips it; is_active_ 2 is not in active_), and the
+        // partial steps taken towards it are undone by solving on the face.
+        is_active_(code) = 2;
+        ClosedForm(p);
+        RepairDualFeasibility(p);
+        break;
+      }
       ++iterations_;
       ++round_iterations_;
       if (t2 <= t1) {

@@ -170,5 +170,32 @@ TEST(DualActiveSet, DegenerateRowsAreSolved) {
   ExpectKktBelow(*f, 1e-8, 13);
 }
 
+TEST(DualActiveSet, ARoundOffViolationTheEqualitiesImplyIsNotAFailure) {
+  // x1 = 1e5, x2 = 1 - 1e5 fix x1 + x2 = 1; the row x1 + x2 <= 1 - delta is a
+  // combination of them. delta = 1e-7 is round-off at this scale (what a
+  // strict cascade's kept equalities do to a row its upper level met only to
+  // round-off): the answer is the equalities' point, not a failure. delta = 1
+  // is a real contradiction: infeasible, with the certificate.
+  for (const double delta : {1e-7, 1.0}) {
+    auto f = std::make_unique<Fixture>();
+    Problem<Cap>& p = f->problem;
+    p.Reset(2, 2, 1);
+    p.H.topLeftCorner(2, 2).setIdentity();
+    p.A_eq.topLeftCorner(2, 2).setIdentity();
+    p.b_eq.head(2) << 1e5, 1.0 - 1e5;
+    p.C.row(0).head(2) << 1.0, 1.0;
+    p.c_upper(0) = 1.0 - delta;
+    const Status status = f->workspace.Solve(p, f->options, f->solution);
+    if (delta < 1e-3) {
+      ASSERT_EQ(status, Status::kOptimal) << ToString(status);
+      EXPECT_EQ(f->solution.x(0), 1e5);
+      EXPECT_EQ(f->solution.x(1), 1.0 - 1e5);
+      ExpectKktBelow(*f, 1e-10, 0);
+    } else {
+      EXPECT_EQ(status, Status::kInfeasible) << ToString(status);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace wbc::qp

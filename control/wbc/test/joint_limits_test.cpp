@@ -33,9 +33,10 @@ ControllerConfig Config(Formulation f, Priorities p) {
   cfg.relax_joint_limits = true;
   if (p == Priorities::kStrict) {
     cfg.tasks[0].level = 1;  // com below the rest: two levels
-    // kEquality's kept rows make the kFull cascade of this state a
-    // numerical_failure even without joint bounds (a separate limit).
-    cfg.strict_mode = StrictMode::kSlackBound;
+    // The default strict mode, kEquality: its kept rows imply an inequality
+    // that level 0 met only to round-off, which the QP once called a
+    // numerical_failure (control/qp/dual_active_set.hpp, "Honesty").
+    EXPECT_EQ(cfg.strict_mode, StrictMode::kEquality);
   }
   return cfg;
 }
@@ -195,3 +196,4 @@ TEST(wbc_joint_limits, AQpInfeasibleWithoutTheJointBoundsStillFails) {
 
 }  // namespace
 }  // namespace wbc::whole_body
+
