@@ -55,16 +55,18 @@ if(WBC_BUILD_TESTS)
     set_tests_properties(sim_cli_push_whole_body PROPERTIES LABELS "unit" TIMEOUT 300
                          PASS_REGULAR_EXPRESSION "stood: did not fall.*\n.*CoM error")
     # Push recovery in double support with the DCM balance (issue 8): the
-    # largest 0.1 s shove at the torso survived is 239.1 N (bisection,
-    # docs/simulator.md); this keeps a margin below it.
-    # The interim posture-hold controller falls at 171 N.
+    # largest 0.1 s shove at the torso survived is 170.0 N on the exact
+    # contact solver (bisection, docs/simulator.md; 171-178 N fall, some
+    # stronger ones stand: the survived set is not an interval above it);
+    # this keeps a margin below it, with the 7 s the bisection runs (falls
+    # near the limit come 1-3 s after the shove).
     add_test(NAME sim_cli_push_recovery_whole_body
-             COMMAND wbc-sim --scenario push --push-force 180 --duration 4 --no-capture
+             COMMAND wbc-sim --scenario push --push-force 150 --duration 7 --no-capture
                      --out ${CMAKE_BINARY_DIR}/sim_cli_push_recovery)
     set_tests_properties(sim_cli_push_recovery_whole_body PROPERTIES LABELS "unit" TIMEOUT 300
                          PASS_REGULAR_EXPRESSION "stood: did not fall")
     # The same shove in single support (stand_single: on the left foot from
-    # 3.7 s): the largest survived is 204.6 N (bisection, docs/simulator.md);
+    # 3.7 s): the largest survived is 203.1 N (exact solver; bisection, docs/simulator.md);
     # this keeps a margin below it.
     add_test(NAME sim_cli_push_recovery_single_support
              COMMAND wbc-sim --scenario stand_single --push-force 170 --push-direction 1,0,0 --push-body torso
