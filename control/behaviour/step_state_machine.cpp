@@ -19,7 +19,6 @@ bool StepStateMachine::Start(const FootstepPlan& plan, const StepMachineConfig& 
   plan_ = plan;
   config_ = config;
   step_ = 0;
-  landing_hold_ = false;
   for (int f = 0; f < 2; ++f) {
     mode_[static_cast<std::size_t>(f)] = ContactMode::kFull;
     ramp_[static_cast<std::size_t>(f)].Reset(1.0);
@@ -57,18 +56,6 @@ void StepStateMachine::StartLandingRamp(std::size_t foot, double force_N) {
   ramp_[foot].RampTo(1.0, config_.contact_ramp_s);
 }
 
-void StepStateMachine::UpdateLandingHold(const StepMachineInput& in, double dt_s, std::uint32_t& events) {
-  if (!landing_hold_) return;
-  const double f = in.sole_force_z_N[landing_foot_];
-  if (!std::isfinite(f)) events |= kRejectedInput;
-  // Loaded without a break: a rebound starts the count again.
-  landing_loaded_s_ = std::isfinite(f) && f >= config_.landing_load_force_N ? landing_loaded_s_ + dt_s : 0.0;
-  if (landing_loaded_s_ >= config_.landing_load_time_s || time_ >= config_.landing_hold_max_s) {
-    landing_hold_ = false;
-    StartLandingRamp(landing_foot_, std::isfinite(f) ? f : 0.0);
-  }
-}
-
 void StepStateMachine::Tick(const StepMachineInput& in, StepMachineOutput& out) {
   std::uint32_t events = 0;
   double dt = in.dt_s;
@@ -89,8 +76,7 @@ void StepStateMachine::Tick(const StepMachineInput& in, StepMachineOutput& out) 
       const Foot trailing = plan_[step_].swing_foot;
       const std::size_t tr = static_cast<std::size_t>(Index(trailing));
       // Unload the trailing foot over the last contact_ramp_s of the transfer.
-      // (Not while the foot that landed is still held: one foot would carry nothing.)
-      if (time_ >= T - config_.contact_ramp_s && ramp_[tr].Target() > 0.0 && !landing_hold_) {
+      if (time_ >= T - config_.contact_ramp_s && ramp_[tr].Target() > 0.0) {
         ramp_[tr].RampTo(0.0, std::max(T - time_ + dt, config_.contact_ramp_s));
       }
       // Reactive toe-off at the soft knee/ankle limits of the trailing leg.
@@ -109,7 +95,6 @@ void StepStateMachine::Tick(const StepMachineInput& in, StepMachineOutput& out) 
           events |= kToeOffPivot;
         }
       }
-      UpdateLandingHold(in, dt, events);
       ramp_[0].Step(dt);
       ramp_[1].Step(dt);
       // Lift-off once the transfer is over and the foot carries nothing.
@@ -121,10 +106,9 @@ void StepStateMachine::Tick(const StepMachineInput& in, StepMachineOutput& out) 
         events |= kLiftOff;
       }
     } else {
-      UpdateLandingHold(in, dt, events);
       ramp_[0].Step(dt);
       ramp_[1].Step(dt);
-      if (time_ >= T && !landing_hold_) {
+      if (time_ >= T) {
         phase_ = StepPhase::kDone;
         events |= kFinished;
       }
@@ -149,14 +133,7 @@ void StepStateMachine::Tick(const StepMachineInput& in, StepMachineOutput& out) 
       mode_[sw] = ContactMode::kFull;
       ++step_;
       EnterDoubleSupport(events);
-      if (config_.landing_hold_max_s > 0.0) {
-        landing_hold_ = true;
-        landing_foot_ = sw;
-        landing_loaded_s_ = 0.0;
-        UpdateLandingHold(in, dt, events);  // the heel strike's own tick counts as loaded
-      } else {
-        StartLandingRamp(sw, force);
-      }
+      StartLandingRamp(sw, force);
     } else if (!missed_reported_ && time_ > s.swing_duration_s + config_.late_wait_s) {
       missed_reported_ = true;
       events |= kTouchdownMissed;
@@ -172,14 +149,10 @@ void StepStateMachine::Tick(const StepMachineInput& in, StepMachineOutput& out) 
   out.swing_foot = step_ < plan_.num_steps ? plan_[step_].swing_foot : Foot::kLeft;
   out.late = phase_ == StepPhase::kSingleSupport && time_ > plan_[step_].swing_duration_s;
   out.hold_toe_pitch = false;
-  out.landing_hold = landing_hold_;
-  out.landing_foot = landing_foot_ == 0 ? Foot::kLeft : Foot::kRight;
-  out.landing_hold_time_s = landing_hold_ ? time_ : 0.0;
   for (int f = 0; f < 2; ++f) {
     const std::size_t i = static_cast<std::size_t>(f);
-    const bool held = landing_hold_ && i == landing_foot_;
-    out.contacts[i].mode = held ? ContactMode::kSwing : mode_[i];
-    out.contacts[i].ramp = held ? 0.0 : ramp_[i].Value();
+    out.contacts[i].mode = mode_[i];
+    out.contacts[i].ramp = ramp_[i].Value();
     if (mode_[i] == ContactMode::kToePivot && finite_or(in.toe_pitch_rad[i], 0.0) >= config_.toe_pitch_critical_rad) {
       out.hold_toe_pitch = true;
     }

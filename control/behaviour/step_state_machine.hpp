@@ -85,18 +85,6 @@ struct StepMachineConfig {
   // (the commanded CoP then follows the touchdown). <= 0: starts at 0.
   double full_ramp_force_N = 0.0;
   double late_wait_s = 1.0;
-  // Landing hold (docs/unmodelled-terrain.md): after a
-  // heel strike the landed foot's contact ramp starts only once its sole has
-  // carried landing_load_force_N for landing_load_time_s (a heel strike is
-  // one tick over its threshold: on a step's edge the sole then rebounds and,
-  // a QP contact with no force and no position feedback, slides), at the
-  // latest landing_hold_max_s after the heel strike. Meanwhile the output
-  // gives the foot as swinging (no QP contact) with landing_hold set: the
-  // walk holds it where it touched and keeps pressing it down.
-  // landing_hold_max_s <= 0: off (the ramp starts at the heel strike).
-  double landing_hold_max_s = 0.0;
-  double landing_load_force_N = 150.0;
-  double landing_load_time_s = 0.02;
   bool enable_toe_off = true;
   // Soft limits of the trailing leg (toe-off triggers outside [min, max]).
   double knee_soft_min_rad = 0.1;   // a nearly straight knee
@@ -125,11 +113,6 @@ struct StepMachineOutput {
   std::uint32_t events = 0;
   bool late = false;            // SS past its nominal duration
   bool hold_toe_pitch = false;  // toe pitch at its critical limit
-  // In DS: the foot that just landed is held (StepMachineConfig::landing_hold_max_s);
-  // its contacts[] entry says kSwing, ramp 0, until its load ramp starts.
-  bool landing_hold = false;
-  Foot landing_foot = Foot::kLeft;
-  double landing_hold_time_s = 0.0;  // since the heel strike
 };
 
 class StepStateMachine {
@@ -153,7 +136,6 @@ class StepStateMachine {
   void EnterDoubleSupport(std::uint32_t& events);
   double TransferDuration() const;
   void StartLandingRamp(std::size_t foot, double force_N);
-  void UpdateLandingHold(const StepMachineInput& in, double dt_s, std::uint32_t& events);
 
   FootstepPlan plan_{};
   StepMachineConfig config_{};
@@ -162,9 +144,6 @@ class StepStateMachine {
   double time_ = 0.0;
   bool missed_reported_ = false;
   double toe_shift_time_ = -1.0;
-  bool landing_hold_ = false;
-  std::size_t landing_foot_ = 0;
-  double landing_loaded_s_ = 0.0;  // how long the held foot has carried landing_load_force_N
   std::array<ContactMode, 2> mode_{ContactMode::kFull, ContactMode::kFull};
   std::array<ContactRamp, 2> ramp_{};
   std::uint32_t rejected_ = 0;

@@ -18,10 +18,6 @@ const char* ToString(WalkingStatus status) {
 
 namespace {
 
-// The shortest double support a replan within it keeps (a replan that late
-// would put the CoP onto the stance foot at once).
-constexpr double kMinReplanSegment_s = 0.1;
-
 Eigen::Matrix3d YawRotation(double yaw) { return Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix(); }
 
 // A point on the sole's x axis (the CoP path), `along` ahead of its origin.
@@ -63,8 +59,6 @@ WalkingStatus WalkingController::Start(const FootstepPlan& plan, const WalkingMe
   swing_integrator_ = SwingFootIntegrator(config_.swing_integrator_gain_per_s, config_.swing_integrator_limit_m);
   replans_ = 0;
   footholds_adapted_ = 0;
-  landing_replans_ = 0;
-  landing_checked_ = true;
   planned_ = machine_.Plan();
   started_ = false;
   blend_offset_.setZero();
@@ -80,7 +74,7 @@ WalkingStatus WalkingController::Start(const FootstepPlan& plan, const WalkingMe
   return status_ = WalkingStatus::kOk;
 }
 
-WalkingStatus WalkingController::Replan(const WalkingMeasurement& measured, int k, double elapsed_s) {
+WalkingStatus WalkingController::Replan(const WalkingMeasurement& measured, int k) {
   const FootstepPlan& plan = machine_.Plan();
   const int n_steps = plan.num_steps;
   const double h = config_.com_height_m;
@@ -98,13 +92,7 @@ WalkingStatus WalkingController::Replan(const WalkingMeasurement& measured, int 
     // which is the foot about to swing now.
     prev = SolePoint(feet[static_cast<std::size_t>(Index(Other(plan[k - 1].swing_foot)))], shift);
   }
-  // The first segment (this double support) loses what of it has run already.
-  double first_cut_s = std::max(0.0, elapsed_s);
   auto push = [&](dcm::VrpSegment s) {
-    if (first_cut_s > 0.0) {
-      s.duration_s = std::max(s.duration_s - first_cut_s, kMinReplanSegment_s);
-      first_cut_s = 0.0;
-    }
     req.segments[static_cast<std::size_t>(req.num_segments++)] = s;
   };
   const int j_end = std::min(n_steps, k + config_.horizon_steps);
@@ -182,45 +170,6 @@ void WalkingController::AdaptFootholds(const WalkingMeasurement& measured, int s
   }
 }
 
-void WalkingController::LandingHoldReference(const WalkingMeasurement& measured, const StepMachineOutput& mo,
-                                             WalkingReferences& out) {
-  out.landing_hold = mo.landing_hold;
-  out.landing_foot = mo.landing_foot;
-  if (!mo.landing_hold) return;
-  const Eigen::Vector3d& p_WSole = measured.sole[static_cast<std::size_t>(Index(mo.landing_foot))].p_W;
-  if ((mo.events & kStepStart) != 0u) {
-    // Pressed on from where the sole is if the reference is above it (a
-    // reference above the ground would lift the landed sole off).
-    hold_start_.p_W.z() = std::min(hold_start_.p_W.z(), p_WSole.z());
-  }
-  // The last swing reference, held horizontally and pressed on down at the
-  // touchdown speed; the sole tilts freely (compliant like a touching swing).
-  SwingState s = hold_start_;
-  s.p_W.z() -= config_.touchdown_speed_mps * mo.landing_hold_time_s;
-  s.v_W = Eigen::Vector3d(0.0, 0.0, -config_.touchdown_speed_mps);
-  s.a_W.setZero();
-  s.w_W.setZero();
-  s.w_dot_W.setZero();
-  out.swing = s;
-  out.swing_touching = true;
-}
-
-void WalkingController::ReplanIfLandedFootMoved(const WalkingMeasurement& measured, const StepMachineOutput& mo) {
-  if (landing_checked_ || mo.phase != StepPhase::kDoubleSupport || config_.landing_replan_distance_m <= 0.0) return;
-  const std::size_t landed = static_cast<std::size_t>(Index(machine_.Plan()[mo.step - 1].swing_foot));
-  if (mo.contacts[landed].mode == ContactMode::kSwing || mo.contacts[landed].ramp < 1.0) return;  // not loaded yet
-  landing_checked_ = true;
-  const double moved_m = (measured.sole[landed].p_W.head<2>() - p_WLanded_xy_).norm();
-  if (moved_m <= config_.landing_replan_distance_m) return;
-  if (mo.phase_duration_s - mo.phase_time_s < kMinReplanSegment_s) return;  // too late in the transfer
-  const WalkingStatus s = Replan(measured, mo.step, mo.phase_time_s);
-  if (s != WalkingStatus::kOk) {
-    status_ = s;
-    return;
-  }
-  ++landing_replans_;
-}
-
 bool WalkingController::Tick(const WalkingMeasurement& measured, double dt_s, WalkingReferences& out) {
   if (!started_ || !MeasurementFinite(measured) || !std::isfinite(dt_s) || dt_s < 0.0) {
     status_ = started_ ? WalkingStatus::kBadMeasurement : WalkingStatus::kNotStarted;
@@ -251,13 +200,6 @@ bool WalkingController::Tick(const WalkingMeasurement& measured, double dt_s, Wa
       // Keep the previous plan running: it is still a valid reference.
       status_ = s;
     }
-    // The foot that landed (none at the first onset): where it touched.
-    landing_checked_ = mo.step == 0;
-    if (mo.step > 0) {
-      p_WLanded_xy_ = measured.sole[static_cast<std::size_t>(Index(machine_.Plan()[mo.step - 1].swing_foot))].p_W.head<2>();
-    }
-  } else {
-    ReplanIfLandedFootMoved(measured, mo);
   }
   const FootstepPlan& plan = machine_.Plan();
   if ((mo.events & kLiftOff) != 0u) {
@@ -310,7 +252,6 @@ bool WalkingController::Tick(const WalkingMeasurement& measured, double dt_s, Wa
   out.hold_toe_pitch = mo.hold_toe_pitch;
   out.swing_active = mo.phase == StepPhase::kSingleSupport;
   out.swing_touching = false;
-  out.landing_hold = false;
   if (out.swing_active) {
     SwingState s = swing_.Evaluate(mo.phase_time_s);
     if (config_.swing_integrator) {
@@ -330,10 +271,8 @@ bool WalkingController::Tick(const WalkingMeasurement& measured, double dt_s, Wa
     }
     swing_touched_ = swing_touched_ || touching;
     out.swing_touching = swing_touched_;
-    hold_start_ = out.swing;
   } else {
     out.pelvis = pelvis_.Evaluate(1e9);  // held at the end of the last turn
-    LandingHoldReference(measured, mo, out);
   }
   // A failed replan leaves the previous plan running (still a valid
   // reference); LastStatus() keeps the failure for diagnostics.

@@ -75,13 +75,6 @@ struct WalkingConfig {
   double touchdown_force_N = 30.0;
   double touchdown_tilt_stiffness_scale = 0.0;
   double touchdown_tilt_rad = 0.0;
-  // A landed foot that moved: once the contact ramp of the foot that landed
-  // is full, if its measured sole is more than this (horizontally) from where
-  // it was at the heel strike (an unloaded foot that slid on a step's edge),
-  // the DCM plan is rebuilt from the feet where they are, over the rest of the
-  // double support (once per double support; the plan built at the heel strike
-  // puts the CoP path on the foot where it touched). 0: off.
-  double landing_replan_distance_m = 0.0;
   // The whole-body pipeline's state estimator uses a foot as a fixed point
   // only while its sole carries this (LoadedContacts, estimator_contacts.hpp):
   // an unloaded landed foot slides. 0 N: every foot not swinging.
@@ -121,11 +114,6 @@ struct WalkingReferences {
   bool swing_active = false;
   SwingState swing{};                   // the swing foot (with Feng's integrator), in SS
   bool swing_touching = false;          // the swing sole touched something (touchdown_force_N)
-  // In DS: the foot that landed is still held (StepMachineConfig::
-  // landing_hold_max_s; no QP contact yet): its swing task tracks `swing`,
-  // the last swing reference pressed on down, compliant like a touching swing.
-  bool landing_hold = false;
-  Foot landing_foot = Foot::kLeft;
   OrientationState pelvis{};
   std::array<FootContact, 2> contacts{};
   bool hold_toe_pitch = false;
@@ -149,18 +137,13 @@ class WalkingController {
   std::uint32_t FootholdsAdapted() const { return footholds_adapted_; }
   /// The footstep plan as it is now (footholds adapted to the terrain).
   const FootstepPlan& Plan() const { return machine_.Plan(); }
-  /// DCM replans for a landed foot that moved (WalkingConfig::landing_replan_distance_m), since Start().
-  std::uint32_t LandingReplans() const { return landing_replans_; }
   /// The horizontal shift of the first CoP point that met the initial condition at the last replan.
   Eigen::Vector2d InitialCopShift() const { return initial_cop_shift_; }
 
  private:
-  // elapsed_s: how much of step's double support has already run (a replan within it).
-  WalkingStatus Replan(const WalkingMeasurement& measured, int step, double elapsed_s = 0.0);
-  void ReplanIfLandedFootMoved(const WalkingMeasurement& measured, const StepMachineOutput& mo);
+  WalkingStatus Replan(const WalkingMeasurement& measured, int step);
   bool MeasurementFinite(const WalkingMeasurement& m) const;
   void AdaptFootholds(const WalkingMeasurement& measured, int step);
-  void LandingHoldReference(const WalkingMeasurement& measured, const StepMachineOutput& mo, WalkingReferences& out);
 
   WalkingConfig config_{};
   StepStateMachine machine_{};
@@ -172,7 +155,6 @@ class WalkingController {
   MinJerkOrientation pelvis_{};
   bool started_ = false;
   bool swing_touched_ = false;  // touchdown compliance latched in this swing
-  SwingState hold_start_{};      // the swing reference when the landing hold began
   double plan_time_s_ = 0.0;
   double last_dt_s_ = 0.0;
   Eigen::Vector3d blend_offset_ = Eigen::Vector3d::Zero();
@@ -181,9 +163,6 @@ class WalkingController {
   WalkingStatus status_ = WalkingStatus::kNotStarted;
   std::uint32_t replans_ = 0;
   std::uint32_t footholds_adapted_ = 0;
-  std::uint32_t landing_replans_ = 0;
-  Eigen::Vector2d p_WLanded_xy_ = Eigen::Vector2d::Zero();  // the landed sole at the heel strike
-  bool landing_checked_ = true;  // this double support's landed foot was looked at (or there is none)
   FootstepPlan planned_{};  // the plan as given (flat-ground footholds)
   Eigen::Vector2d initial_cop_shift_ = Eigen::Vector2d::Zero();
 };

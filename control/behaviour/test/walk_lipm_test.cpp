@@ -40,8 +40,7 @@ struct WalkResult {
   double final_com_height_m = 0.0;
   double final_dcm_error_m = 0.0;
   double worst_time_s = 0.0, worst_margin_time_s = 0.0, max_initial_shift_m = 0.0;
-  std::uint32_t replans = 0, landing_replans = 0;
-  int held_ticks = 0;  // ticks with a landed foot held (landing_hold)
+  std::uint32_t replans = 0;
 };
 
 StanceFeet Standing(double width = 0.2) {
@@ -57,9 +56,6 @@ struct Disturbance {
   Eigen::Vector3d push_N = Eigen::Vector3d::Zero();   // a push of 0.1 s ...
   double push_time_s = -1.0;                          // ... starting then
   bool terrain_footholds = false;  // WalkingConfig::terrain.enabled
-  double slide_landed_m = 0.0;     // the 2nd foot to land slides this far forward 0.05 s after its heel strike
-  double landing_replan_m = 0.0;   // WalkingConfig::landing_replan_distance_m
-  double landing_hold_s = 0.0;     // StepMachineConfig::landing_hold_max_s
 };
 
 WalkResult Walk(const FootstepPlan& plan, const StanceFeet& start, const char* name, bool count_allocations = false,
@@ -67,8 +63,6 @@ WalkResult Walk(const FootstepPlan& plan, const StanceFeet& start, const char* n
   WalkingConfig config;
   config.com_height_m = 0.85;
   config.terrain.enabled = disturbance.terrain_footholds;
-  config.landing_replan_distance_m = disturbance.landing_replan_m;
-  config.machine.landing_hold_max_s = disturbance.landing_hold_s;
   auto controller = std::make_unique<WalkingController>();
   test_plant::LipmPlant plant;
   plant.sole = start.sole;
@@ -99,7 +93,6 @@ WalkResult Walk(const FootstepPlan& plan, const StanceFeet& start, const char* n
   std::unique_ptr<wbc::testing::AllocationCounter> counter;
   if (count_allocations) counter = std::make_unique<wbc::testing::AllocationCounter>();
   const int max_ticks = static_cast<int>((r.nominal_time_s + 5.0) / kDt);
-  double slide_at_s = -1.0;
   for (int k = 0; k < max_ticks; ++k) {
     measure();
     if (disturbance.straight_trailing_knee && ref.phase == StepPhase::kDoubleSupport && ref.step >= 1 &&
@@ -109,15 +102,6 @@ WalkResult Walk(const FootstepPlan& plan, const StanceFeet& start, const char* n
     if (!controller->Tick(m, kDt, ref)) {
       ADD_FAILURE() << name << ": tick " << k << " invalid";
       break;
-    }
-    if (ref.landing_hold) ++r.held_ticks;
-    if (disturbance.slide_landed_m != 0.0 && ref.phase == StepPhase::kDoubleSupport && ref.step == 2 &&
-        slide_at_s < 0.0) {
-      slide_at_s = (k + 1) * kDt + 0.05;
-    }
-    if (slide_at_s > 0.0 && (k + 1) * kDt >= slide_at_s) {
-      plant.sole[static_cast<std::size_t>(Index(plan[1].swing_foot))].p_W.x() += disturbance.slide_landed_m;
-      slide_at_s = 1e9;  // once
     }
     const double t = (k + 1) * kDt;
     Eigen::Vector3d f_ext = disturbance.bias_N;
@@ -159,7 +143,6 @@ WalkResult Walk(const FootstepPlan& plan, const StanceFeet& start, const char* n
   }
   if (counter) r.allocations = counter->Count();
   r.replans = controller->Replans();
-  r.landing_replans = controller->LandingReplans();
   r.final_dcm_error_m = (plant.Dcm(ref.dcm.omega) - ref.dcm.xi).head<2>().norm();
   r.dcm_error_rms_m = std::sqrt(sum_sq / std::max(samples, 1));
   // The CoM comes to rest between the final feet (after the hold segment it
@@ -341,53 +324,6 @@ TEST(BehaviourWalkLipm, TerrainFootholdsPutTheStepsAfterTheFirstOnTheSlab) {
   EXPECT_GT(r.finish_time_s, blind.finish_time_s + 0.3);
   EXPECT_LT(r.dcm_error_max_m, 0.02);
   EXPECT_NEAR(r.final_com_height_m, 0.85, 0.01);
-}
-
-TEST(BehaviourWalkLipm, ALandedFootThatSlidGetsTheDcmPlanRebuiltOnIt) {
-  // The 2nd foot to land slides 4 cm forward 0.05 s after its heel strike
-  // (an unloaded sole on a step's edge): once its contact ramp is full the
-  // DCM plan is rebuilt from where it is (landing_replan_distance_m), once;
-  // a walk whose feet stay put, or the rule off, replans only at the onsets.
-  GaitTiming timing = ThorTiming();
-  FootstepPlan plan;
-  ASSERT_TRUE(WalkStraight(Standing(), 4, 0.175, timing, plan));
-  Disturbance slid;
-  slid.slide_landed_m = 0.04;
-  slid.landing_replan_m = 0.01;
-  const WalkResult r = Walk(plan, Standing(), "landed foot slid, replan", true, 1e9, 0.0, slid);
-  EXPECT_EQ(r.allocations, 0u);  // the replan within the transfer allocates nothing either
-  EXPECT_TRUE(r.finished);
-  EXPECT_EQ(r.heel_strikes, 4);
-  EXPECT_EQ(r.landing_replans, 1u);
-  EXPECT_EQ(r.replans, 6u);  // Start, 4 heel strikes (the final double support included), the landing
-  EXPECT_LT(r.dcm_error_max_m, 0.02);
-  Disturbance flat;
-  flat.landing_replan_m = 0.01;
-  const WalkResult f = Walk(plan, Standing(), "feet stay put, replan on", false, 1e9, 0.0, flat);
-  EXPECT_EQ(f.landing_replans, 0u);
-  EXPECT_EQ(f.replans, 5u);
-  Disturbance off;
-  off.slide_landed_m = 0.04;
-  const WalkResult o = Walk(plan, Standing(), "landed foot slid, rule off", false, 1e9, 0.0, off);
-  EXPECT_EQ(o.landing_replans, 0u);
-  EXPECT_EQ(o.replans, 5u);
-}
-
-TEST(BehaviourWalkLipm, LandingHoldOnFlatGroundEndsOnceTheSoleIsLoaded) {
-  // With the landing hold on, each landed foot is held (no contact) until
-  // its sole carried 150 N for 20 ms: on the point-mass plant the held foot
-  // reads the touchdown load (0.3 m g), so each hold lasts ~20 ms and the
-  // walk is the same walk.
-  GaitTiming timing = ThorTiming();
-  FootstepPlan plan;
-  ASSERT_TRUE(WalkStraight(Standing(), 4, 0.175, timing, plan));
-  Disturbance hold;
-  hold.landing_hold_s = 0.2;
-  const WalkResult r = Walk(plan, Standing(), "landing hold, flat", true, 1e9, 0.0, hold);
-  EXPECT_EQ(r.allocations, 0u);
-  ExpectWalked(r, 4, 0.01);
-  EXPECT_GE(r.held_ticks, 4 * 9);   // 4 landings, each at least 20 ms at 2 ms a tick ...
-  EXPECT_LE(r.held_ticks, 4 * 12);  // ... and not much more
 }
 
 TEST(BehaviourWalkLipm, UnplannedDipGivesLateHeelStrikes) {

@@ -202,10 +202,7 @@ void WholeBodyRobotController<Model>::SetWalkReferences(const RobotInput& input)
   const bool single_support = r.phase == behaviour::StepPhase::kSingleSupport;
   for (int s = 0; s < 2; ++s) {
     if (task_swing_[s] < 0) continue;
-    // A foot that landed but is not loaded yet is held by its swing task
-    // (StepMachineConfig::landing_hold_max_s), not by a QP contact.
-    const bool swinging = (single_support && r.swing_active && behaviour::Index(r.swing_foot) == s) ||
-                          (r.landing_hold && behaviour::Index(r.landing_foot) == s);
+    const bool swinging = single_support && r.swing_active && behaviour::Index(r.swing_foot) == s;
     wbc_->SetTaskEnabled(task_swing_[s], swinging);
     if (swinging) {
       typename Wbc::Vector6 v = Wbc::Vector6::Zero(), a = Wbc::Vector6::Zero();
