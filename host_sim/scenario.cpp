@@ -258,6 +258,26 @@ Scenario LoadScenario(const std::string& path) {
       Read(w, "partial_footholds", sc.partial_footholds);
       if (w["touchdown_tilt_deg"]) sc.touchdown_tilt_rad = w["touchdown_tilt_deg"].as<double>() * M_PI / 180.0;
       Read(w, "estimator_edge_margin", sc.estimator_edge_margin_m);
+      Read(w, "heel_strike_force", sc.heel_strike_force_N);
+      Read(w, "full_ramp_force", sc.full_ramp_force_N);
+      Read(w, "contact_ramp", sc.contact_ramp_s);
+      Read(w, "touchdown_speed", sc.touchdown_speed_mps);
+      Read(w, "replan_vrp_bridge", sc.replan_vrp_bridge_s);
+      if (w["replan_vrp_bridge"] && !(sc.replan_vrp_bridge_s >= 0.0)) {
+        throw std::runtime_error(Where(path, w) + "walk.replan_vrp_bridge: a duration >= 0 s (0: off)");
+      }
+      if (w["heel_strike_force"] && !(sc.heel_strike_force_N > 0.0)) {
+        throw std::runtime_error(Where(path, w) + "walk.heel_strike_force: a force above 0 N");
+      }
+      if (w["full_ramp_force"] && !(sc.full_ramp_force_N >= 0.0)) {
+        throw std::runtime_error(Where(path, w) + "walk.full_ramp_force: a force >= 0 N (0: off)");
+      }
+      if (w["contact_ramp"] && !(sc.contact_ramp_s > 0.0)) {
+        throw std::runtime_error(Where(path, w) + "walk.contact_ramp: a duration above 0 s");
+      }
+      if (w["touchdown_speed"] && !(sc.touchdown_speed_mps > 0.0)) {
+        throw std::runtime_error(Where(path, w) + "walk.touchdown_speed: a speed above 0 m/s");
+      }
       if (!(sc.touchdown_force_N >= 0.0)) throw std::runtime_error(Where(path, w) + "walk.touchdown_force: a force >= 0 N");
       if (!(sc.late_heel_strike_force_N > 0.0)) {
         throw std::runtime_error(Where(path, w) + "walk.late_heel_strike_force: a force above 0 N");

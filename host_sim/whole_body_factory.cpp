@@ -59,6 +59,12 @@ void UseWholeBodyController(SimulationOptions& options, const std::string& contr
       setup.walking.touchdown_force_N = context.scenario->touchdown_force_N;
       if (context.scenario->touchdown_tilt_rad >= 0.0) setup.walking.touchdown_tilt_rad = context.scenario->touchdown_tilt_rad;
       setup.walking.partial_foothold.enabled = context.scenario->partial_footholds;
+      const Scenario& sc = *context.scenario;
+      if (sc.heel_strike_force_N > 0.0) setup.walking.machine.heel_strike_force_N = sc.heel_strike_force_N;
+      if (sc.full_ramp_force_N >= 0.0) setup.walking.machine.full_ramp_force_N = sc.full_ramp_force_N;
+      if (sc.contact_ramp_s > 0.0) setup.walking.machine.contact_ramp_s = sc.contact_ramp_s;
+      if (sc.touchdown_speed_mps > 0.0) setup.walking.touchdown_speed_mps = sc.touchdown_speed_mps;
+      if (sc.replan_vrp_bridge_s >= 0.0) setup.walking.replan_vrp_bridge_s = sc.replan_vrp_bridge_s;
       if (context.scenario->estimator_edge_margin_m >= 0.0) {
         setup.walking.estimator_edge_margin_m = context.scenario->estimator_edge_margin_m;
       }

@@ -111,6 +111,36 @@ WalkingStatus WalkingController::Replan(const WalkingMeasurement& measured, int 
   push(Segment(T_final, prev, mid.p_W, mid.p_W.z() + h));
   push(Segment(std::max(config_.final_hold_s, 0.1), mid.p_W, mid.p_W, mid.p_W.z() + h));
   req.p_WComStart = replans_ == 0 ? measured.p_WCom : last_.p_WCom;
+  // The CoP point the initial-condition shift moves: the first segment's
+  // start, or with a VRP bridge the end of the bridge (the bridge itself
+  // starts at the running VRP, so the commanded CoP does not jump).
+  bool bridged = replans_ > 0 && config_.replan_vrp_bridge_s > 0.0 && req.num_segments < dcm::kMaxDcmSegments;
+  if (bridged) {
+    for (int i = req.num_segments; i > 0; --i) req.segments[static_cast<std::size_t>(i)] = req.segments[static_cast<std::size_t>(i - 1)];
+    ++req.num_segments;
+    dcm::VrpSegment& next = req.segments[1];
+    const double tb = std::min(config_.replan_vrp_bridge_s, 0.5 * next.duration_s);
+    Eigen::Vector3d start = next.p_WCopStart;
+    start.head<2>() = last_dcm_.p_WVrp.head<2>();  // the VRP's horizontal part is the CoP's
+    // The height goes on along the first segment's way (a share of it).
+    const double z0 = req.p_WComStart.z();
+    req.segments[0] = Segment(tb, start, next.p_WCopStart, z0 + (next.com_z_end_W - z0) * tb / next.duration_s);
+    next.duration_s -= tb;
+  }
+  auto unbridge = [&]() {
+    req.segments[1].duration_s += req.segments[0].duration_s;
+    for (int i = 0; i + 1 < req.num_segments; ++i) req.segments[static_cast<std::size_t>(i)] = req.segments[static_cast<std::size_t>(i + 1)];
+    --req.num_segments;
+    bridged = false;
+  };
+  auto move_cop_point = [&](const Eigen::Vector2d& d) {
+    if (bridged) {
+      req.segments[0].p_WCopEnd.head<2>() += d;
+      req.segments[1].p_WCopStart.head<2>() += d;
+    } else {
+      req.segments[0].p_WCopStart.head<2>() += d;
+    }
+  };
 
   dcm::DcmPlanStatus status = planner_.Plan(req);
   if (status != dcm::DcmPlanStatus::kOk) return WalkingStatus::kPlannerFailed;
@@ -133,12 +163,33 @@ WalkingStatus WalkingController::Replan(const WalkingMeasurement& measured, int 
     xi_target = measured.p_WCom + measured.v_WCom / first.omega;
   }
   initial_cop_shift_.setZero();
-  const double alpha = planner_.StartCopSensitivity();
+  double alpha = planner_.StartCopSensitivity();
+  if (bridged && config_.max_initial_cop_shift_m > 0.0) {
+    // d xi_h(0) / d (bridge end), from one more plan: the DCM is linear in
+    // the horizontal CoP points, with the same factor for x and y.
+    constexpr double kProbe_m = 0.01;
+    move_cop_point(Eigen::Vector2d(kProbe_m, 0.0));
+    if (planner_.Plan(req) != dcm::DcmPlanStatus::kOk) return WalkingStatus::kPlannerFailed;
+    dcm::DcmReference probed;
+    planner_.Evaluate(0.0, probed);
+    alpha = (probed.xi.x() - first.xi.x()) / kProbe_m;
+    move_cop_point(Eigen::Vector2d(-kProbe_m, 0.0));
+    // A bridge that cannot meet the DCM within max_initial_cop_shift_m (a
+    // late heel strike: the old plan ran on into the next transfer) would
+    // leave the rest to the blend, whose own VRP step is 1 + 1/(omega T)
+    // times that rest: then the plan starts without the bridge.
+    if (!(alpha > 1e-6) || ((xi_target - first.xi).head<2>() / alpha).norm() > config_.max_initial_cop_shift_m) {
+      unbridge();
+      if (planner_.Plan(req) != dcm::DcmPlanStatus::kOk) return WalkingStatus::kPlannerFailed;
+      planner_.Evaluate(0.0, first);
+      alpha = planner_.StartCopSensitivity();
+    }
+  }
   if (config_.max_initial_cop_shift_m > 0.0 && alpha > 1e-6) {
     Eigen::Vector2d cop_shift = (xi_target - first.xi).head<2>() / alpha;
     const double norm = cop_shift.norm();
     if (norm > config_.max_initial_cop_shift_m) cop_shift *= config_.max_initial_cop_shift_m / norm;
-    req.segments[0].p_WCopStart.head<2>() += cop_shift;
+    move_cop_point(cop_shift);
     initial_cop_shift_ = cop_shift;
     status = planner_.Plan(req);  // the same validity as the first plan: only the CoP moved horizontally
     if (status != dcm::DcmPlanStatus::kOk) return WalkingStatus::kPlannerFailed;

@@ -50,6 +50,13 @@ struct WalkingConfig {
   double cop_heel_to_toe_m = 0.0;   // single support CoP moves from -this to +this along the sole's x
   double replan_blend_s = 0.2;      // 0: no blend
   double max_initial_cop_shift_m = 0.1;  // initial-condition shift of the first CoP point; 0: off
+  // A replan (heel strike) starts its CoP at the running reference's VRP
+  // and reaches the new plan's first CoP point (shifted for the initial
+  // DCM) over this long a bridge segment, instead of jumping to it: the
+  // jump was the commanded CoP's own 15-60 mm step at every heel strike
+  // (docs/balance-walking.md, "CoP tracking through touchdowns (session 7)").
+  // 0: off (the plan starts at its first CoP point).
+  double replan_vrp_bridge_s = 0.0;
   double min_first_transfer_s = 1.0;     // the first double support from standing lasts at least this
   bool hold_plan_while_late = false;     // the DCM plan's clock stops while a swing is past its nominal end
   double touchdown_speed_mps = 0.05;

@@ -237,6 +237,30 @@ TEST(SimRun, AScenarioCanChooseTheSolver) {
   }
 }
 
+TEST(SimRun, AScenarioSetsTheTouchdownParameters) {
+  // walk: heel_strike_force, full_ramp_force, contact_ramp, touchdown_speed,
+  // replan_vrp_bridge (docs/balance-walking.md, "CoP tracking through
+  // touchdowns (session 7)"); absent: < 0, the controller's defaults.
+  const std::string file = ::testing::TempDir() + "/touchdown_scenario.yaml";
+  std::ofstream(file) << "name: touchdown_scenario\nwalk: {type: straight, steps: 2, step_length: 0.1, step_duration: 1.0,"
+                         " heel_strike_force: 40, full_ramp_force: 1500, contact_ramp: 0.06, touchdown_speed: 0.03,"
+                         " replan_vrp_bridge: 0.1}\n";
+  const Scenario s = LoadScenario(file);
+  EXPECT_DOUBLE_EQ(s.heel_strike_force_N, 40.0);
+  EXPECT_DOUBLE_EQ(s.full_ramp_force_N, 1500.0);
+  EXPECT_DOUBLE_EQ(s.contact_ramp_s, 0.06);
+  EXPECT_DOUBLE_EQ(s.touchdown_speed_mps, 0.03);
+  EXPECT_DOUBLE_EQ(s.replan_vrp_bridge_s, 0.1);
+  const Scenario d = LoadScenario(kSource + "/host_sim/scenarios/walk.yaml");
+  EXPECT_LT(d.heel_strike_force_N, 0.0);
+  EXPECT_LT(d.replan_vrp_bridge_s, 0.0);
+  for (const char* bad : {"heel_strike_force: 0", "full_ramp_force: -1", "contact_ramp: 0", "touchdown_speed: -0.1",
+                          "replan_vrp_bridge: -0.1"}) {
+    std::ofstream(file) << "name: touchdown_scenario\nwalk: {type: straight, steps: 2, " << bad << "}\n";
+    EXPECT_THROW((void)LoadScenario(file), std::runtime_error) << bad;
+  }
+}
+
 TEST(SimRun, AHardShoveIsAFallAndIsReportedAsOne) {
   // The fall detector must be able to say yes: 400 N for 0.3 s (120 N s,
   // about 2 m/s of CoM velocity) is far beyond what stiff joints absorb.

@@ -41,6 +41,7 @@ struct WalkResult {
   double final_dcm_error_m = 0.0;
   double worst_time_s = 0.0, worst_margin_time_s = 0.0, max_initial_shift_m = 0.0;
   std::uint32_t replans = 0;
+  double max_vrp_jump_at_step_start_m = 0.0;  // horizontal VRP reference change in a step-onset tick
 };
 
 StanceFeet Standing(double width = 0.2) {
@@ -56,6 +57,7 @@ struct Disturbance {
   Eigen::Vector3d push_N = Eigen::Vector3d::Zero();   // a push of 0.1 s ...
   double push_time_s = -1.0;                          // ... starting then
   bool terrain_footholds = false;  // WalkingConfig::terrain.enabled
+  double vrp_bridge_s = 0.0;       // WalkingConfig::replan_vrp_bridge_s
 };
 
 WalkResult Walk(const FootstepPlan& plan, const StanceFeet& start, const char* name, bool count_allocations = false,
@@ -63,6 +65,7 @@ WalkResult Walk(const FootstepPlan& plan, const StanceFeet& start, const char* n
   WalkingConfig config;
   config.com_height_m = 0.85;
   config.terrain.enabled = disturbance.terrain_footholds;
+  config.replan_vrp_bridge_s = disturbance.vrp_bridge_s;
   auto controller = std::make_unique<WalkingController>();
   test_plant::LipmPlant plant;
   plant.sole = start.sole;
@@ -93,6 +96,7 @@ WalkResult Walk(const FootstepPlan& plan, const StanceFeet& start, const char* n
   std::unique_ptr<wbc::testing::AllocationCounter> counter;
   if (count_allocations) counter = std::make_unique<wbc::testing::AllocationCounter>();
   const int max_ticks = static_cast<int>((r.nominal_time_s + 5.0) / kDt);
+  Eigen::Vector2d last_vrp = Eigen::Vector2d::Constant(std::nan(""));
   for (int k = 0; k < max_ticks; ++k) {
     measure();
     if (disturbance.straight_trailing_knee && ref.phase == StepPhase::kDoubleSupport && ref.step >= 1 &&
@@ -103,6 +107,10 @@ WalkResult Walk(const FootstepPlan& plan, const StanceFeet& start, const char* n
       ADD_FAILURE() << name << ": tick " << k << " invalid";
       break;
     }
+    if ((ref.events & kStepStart) != 0u && k > 0) {
+      r.max_vrp_jump_at_step_start_m = std::max(r.max_vrp_jump_at_step_start_m, (ref.dcm.p_WVrp.head<2>() - last_vrp).norm());
+    }
+    last_vrp = ref.dcm.p_WVrp.head<2>();
     const double t = (k + 1) * kDt;
     Eigen::Vector3d f_ext = disturbance.bias_N;
     if (t >= disturbance.push_time_s && t < disturbance.push_time_s + 0.1) f_ext += disturbance.push_N;
@@ -298,6 +306,32 @@ TEST(BehaviourWalkLipm, UnplannedDebrisGivesEarlyHeelStrikes) {
   EXPECT_LT(r.dcm_error_max_m, 0.02);
   EXPECT_LT(r.final_dcm_error_m, 0.01);
   EXPECT_NEAR(r.final_com_height_m, 0.85, 0.01);  // the CoM height follows the measured feet
+}
+
+TEST(BehaviourWalkLipm, AVrpBridgeKeepsTheReferenceVrpContinuousAtEarlyHeelStrikes) {
+  // The slab's early heel strikes cut the swings short: the new plan's first
+  // CoP point is not where the old plan's VRP was, and without the bridge
+  // the reference VRP (hence the commanded CoP) jumps in that tick.
+  GaitTiming timing;
+  timing.transfer_duration_s = 0.4;
+  timing.swing_duration_s = 1.2;
+  timing.swing_apex_m = 0.05;
+  FootstepPlan plan;
+  ASSERT_TRUE(WalkStraight(Standing(), 6, 0.25, timing, plan));
+  Disturbance bridged;
+  bridged.vrp_bridge_s = 0.1;
+  const WalkResult off = Walk(plan, Standing(), "slab, no VRP bridge", false, 0.4, 0.01);
+  const WalkResult on = Walk(plan, Standing(), "slab, VRP bridge 0.1 s", true, 0.4, 0.01, bridged);
+  std::printf("    largest VRP step at a step onset: %.1f mm without the bridge, %.1f mm with it\n",
+              1e3 * off.max_vrp_jump_at_step_start_m, 1e3 * on.max_vrp_jump_at_step_start_m);
+  EXPECT_GT(off.max_vrp_jump_at_step_start_m, 0.01);
+  EXPECT_LT(on.max_vrp_jump_at_step_start_m, 0.003);  // one tick of the bridge's own motion
+  EXPECT_TRUE(on.finished);
+  EXPECT_EQ(on.heel_strikes, 6);
+  EXPECT_EQ(on.early_strikes, 5);
+  EXPECT_LT(on.dcm_error_max_m, 0.02);
+  EXPECT_LT(on.final_dcm_error_m, 0.01);
+  EXPECT_EQ(on.allocations, 0u);  // the bridge's extra plans allocate nothing either
 }
 
 TEST(BehaviourWalkLipm, TerrainFootholdsPutTheStepsAfterTheFirstOnTheSlab) {
