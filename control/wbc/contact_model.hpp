@@ -56,6 +56,15 @@ inline SoleRectangle SoleRectangleOf(const ContactConfig& c) {
   return r;
 }
 
+/// The CoP box a surface contact may use: the corners' rectangle inset by
+/// cop_margin on every side (never past its centre line).
+inline SoleRectangle CopRectangleOf(const ContactConfig& c) {
+  SoleRectangle r = SoleRectangleOf(c);
+  const double mx = std::min(c.cop_margin, 0.5 * (r.x_max - r.x_min));
+  const double my = std::min(c.cop_margin, 0.5 * (r.y_max - r.y_min));
+  return {r.x_min + mx, r.x_max - mx, r.y_min + my, r.y_max - my};
+}
+
 /// Generator k (0..3) of a corner's friction pyramid, unit length, sole axes:
 /// (±μ, 0, 1) and (0, ±μ, 1) normalised (Hopkins (11)). Its normal share is
 /// 1 / sqrt(1 + μ²), which the total-normal-force row uses.
@@ -113,7 +122,7 @@ inline void LocalWrenchMap(const ContactConfig& c, LocalWrenchMatrix& L) {
 ///   kPoints:  per corner |fx_i|, |fy_i| <= μ fz_i, fz_i >= 0 (bounds), Σ fz_i
 ///             in [fz_min, fz_max];
 ///   kPyramid: ρ >= 0 (bounds; Hopkins (16)), Σ normal in [fz_min, fz_max].
-/// cop_box (kSurface only): a CoP box other than the corners' rectangle.
+/// cop_box (kSurface only): a CoP box other than CopRectangleOf(c).
 /// An inactive contact (LQP (5), taken off) has no variables at all.
 template <class MatC, class VecL, class VecU, class VecX>
 int WriteContactConstraints(const ContactConfig& c, double fz_min, double fz_max, Eigen::Index col,
@@ -129,7 +138,7 @@ int WriteContactConstraints(const ContactConfig& c, double fz_min, double fz_max
   };
   switch (c.model) {
     case ContactModel::kSurface: {
-      const SoleRectangle s = cop_box != nullptr ? *cop_box : SoleRectangleOf(c);  // a partial foothold's box
+      const SoleRectangle s = cop_box != nullptr ? *cop_box : CopRectangleOf(c);  // a partial foothold's box
       const Eigen::Index fx = col, fy = col + 1, fz = col + 2, mx = col + 3, my = col + 4;
       for (Eigen::Index k = 0; k < 6; ++k) {
         x_lower(col + k) = -kInf;

@@ -99,6 +99,11 @@ struct ContactConfig {
   int num_corners = 4;            ///< corners in the sole frame (z = 0 plane for a sole)
   std::array<std::array<double, 3>, kMaxCorners> corners{};
   double friction = 0.6;          ///< μ
+  /// m, kSurface only: the CoP box lies this far inside the corners'
+  /// rectangle on every side (CopRectangleOf). A CoP commanded on the very
+  /// edge leaves no room for the sole's own tracking error, and a sole whose
+  /// CoP reaches its edge rolls about it; 0 = the rectangle itself.
+  double cop_margin = 0.0;
   double min_normal_force = 0.0;  ///< N; unilateral (LQP (5): a contact that takes off carries none)
   double max_normal_force = 2000.0;
   /// Contact creation and release ramp the maximum normal force (and the

@@ -1,12 +1,14 @@
 // Host-only YAML front end of ControllerConfig (schema in the header).
 #include "control/wbc/controller_config_yaml.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <yaml-cpp/yaml.h>
 
 #include <cstdio>
 
 #include "control/config/text_file.hpp"
+#include "control/wbc/contact_model.hpp"
 
 namespace wbc::whole_body {
 namespace {
@@ -104,7 +106,7 @@ class Reader {
   }
 
   void Contact(const YAML::Node& n, const std::string& key, ContactConfig& c) const {
-    CheckKeys(n, key, {"name", "frame", "model", "corners", "friction", "normal_force", "ramp_time",
+    CheckKeys(n, key, {"name", "frame", "model", "corners", "friction", "cop_margin", "normal_force", "ramp_time",
                        "hard_no_acceleration", "no_acceleration_weight", "active"});
     if (!n["name"]) Fail(key + ".name", "missing");
     Name(n["name"], key + ".name", c.name);
@@ -136,6 +138,7 @@ class Reader {
       c.num_corners = k;
     }
     if (n["friction"]) c.friction = Number(n["friction"], key + ".friction");
+    if (n["cop_margin"]) c.cop_margin = Number(n["cop_margin"], key + ".cop_margin");
     if (n["normal_force"]) {
       const YAML::Node f = n["normal_force"];
       if (!f.IsSequence() || f.size() != 2) Fail(key + ".normal_force", "expected [min, max]");
@@ -151,6 +154,11 @@ class Reader {
       Fail(key + ".normal_force", "need 0 <= min <= max");
     }
     if (!(c.ramp_time >= 0.0)) Fail(key + ".ramp_time", "must be >= 0");
+    const SoleRectangle r = SoleRectangleOf(c);
+    if (!(c.cop_margin >= 0.0) ||
+        !(2.0 * c.cop_margin < std::min(r.x_max - r.x_min, r.y_max - r.y_min) || c.cop_margin == 0.0)) {
+      Fail(key + ".cop_margin", "need 0 <= margin < half the corners' rectangle");
+    }
   }
 
   int ContactIndex(const YAML::Node& n, const std::string& key, const ControllerConfig& cfg) const {

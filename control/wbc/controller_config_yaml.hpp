@@ -20,6 +20,7 @@
 //         model: surface | points | pyramid
 //         corners: [[x, y, z], ...]        # 1..4; default: the model's contact points of the frame
 //         friction: 0.7
+//         cop_margin: 0.01                  # m inside the corners' rectangle (surface model)
 //         normal_force: [min, max]          # N
 //         ramp_time: 0.1                    # s
 //         hard_no_acceleration: true

@@ -213,11 +213,12 @@ class WholeBodyController {
   /// The CoP box of a surface contact (sole frame, within the rectangle of
   /// its corners): a sole resting on an edge is supported only on part of
   /// it (docs/balance-walking.md, "Partial footholds"). Refused (counted)
-  /// unless finite, min <= max, and inside the corners' rectangle; kept
+  /// unless finite, min <= max, and inside CopRectangleOf (the corners'
+  /// rectangle less the contact's cop_margin); kept
   /// until the next call or ResetContactCopBox.
   bool SetContactCopBox(int contact, const SoleRectangle& box) {
     if (contact < 0 || contact >= config_.num_contacts || contact >= kMaxContacts) return Reject();
-    const SoleRectangle full = SoleRectangleOf(config_.contacts[static_cast<std::size_t>(contact)]);
+    const SoleRectangle full = CopRectangleOf(config_.contacts[static_cast<std::size_t>(contact)]);
     const bool finite = std::isfinite(box.x_min) && std::isfinite(box.x_max) && std::isfinite(box.y_min) &&
                         std::isfinite(box.y_max);
     if (!finite || box.x_min > box.x_max || box.y_min > box.y_max || box.x_min < full.x_min - 1e-9 ||
@@ -227,7 +228,7 @@ class WholeBodyController {
     cop_box_set_[static_cast<std::size_t>(contact)] = true;
     return true;
   }
-  /// Back to the whole rectangle of the contact's corners.
+  /// Back to the contact's whole CoP box (CopRectangleOf).
   bool ResetContactCopBox(int contact) {
     if (contact < 0 || contact >= config_.num_contacts || contact >= kMaxContacts) return Reject();
     cop_box_set_[static_cast<std::size_t>(contact)] = false;

@@ -49,6 +49,20 @@ TEST(wbc_config_yaml, JointLimitRelaxationKeys) {
   EXPECT_DOUBLE_EQ(cfg.joint_limit_soft_weight, 3.5);
 }
 
+TEST(wbc_config_yaml, CopMarginKey) {
+  ControllerConfig cfg;
+  std::string error;
+  ASSERT_TRUE(ParseControllerConfig("controller:\n  contacts:\n    - {name: l, frame: l_sole, cop_margin: 0.015}\n",
+                                    "ok.yaml", ModelNamesOf<Model>(), cfg, error))
+      << error;
+  EXPECT_DOUBLE_EQ(cfg.contacts[0].cop_margin, 0.015);
+  const SoleRectangle full = SoleRectangleOf(cfg.contacts[0]), box = CopRectangleOf(cfg.contacts[0]);
+  EXPECT_NEAR(box.x_min, full.x_min + 0.015, 1e-12);
+  EXPECT_NEAR(box.x_max, full.x_max - 0.015, 1e-12);
+  EXPECT_NEAR(box.y_min, full.y_min + 0.015, 1e-12);
+  EXPECT_NEAR(box.y_max, full.y_max - 0.015, 1e-12);
+}
+
 std::string Parse(const std::string& text) {
   ControllerConfig cfg;
   std::string error;
@@ -66,6 +80,10 @@ TEST(wbc_config_yaml, ErrorsNameFileKeyAndProblem) {
             "bad.yaml: controller.tasks[0].frame: missing (a frame task)");
   EXPECT_EQ(Parse("controller:\n  contacts:\n    - {name: l, frame: l_sole, friction: -1}\n"),
             "bad.yaml: controller.contacts[0].friction: must be positive");
+  EXPECT_EQ(Parse("controller:\n  contacts:\n    - {name: l, frame: l_sole, cop_margin: -0.01}\n"),
+            "bad.yaml: controller.contacts[0].cop_margin: need 0 <= margin < half the corners' rectangle");
+  EXPECT_EQ(Parse("controller:\n  contacts:\n    - {name: l, frame: l_sole, cop_margin: 0.5}\n"),
+            "bad.yaml: controller.contacts[0].cop_margin: need 0 <= margin < half the corners' rectangle");
   EXPECT_EQ(Parse("controller:\n  contacts:\n    - {name: l, frame: torso}\n"),
             "bad.yaml: controller.contacts[0].corners: missing, and the model has no contact points on this frame");
   EXPECT_EQ(Parse("controller:\n  dt: fast\n"), "bad.yaml: controller.dt: expected a number");

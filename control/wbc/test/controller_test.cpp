@@ -342,6 +342,37 @@ TEST(wbc_controller, ContactCopBoxBoundsTheSolvedCop) {
   EXPECT_GT(cop_x_boxed, cop_x_whole);
 }
 
+// cop_margin: the CoM asked to accelerate 0.2 m forward drives both soles'
+// CoP to their heels (behind the CoM, to push it ahead); with the margin the
+// solved CoP stops that far inside the corners' rectangle, without it on the
+// rectangle's edge.
+TEST(wbc_controller, CopMarginKeepsTheSolvedCopInsideTheSole) {
+  const auto q = StandingQ();
+  static model::Data<Model, double> d;
+  model::ForwardKinematics(d, q);
+  const Eigen::Vector3d com_ahead = model::CenterOfMass(d) + Eigen::Vector3d(0.2, 0.0, 0.0);
+  const SoleRectangle full = SoleRectangleOf(DefaultConfig(ContactModel::kSurface, Formulation::kFull).contacts[0]);
+  double cop_x[2] = {0.0, 0.0};
+  for (int with_margin = 0; with_margin < 2; ++with_margin) {
+    ControllerConfig cfg = DefaultConfig(ContactModel::kSurface, Formulation::kFull);
+    for (int c = 0; c < cfg.num_contacts; ++c) cfg.contacts[static_cast<std::size_t>(c)].cop_margin = with_margin ? 0.02 : 0.0;
+    auto ctrl = std::make_unique<Controller>(cfg);
+    const int com = ctrl->FindTask("com");
+    ASSERT_GE(com, 0);
+    ASSERT_TRUE(ctrl->SetComReference(com, com_ahead));
+    ctrl->SetState(q, model::TangentVector<Model, double>::Zero());
+    const auto& o = ctrl->Solve();
+    ASSERT_EQ(o.status, SolveStatus::kOk);
+    for (int c = 0; c < 2; ++c) {
+      ASSERT_GT(o.wrench_local[static_cast<std::size_t>(c)](2), 1.0);
+      EXPECT_GE(o.cop[static_cast<std::size_t>(c)].x(), full.x_min + (with_margin ? 0.02 : 0.0) - 1e-6);
+    }
+    cop_x[with_margin] = o.cop[0].x();
+  }
+  EXPECT_LT(cop_x[0], full.x_min + 1e-3);  // on the heel edge without the margin
+  EXPECT_GT(cop_x[1], cop_x[0] + 0.019);
+}
+
 // A step state machine's own ramp drives the bound tick by tick; 0 takes
 // the contact off; SetContactActive gives it back to the built-in ramp.
 TEST(wbc_controller, CallersRampBoundsTheNormalForceAndTakesOffAtZero) {

@@ -94,7 +94,7 @@ WholeBodyRobotController<Model>::WholeBodyRobotController(const WholeBodyRobotSe
   for (int s = 0; s < 2; ++s) {
     if (contact_[s] < 0) continue;
     const whole_body::SoleRectangle r =
-        whole_body::SoleRectangleOf(setup_.controller.contacts[static_cast<std::size_t>(contact_[s])]);
+        whole_body::CopRectangleOf(setup_.controller.contacts[static_cast<std::size_t>(contact_[s])]);
     sole_box_S_[static_cast<std::size_t>(s)] = {r.x_min, r.x_max, r.y_min, r.y_max};
   }
   knee_joint_[0] = JointIndex<Model>("l_knee_pitch");
