@@ -188,6 +188,18 @@ GaitTiming ThorTiming() {
   return timing;
 }
 
+/// The slab tests' walk: 6 strides of 0.25 m, 0.4 s transfers, 1.2 s swings,
+/// 0.05 m apex, whose footholds past x = 0.4 m lie on (or over) the slab.
+FootstepPlan SlabWalkPlan() {
+  GaitTiming timing;
+  timing.transfer_duration_s = 0.4;
+  timing.swing_duration_s = 1.2;
+  timing.swing_apex_m = 0.05;
+  FootstepPlan plan;
+  EXPECT_TRUE(WalkStraight(Standing(), 6, 0.25, timing, plan));
+  return plan;
+}
+
 TEST(BehaviourWalkLipm, ThorGaitTenSteps) {
   // Hopkins V-B: 0.175 m stride, 3.5 s steps, 0.09 m apex.
   GaitTiming timing = ThorTiming();
@@ -273,12 +285,7 @@ TEST(BehaviourWalkLipm, StepsUpOntoAPlatform) {
   // A 5 cm platform from x = 0.4 m: the plan's footholds follow it, the CoM
   // height follows the stance feet (minimum-jerk per segment), so omega(t)
   // varies in the closed loop (Riccati omega, VRP off the CoM height).
-  GaitTiming timing;
-  timing.transfer_duration_s = 0.4;
-  timing.swing_duration_s = 1.2;
-  timing.swing_apex_m = 0.05;
-  FootstepPlan plan;
-  ASSERT_TRUE(WalkStraight(Standing(), 6, 0.25, timing, plan));
+  FootstepPlan plan = SlabWalkPlan();
   for (int i = 0; i < plan.num_steps; ++i) {
     if (plan[i].target.p_W.x() > 0.4) plan.steps[static_cast<std::size_t>(i)].target.p_W.z() = 0.05;
   }
@@ -291,12 +298,7 @@ TEST(BehaviourWalkLipm, UnplannedDebrisGivesEarlyHeelStrikes) {
   // A 1 cm slab from x = 0.4 m that the plan does not know: the swing feet
   // touch it before their nominal end, the sole force ends the swing early
   // (Fig. 4), and the next plan starts from where the feet really are.
-  GaitTiming timing;
-  timing.transfer_duration_s = 0.4;
-  timing.swing_duration_s = 1.2;
-  timing.swing_apex_m = 0.05;
-  FootstepPlan plan;
-  ASSERT_TRUE(WalkStraight(Standing(), 6, 0.25, timing, plan));
+  const FootstepPlan plan = SlabWalkPlan();
   const WalkResult r = Walk(plan, Standing(), "unplanned 1 cm slab", false, 0.4, 0.01);
   EXPECT_TRUE(r.finished);
   EXPECT_EQ(r.heel_strikes, 6);
@@ -312,12 +314,7 @@ TEST(BehaviourWalkLipm, AVrpBridgeKeepsTheReferenceVrpContinuousAtEarlyHeelStrik
   // The slab's early heel strikes cut the swings short: the new plan's first
   // CoP point is not where the old plan's VRP was, and without the bridge
   // the reference VRP (hence the commanded CoP) jumps in that tick.
-  GaitTiming timing;
-  timing.transfer_duration_s = 0.4;
-  timing.swing_duration_s = 1.2;
-  timing.swing_apex_m = 0.05;
-  FootstepPlan plan;
-  ASSERT_TRUE(WalkStraight(Standing(), 6, 0.25, timing, plan));
+  const FootstepPlan plan = SlabWalkPlan();
   Disturbance bridged;
   bridged.vrp_bridge_s = 0.1;
   const WalkResult off = Walk(plan, Standing(), "slab, no VRP bridge", false, 0.4, 0.01);
@@ -339,12 +336,7 @@ TEST(BehaviourWalkLipm, TerrainFootholdsPutTheStepsAfterTheFirstOnTheSlab) {
   // ground measured under each landed sole: only the first foot on the slab
   // strikes early; the plan then knows the slab, the later swings end on
   // time at its height, and the CoM height follows.
-  GaitTiming timing;
-  timing.transfer_duration_s = 0.4;
-  timing.swing_duration_s = 1.2;
-  timing.swing_apex_m = 0.05;
-  FootstepPlan plan;
-  ASSERT_TRUE(WalkStraight(Standing(), 6, 0.25, timing, plan));
+  const FootstepPlan plan = SlabWalkPlan();
   Disturbance adapt;
   adapt.terrain_footholds = true;
   const WalkResult r = Walk(plan, Standing(), "slab, terrain footholds", false, 0.4, 0.01, adapt);
@@ -366,12 +358,7 @@ TEST(BehaviourWalkLipm, UnplannedDipGivesLateHeelStrikes) {
   // (0.05 m/s: 0.2 s late). Meanwhile the DCM plan has moved on into the next
   // transfer (the plan is not held while a swing is late), so the commanded
   // CoP leaves the stance sole and the DCM error grows before the landing.
-  GaitTiming timing;
-  timing.transfer_duration_s = 0.4;
-  timing.swing_duration_s = 1.2;
-  timing.swing_apex_m = 0.05;
-  FootstepPlan plan;
-  ASSERT_TRUE(WalkStraight(Standing(), 6, 0.25, timing, plan));
+  const FootstepPlan plan = SlabWalkPlan();
   const WalkResult r = Walk(plan, Standing(), "unplanned 1 cm dip", false, 0.4, -0.01);
   EXPECT_TRUE(r.finished);
   EXPECT_EQ(r.heel_strikes, 6);
