@@ -93,9 +93,10 @@ WholeBodyRobotController<Model>::WholeBodyRobotController(const WholeBodyRobotSe
   contact_[1] = wbc_->FindContact("r_sole");
   for (int s = 0; s < 2; ++s) {
     if (contact_[s] < 0) continue;
-    const whole_body::SoleRectangle r =
-        whole_body::CopRectangleOf(setup_.controller.contacts[static_cast<std::size_t>(contact_[s])]);
-    sole_box_S_[static_cast<std::size_t>(s)] = {r.x_min, r.x_max, r.y_min, r.y_max};
+    const whole_body::ContactConfig& c = setup_.controller.contacts[static_cast<std::size_t>(contact_[s])];
+    const whole_body::SoleRectangle sole = whole_body::SoleRectangleOf(c), cop = whole_body::CopRectangleOf(c);
+    sole_box_S_[static_cast<std::size_t>(s)] = {sole.x_min, sole.x_max, sole.y_min, sole.y_max};
+    cop_box_S_[static_cast<std::size_t>(s)] = {cop.x_min, cop.x_max, cop.y_min, cop.y_max};
   }
   knee_joint_[0] = JointIndex<Model>("l_knee_pitch");
   knee_joint_[1] = JointIndex<Model>("r_knee_pitch");

@@ -223,6 +223,7 @@ class WholeBodyRobotController final : public RobotController {
   std::array<behaviour::PartialFoothold, 2> partial_foothold_{};  // the stance soles' CoP boxes
   std::array<Eigen::Vector2d, 2> sole_cop_measured_S_{};  // this tick's sole F/T CoPs, sole frames (NaN: none)
   std::array<behaviour::CopBox, 2> sole_box_S_{};  // the whole soles (configuration), sole frames
+  std::array<behaviour::CopBox, 2> cop_box_S_{};   // the QP's CoP boxes (CopRectangleOf: less cop_margin)
   int task_swing_[2] = {-1, -1};
   int task_pelvis_ = -1;  // the pelvis orientation, walk mode only
   int contact_[2] = {-1, -1};

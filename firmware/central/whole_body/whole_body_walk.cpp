@@ -261,7 +261,7 @@ void WholeBodyRobotController<Model>::UpdatePartialFootholds(const std::array<be
     behaviour::PartialFoothold& pf = partial_foothold_[su];
     if (contacts[su].mode == behaviour::ContactMode::kSwing) {
       if (pf.Shrunk()) wbc_->ResetContactCopBox(contact_[s]);
-      pf.Reset(sole_box_S_[su]);
+      pf.Reset(cop_box_S_[su]);
       continue;
     }
     const Eigen::Vector2d cop_commanded_S = o.cop[static_cast<std::size_t>(contact_[s])];
