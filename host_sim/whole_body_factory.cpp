@@ -234,9 +234,13 @@ void UseWholeBodyController(SimulationOptions& options, const std::string& contr
     const auto& wbc = static_cast<Controller&>(c);
     // Ticks whose QP was infeasible with the joint bounds, solved without them.
     out.push_back({"joint_limit_relaxations", static_cast<double>(wbc.WholeBody().outputs().joint_limit_relaxations)});
-    if (s.walk_ticks > 0) {
+    // The walk counters whenever a walk was asked for: a walk refused at its start runs no walk
+    // tick, and hiding it would make a refused walk look like one never requested.
+    if (s.walk_ticks > 0 || wbc.WalksRefused() > 0 || wbc.WalksFinished() > 0) {
       out.push_back({"walks_finished", static_cast<double>(wbc.WalksFinished())});
       out.push_back({"walks_refused", static_cast<double>(wbc.WalksRefused())});
+    }
+    if (s.walk_ticks > 0) {
       out.push_back({"walk_steps_started", static_cast<double>(s.walk_steps_started)});
       out.push_back({"walk_heel_strikes", static_cast<double>(s.walk_heel_strikes)});
       out.push_back({"walk_touchdowns_missed", static_cast<double>(s.walk_touchdowns_missed)});

@@ -92,6 +92,23 @@ TEST(SimWholeBody, RunsAreByteIdentical) {
   EXPECT_TRUE(logs[0] == logs[1]);
 }
 
+// A walk the pipeline refuses at its start (here: a plan of no steps) runs no
+// walk tick; the summary must still show the refusal, and the robot stands.
+TEST(SimWholeBody, ARefusedWalkIsReported) {
+  const auto& in = DefaultRobot();
+  SimulationOptions options;
+  UseWholeBodyController(options, kRobotDir + "controller.yaml");
+  Scenario sc = NamedScenario("walk", 1.5);
+  sc.steps = 0;
+  sc.walk_start_s = 0.5;
+  Simulation sim(in.model, in.can, in.settings, sc, options);
+  sim.Run();
+  const SimulationSummary& s = sim.Finish();
+  EXPECT_FALSE(s.fell) << "fell at " << s.fall_time_s << " s: " << s.fall_reason;
+  EXPECT_EQ(Statistic(s, "walks_refused"), 1.0);
+  EXPECT_EQ(Statistic(s, "walks_finished"), 0.0);
+}
+
 // Walking in the pipeline (issue 8): a few steps of 0.175 m at 1.5 s per step
 // on flat ground, every joint board and the estimator in the loop. The long
 // gaits (THOR's 10 steps, 0.3 m strides, turning, backwards, sideways) are
