@@ -22,4 +22,18 @@ if(WBC_BUILD_TESTS AND NOT WBC_SANITIZED_BUILD AND TARGET wbc-sim AND TARGET wbc
                    --zmp-correction off --no-capture --out ${CMAKE_BINARY_DIR}/teleop_cli_reach_off)
   set_tests_properties(teleop_cli_reach_zmp_off PROPERTIES LABELS "unit" TIMEOUT 300 FIXTURES_REQUIRED teleop_reach_motion
                        PASS_REGULAR_EXPRESSION "FELL at")
+  # The operator's four steps in place shift the retargeted CoM 7 cm over one
+  # foot and back, in plain double support. The weight split must follow that
+  # offset (control/behaviour/support_share.hpp): held at 50 % it asked both
+  # soles for CoPs past their edges, the feet slid and turned 32 deg here, and
+  # the full slides run fell at 21 s (docs/teleoperation.md).
+  set(teleop_steps_motion ${CMAKE_BINARY_DIR}/teleop_steps.motion)
+  add_test(NAME teleop_cli_steps_motion
+           COMMAND wbc-teleop-motion -o ${teleop_steps_motion} --sequence still:0.5,steps:4.8:4,still:1.5)
+  set_tests_properties(teleop_cli_steps_motion PROPERTIES LABELS "unit" FIXTURES_SETUP teleop_steps_motion)
+  add_test(NAME teleop_cli_steps_weight_shift
+           COMMAND wbc-sim --scenario teleop --motion ${teleop_steps_motion} --duration 9 --teleop-start 0.5
+                   --no-capture --out ${CMAKE_BINARY_DIR}/teleop_cli_steps)
+  set_tests_properties(teleop_cli_steps_weight_shift PROPERTIES LABELS "unit" TIMEOUT 300 FIXTURES_REQUIRED teleop_steps_motion
+                       PASS_REGULAR_EXPRESSION "stood: did not fall.*\n.*\n.*heading [+-][0-4][.][0-9] deg")
 endif()

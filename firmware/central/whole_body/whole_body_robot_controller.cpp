@@ -11,6 +11,7 @@
 #include "codegen/fixed/centroidal.hpp"
 #include "codegen/fixed/forward_kinematics.hpp"
 #include "control/estimation/hal_imu.hpp"
+#include "control/behaviour/support_share.hpp"
 
 namespace wbc::central {
 namespace {
@@ -333,7 +334,10 @@ void WholeBodyRobotController<Model>::SetReferences() {
     for (int k = 0; k < kNj; ++k) q_d(k) = setup_.posture_rad[static_cast<std::size_t>(k)];
     wbc_->SetPostureReference(task_posture_, q_d);
   }
-  if (task_split_ >= 0) wbc_->SetWeightDistribution(task_split_, setup_.support_fraction_left);
+  if (task_split_ >= 0) {
+    wbc_->SetWeightDistribution(task_split_,
+                                behaviour::SupportShareLeft(f, p_W_left_sole_, p_W_right_sole_, com_offset_));
+  }
 }
 
 template <class Model>
