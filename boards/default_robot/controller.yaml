@@ -71,6 +71,15 @@ controller:
     - {name: reg_force, type: regularize_force, weight: 1.0e-9}
     - {name: torque_change, type: torque_change, weight: 1.0e-6, enabled: false}
 
+# Feng V-A.3's desired-CoM offset, integrated from the CoP the soles'
+# sensors measure while the stand is steady (control/behaviour/stand_behaviour):
+# gain (1/s; 0: off), limit (m). It centres the true CoM over the feet when the
+# model's CoM is wrong (a 6 cm torso CoM error: the measured CoP 11.8 mm -> 0.5 mm
+# off the feet's middle in 4 s). Off: at 0.5 it also raised the double-support
+# push to 193.3 N, but the weight shift turned the feet 15 deg
+# (docs/balance-walking.md, "Feng's CoM offset integrator (session 8)").
+stand: {com_offset_gain: 0, com_offset_limit: 0.03}
+
 # Actuator inertia feed-forward (firmware/central/whole_body,
 # WholeBodyRobotSetup::tau_per_qdd): the ID's model has no rotor inertia; the
 # torque sent is tau_ID + c qdd_ID with c = J_r N^2 / (1 + force_loop_kp) on

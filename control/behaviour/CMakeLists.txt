@@ -16,7 +16,7 @@ wbc_add_gtest(behaviour_step_machine_test SOURCES test/step_machine_test.cpp tes
               test/landing_load_test.cpp
               test/partial_foothold_test.cpp
               LIBS wbc::control_behaviour)
-wbc_add_gtest(behaviour_stand_test SOURCES test/stand_test.cpp test/support_share_test.cpp LIBS wbc::control_behaviour wbc::allocation_counter)
+wbc_add_gtest(behaviour_stand_test SOURCES test/stand_test.cpp test/support_share_test.cpp test/measured_cop_test.cpp LIBS wbc::control_behaviour wbc::allocation_counter)
 wbc_add_gtest(behaviour_walk_lipm_test SOURCES test/walk_lipm_test.cpp
               LIBS wbc::control_behaviour wbc::allocation_counter)
 

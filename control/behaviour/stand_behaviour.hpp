@@ -40,7 +40,9 @@ struct StandConfig {
   double lift_s = 1.0;
   double landing_force_N = 150.0;
   double landing_speed_mps = 0.03;  // keep lowering at this speed until the sole is loaded
-  bool com_offset_integrator = true;
+  // Feng V-A.3 (needs the measured CoP in StandMeasurement::p_WCop); off by default, as in the
+  // default robot's controller.yaml (docs/balance-walking.md says why).
+  bool com_offset_integrator = false;
   double com_offset_gain_per_s = 0.5;
   double com_offset_limit_m = 0.03;
   double upper_body_kq = 15.0;  // Hopkins Table I, arms

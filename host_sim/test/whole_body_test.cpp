@@ -9,9 +9,12 @@
 //  - a bad controller file stops before the run with the file named.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <sstream>
+#include <vector>
 
 #include "host_sim/test/default_robot_inputs.hpp"
 #include "host_sim/whole_body_factory.hpp"
@@ -168,22 +171,32 @@ TEST(SimWholeBody, BadControllerFileNamesTheFile) {
   }
 }
 
-TEST(SimWholeBody, BadActuatorFeedForwardIsRefusedWithItsKey) {
-  // The default controller file with its actuator_feedforward: line replaced.
+// The default controller file without the lines that start with any of `drop`, plus `extra`.
+std::string ControllerFileWith(std::initializer_list<const char*> drop, const std::string& extra) {
   std::ifstream in(kRobotDir + "controller.yaml");
   std::stringstream text;
   for (std::string line; std::getline(in, line);) {
-    if (line.rfind("actuator_feedforward:", 0) != 0) text << line << "\n";
+    bool keep = true;
+    for (const char* d : drop) keep = keep && line.rfind(d, 0) != 0;
+    if (keep) text << line << "\n";
   }
+  return text.str() + extra;
+}
+
+TEST(SimWholeBody, BadSetupSectionsAreRefusedWithTheirKey) {
   const std::pair<const char*, const char*> cases[] = {
       {"actuator_feedforward: {force_loop_kp: -1}\n", "actuator_feedforward.force_loop_kp"},
       {"actuator_feedforward: {series_elastic: .nan}\n", "actuator_feedforward.series_elastic"},
       {"actuator_feedforward: {rotor: 1}\n", "actuator_feedforward.rotor: unknown key"},
       {"actuator_feedforward: {rigid: fast}\n", "actuator_feedforward.rigid: expected a number"},
+      {"stand: {com_offset_gain: -0.5}\n", "stand.com_offset_gain: must be a finite number >= 0"},
+      {"stand: {com_offset_limit: .inf}\n", "stand.com_offset_limit: must be a finite number >= 0"},
+      {"stand: {integrator: 1}\n", "stand.integrator: unknown key (com_offset_gain, com_offset_limit)"},
+      {"stand: 0.5\n", "stand: expected a map"},
   };
   for (const auto& [section, key] : cases) {
-    const std::string path = ::testing::TempDir() + "/bad_feedforward.yaml";
-    std::ofstream(path) << text.str() << section;
+    const std::string path = ::testing::TempDir() + "/bad_setup_section.yaml";
+    std::ofstream(path) << ControllerFileWith({"actuator_feedforward:", "stand:"}, section);
     SimulationOptions options;
     try {
       UseWholeBodyController(options, path);
@@ -193,6 +206,65 @@ TEST(SimWholeBody, BadActuatorFeedForwardIsRefusedWithItsKey) {
       EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
     }
   }
+}
+
+// Feng V-A.3: the desired-CoM offset integrated from the measured CoP puts
+// the true CoM over the feet when the model's CoM is wrong. The plant's torso
+// CoM is 6 cm ahead of the controller's model (the whole robot's 11.8 mm):
+// without the integrator the DCM balance holds the model's CoM over the
+// feet, so the true one and the measured CoP stay 11.8 mm ahead (measured);
+// with it the measured CoP comes back to the feet's middle within 4 s (0.5 mm).
+TEST(SimWholeBody, TheCopIntegratorCentresAnUnmodelledComOffset) {
+  codegen::RobotModel plant = DefaultRobot().model;
+  bool found = false;
+  for (codegen::Body& b : plant.bodies) {
+    if (b.name == "torso") {
+      b.p_BCm.x() += 0.06;
+      found = true;
+    }
+  }
+  ASSERT_TRUE(found);
+  double cop_ahead_m[2] = {0.0, 0.0};
+  for (int on = 0; on < 2; ++on) {
+    const std::string dir = ::testing::TempDir() + "/wbc_cop_integrator_" + std::to_string(on);
+    std::filesystem::create_directories(dir);
+    const std::string path = dir + "/controller.yaml";
+    std::ofstream(path) << ControllerFileWith({"stand:"}, on ? "stand: {com_offset_gain: 0.5, com_offset_limit: 0.03}\n"
+                                                             : "stand: {com_offset_gain: 0}\n");
+    SimulationOptions options;
+    options.out_dir = dir;
+    UseWholeBodyController(options, path);
+    Simulation sim(plant, DefaultRobot().can, DefaultRobot().settings, NamedScenario("stand", 5.0), options);
+    sim.Run();
+    const SimulationSummary& s = sim.Finish();
+    EXPECT_FALSE(s.fell) << "fell at " << s.fall_time_s << " s: " << s.fall_reason;
+    // log.csv's last row: the measured CoP against the middle of the feet.
+    std::stringstream log(ReadFile(dir + "/log.csv"));
+    std::string header, line, last;
+    std::getline(log, header);
+    while (std::getline(log, line)) {
+      if (!line.empty()) last = line;
+    }
+    auto split = [](const std::string& csv) {
+      std::stringstream ss(csv);
+      std::vector<std::string> cells;
+      for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
+      return cells;
+    };
+    const std::vector<std::string> names = split(header), values = split(last);
+    auto value = [&](const std::string& name) {
+      for (std::size_t k = 0; k < names.size() && k < values.size(); ++k) {
+        if (names[k] == name) return std::stod(values[k]);
+      }
+      ADD_FAILURE() << "no column " << name;
+      return 0.0;
+    };
+    cop_ahead_m[on] = value("cop_x") - 0.5 * (value("l_foot_x") + value("r_foot_x"));
+  }
+  EXPECT_GT(cop_ahead_m[0], 0.008) << "the model error should show without the integrator";
+  EXPECT_LT(std::abs(cop_ahead_m[1]), 0.003);
+  std::printf("measured CoP ahead of the feet after 5 s: %.4f m without the integrator, %.4f m with it\n",
+              cop_ahead_m[0], cop_ahead_m[1]);
 }
 
 }  // namespace

@@ -267,6 +267,9 @@ void WholeBodyRobotController<Model>::MeasureForStand() {
     m.sole_force_z_N[static_cast<std::size_t>(s)] = released ? sole_force_sensor_N_[static_cast<std::size_t>(s)]
                                                               : wbc_->outputs().wrench_W[static_cast<std::size_t>(s)](2);
   }
+  // Feng V-A.3's integrator reads the CoP the soles measure; a sole under
+  // kCopMinForce_N (lifted, touching down) has no CoP worth weighting.
+  m.p_WCop = behaviour::NetMeasuredCop_W(m.sole, sole_wrench_, kCopMinForce_N);
 }
 
 template <class Model>
@@ -292,7 +295,6 @@ void WholeBodyRobotController<Model>::StartReferences() {
     behaviour::StandConfig config = setup_.stand;
     config.mass_kg = Model::kTotalMass;
     config.com_height_m = com.z() - 0.5 * (p_l.z() + p_r.z());
-    config.com_offset_integrator = false;  // needs the measured CoP (sole sensors), not wired yet
     if (!stand_.Start(stand_measured_, config, 0)) dcm_balance_ = false;
   }
 }
@@ -316,6 +318,7 @@ void WholeBodyRobotController<Model>::SetReferences() {
     const Eigen::Vector3d shift(com_d.x() - 0.5 * (p_W_left_sole_.x() + p_W_right_sole_.x()),
                                 com_d.y() - 0.5 * (p_W_left_sole_.y() + p_W_right_sole_.y()), 0.0);
     stand_measured_.p_WCom -= shift;
+    stand_measured_.p_WCop -= shift;  // the integrator compares the two in the same shifted frame
     if (stand_.Tick(stand_measured_, setup_.controller.dt, stand_refs_) && stand_refs_.valid) {
       // Hopkins (19): the DCM tracker's linear momentum rate.
       wbc_->SetMomentumReference(task_linear_momentum_, Model::kTotalMass * stand_measured_.v_WCom,
@@ -424,6 +427,12 @@ void WholeBodyRobotController<Model>::Compute(const RobotInput& input, std::vect
     const hal::WrenchSample& w = input.sole_wrench[static_cast<std::size_t>(s)];
     sole_force_sensor_N_[static_cast<std::size_t>(s)] =
         w.valid ? static_cast<double>(w.force_S_N[2]) : std::numeric_limits<double>::quiet_NaN();
+    behaviour::SoleWrenchSample& sample = sole_wrench_[static_cast<std::size_t>(s)];
+    sample.valid = w.valid;
+    for (int a = 0; a < 3; ++a) {
+      sample.f_S_N(a) = static_cast<double>(w.force_S_N[static_cast<std::size_t>(a)]);
+      sample.tau_S_Nm(a) = static_cast<double>(w.torque_S_Nm[static_cast<std::size_t>(a)]);
+    }
   }
   wbc_->SetState(q_, v_);
   // The controller's stages one by one: the references are set between the

@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "control/behaviour/footstep_plan.hpp"
+#include "control/behaviour/measured_cop.hpp"
 #include "control/behaviour/stand_behaviour.hpp"
 #include "control/behaviour/walking_controller.hpp"
 #include "control/estimation/floating_base_estimator.hpp"
@@ -125,6 +126,7 @@ template <class Model>
 class WholeBodyRobotController final : public RobotController {
  public:
   static constexpr int kNj = Model::kNumJoints;
+  static constexpr double kCopMinForce_N = 10.0;  // a sole counts in the measured CoP above this
   using Wbc = whole_body::WholeBodyController<Model, 2>;
   using Estimator = estimation::FloatingBaseEstimator<Model>;
   using JointVector = Eigen::Matrix<double, kNj, 1>;
@@ -210,6 +212,7 @@ class WholeBodyRobotController final : public RobotController {
   void MeasureAtStart();
   void ApplyStandSupport();
   std::array<double, 2> sole_force_sensor_N_{};  // this tick's sole sensors' normal forces (NaN: invalid)
+  std::array<behaviour::SoleWrenchSample, 2> sole_wrench_{};  // this tick's sole sensors' samples
   // Walking.
   BehaviourMode mode_ = BehaviourMode::kStand;
   bool walk_requested_ = false;

@@ -3,6 +3,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <initializer_list>
+#include <utility>
 
 #include "control/config/text_file.hpp"
 #include "control/output/joint_output_yaml.hpp"
@@ -11,11 +13,52 @@
 namespace wbc::central {
 namespace {
 
-/// The optional actuator_feedforward: section (WholeBodyRobotSetup::tau_per_qdd):
+/// An optional section of named finite numbers >= 0, `section: {key: value, ...}`:
+/// a key given overwrites its target, an absent key (or section) keeps it.
+/// Errors name the section and key.
+bool ParseNumberSection(const YAML::Node& root, const std::string& section,
+                        std::initializer_list<std::pair<const char*, double*>> keys, std::string& error) {
+  const YAML::Node node = root[section];
+  if (!node) return true;
+  if (!node.IsMap()) {
+    error = section + ": expected a map";
+    return false;
+  }
+  for (const auto& kv : node) {
+    const std::string key = kv.first.as<std::string>();
+    double* target = nullptr;
+    std::string known;
+    for (const auto& [name, t] : keys) {
+      if (key == name) target = t;
+      known += (known.empty() ? "" : ", ") + std::string(name);
+    }
+    if (target == nullptr) {
+      error = section + "." + key + ": unknown key (" + known + ")";
+      return false;
+    }
+    double value = 0.0;
+    try {
+      value = kv.second.as<double>();
+    } catch (const YAML::Exception&) {
+      error = section + "." + key + ": expected a number";
+      return false;
+    }
+    if (!std::isfinite(value) || value < 0.0 || value > 1e6) {
+      error = section + "." + key + ": must be a finite number >= 0";
+      return false;
+    }
+    *target = value;
+  }
+  return true;
+}
+
+/// The optional sections beside controller: and joint_output:
 ///   actuator_feedforward: {force_loop_kp: 8, series_elastic: 1.0, rigid: 1.0}
-/// Absent: no feed-forward. Errors name the key.
-bool ParseActuatorFeedForward(const std::string& text, WholeBodyRobotSetup<robots::default_robot::Model>& setup,
-                              std::string& error) {
+///     (WholeBodyRobotSetup::tau_per_qdd; absent: no feed-forward)
+///   stand: {com_offset_gain: 0.5, com_offset_limit: 0.03}
+///     (Feng V-A.3's desired-CoM offset from the measured CoP, gain 1/s, limit m; gain 0: off)
+bool ParseSetupSections(const std::string& text, WholeBodyRobotSetup<robots::default_robot::Model>& setup,
+                        std::string& error) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -23,32 +66,21 @@ bool ParseActuatorFeedForward(const std::string& text, WholeBodyRobotSetup<robot
     error = e.what();
     return false;
   }
-  const YAML::Node node = root["actuator_feedforward"];
-  if (!node) return true;
-  if (!node.IsMap()) {
-    error = "actuator_feedforward: expected a map";
+  if (root["actuator_feedforward"]) {
+    double kp = 0.0, sea = 0.0, rigid = 0.0;
+    if (!ParseNumberSection(root, "actuator_feedforward", {{"force_loop_kp", &kp}, {"series_elastic", &sea}, {"rigid", &rigid}},
+                            error)) {
+      return false;
+    }
+    setup.tau_per_qdd = ActuatorFeedForward<robots::default_robot::Model>(kp, sea, rigid);
+  }
+  behaviour::StandConfig& stand = setup.stand;
+  if (!ParseNumberSection(root, "stand",
+                          {{"com_offset_gain", &stand.com_offset_gain_per_s}, {"com_offset_limit", &stand.com_offset_limit_m}},
+                          error)) {
     return false;
   }
-  double kp = 0.0, sea = 0.0, rigid = 0.0;
-  for (const auto& kv : node) {
-    const std::string key = kv.first.as<std::string>();
-    double* target = key == "force_loop_kp" ? &kp : key == "series_elastic" ? &sea : key == "rigid" ? &rigid : nullptr;
-    if (target == nullptr) {
-      error = "actuator_feedforward." + key + ": unknown key (force_loop_kp, series_elastic, rigid)";
-      return false;
-    }
-    try {
-      *target = kv.second.as<double>();
-    } catch (const YAML::Exception&) {
-      error = "actuator_feedforward." + key + ": expected a number";
-      return false;
-    }
-    if (!std::isfinite(*target) || *target < 0.0 || *target > 1e6) {
-      error = "actuator_feedforward." + key + ": must be a finite number >= 0";
-      return false;
-    }
-  }
-  setup.tau_per_qdd = ActuatorFeedForward<robots::default_robot::Model>(kp, sea, rigid);
+  if (root["stand"]) stand.com_offset_integrator = stand.com_offset_gain_per_s > 0.0;  // absent: StandConfig's default
   return true;
 }
 
@@ -66,7 +98,7 @@ bool LoadWholeBodySetup(const std::string& controller_yaml,
     return false;
   }
   if (!config::ParseTextFile(controller_yaml, error,
-                              [&](const std::string& text, std::string& e) { return ParseActuatorFeedForward(text, setup, e); })) {
+                              [&](const std::string& text, std::string& e) { return ParseSetupSections(text, setup, e); })) {
     return false;
   }
   setup.estimator.dt = setup.controller.dt;

@@ -3,7 +3,8 @@
 // default robot from its controller file (boards/default_robot/controller.yaml):
 // the `controller:` section (control/wbc/controller_config_yaml.hpp) and the
 // `joint_output:` section (control/output/joint_output_yaml.hpp) and the optional
-// `actuator_feedforward:` section (WholeBodyRobotSetup::tau_per_qdd).
+// `actuator_feedforward:` section (WholeBodyRobotSetup::tau_per_qdd) and the optional
+// `stand:` section (behaviour::StandConfig's desired-CoM offset integrator, Feng V-A.3).
 #include <string>
 
 #include "boards/default_robot/generated/default_robot_model.hpp"
