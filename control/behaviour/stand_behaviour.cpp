@@ -88,7 +88,10 @@ bool StandBehaviour::SetUpperBodyTrajectory(const JointTrajectory& trajectory) {
 }
 
 bool StandBehaviour::Tick(const StandMeasurement& m, double dt_s, StandReferences& out) {
-  const bool finite = m.p_WCom.allFinite() && m.v_WCom.allFinite() && m.k_WCom.allFinite() && m.p_WCop.allFinite() &&
+  // The measured CoP is not in this check: only Feng's integrator reads it,
+  // and it holds its offset (and counts) when the soles measure none (both
+  // unloaded, a sensor frame lost) rather than stopping the balance.
+  const bool finite = m.p_WCom.allFinite() && m.v_WCom.allFinite() && m.k_WCom.allFinite() &&
                       m.q_upper.head(num_upper_).allFinite() && m.qd_upper.head(num_upper_).allFinite() &&
                       std::isfinite(dt_s) && dt_s >= 0.0;
   if (!started_ || !finite) {

@@ -223,6 +223,27 @@ TEST(BehaviourStand, TracksUpperBodyJointTrajectories) {
   EXPECT_EQ(rig->ref.qdd_upper.tail(kMaxTrajectoryJoints - n).norm(), 0.0);
 }
 
+// The soles measure no CoP when both are unloaded or their sensor frames are
+// lost (the pipeline's NetMeasuredCop_W is NaN then): the balance goes on and
+// Feng's integrator holds its offset.
+TEST(BehaviourStand, AMissingMeasuredCopHoldsTheIntegratorOnly) {
+  StandConfig config;
+  config.com_offset_integrator = true;
+  auto rig = std::make_unique<Rig>(config);
+  rig->com_bias = Eigen::Vector3d(0.02, 0.0, 0.0);
+  rig->Run(2.0);
+  const Eigen::Vector2d offset = rig->ref.com_offset;
+  ASSERT_GT(offset.norm(), 1e-3);  // it was integrating
+  for (int k = 0; k < 100; ++k) {
+    rig->Measure();
+    rig->m.p_WCop = Eigen::Vector3d::Constant(std::nan(""));
+    ASSERT_TRUE(rig->stand.Tick(rig->m, kDt, rig->ref));
+    EXPECT_TRUE(rig->ref.valid);
+    EXPECT_TRUE(rig->ref.momentum.f_W.allFinite());
+  }
+  EXPECT_EQ(rig->ref.com_offset, offset);
+}
+
 TEST(BehaviourStand, BadInputIsNeverApplied) {
   auto rig = std::make_unique<Rig>();
   rig->Run(0.1);
