@@ -38,7 +38,8 @@ bool StandBehaviour::Start(const StandMeasurement& m, const StandConfig& config,
   soles_ = m.sole;
   support_ = target_ = Support::kDouble;
   state_ = StandState::kSteady;
-  omega_ = std::sqrt(config_.gravity_mps2 / config_.com_height_m);
+  com_height_m_ = config_.com_height_m;
+  omega_ = std::sqrt(config_.gravity_mps2 / com_height_m_);
   const Eigen::Vector3d xi0 = SupportPoint(Support::kDouble);
   for (int i = 0; i < 3; ++i) {
     dcm_move_[static_cast<std::size_t>(i)].Configure(1.0, {xi0[i], 0, 0}, {xi0[i], 0, 0});
@@ -77,6 +78,13 @@ bool StandBehaviour::RequestSupport(Support target) {
   free_foot_ground_z_ = foothold.p_W.z();
   free_foot_z_.Configure(config_.lift_s, {foothold.p_W.z() + config_.lift_height_m, 0, 0},
                          {foothold.p_W.z(), -config_.landing_speed_mps, 0});
+  return true;
+}
+
+bool StandBehaviour::SetComHeight(double height_m) {
+  if (!started_ || !std::isfinite(height_m) || height_m < 0.1) return false;
+  com_height_m_ = height_m;
+  omega_ = std::sqrt(config_.gravity_mps2 / com_height_m_);
   return true;
 }
 
@@ -163,6 +171,9 @@ bool StandBehaviour::Tick(const StandMeasurement& m, double dt_s, StandReference
     r.xi[i] = a.p;
     r.xi_dot[i] = a.v;
   }
+  // The support points sit config_.com_height_m above the soles; the height
+  // asked for now replaces it.
+  r.xi.z() += com_height_m_ - config_.com_height_m;
   // Feng V-A.3: offset the desired DCM/CoM by the integrated CoM-CoP error, only while steady.
   const Eigen::Vector3d xi_nominal = r.xi;
   if (config_.com_offset_integrator) {
@@ -171,7 +182,7 @@ bool StandBehaviour::Tick(const StandMeasurement& m, double dt_s, StandReference
   r.omega = omega_;
   r.omega_dot = 0.0;
   r.p_WVrp = r.xi - r.xi_dot / omega_;
-  r.p_WCop = r.p_WVrp - Eigen::Vector3d::UnitZ() * config_.com_height_m;
+  r.p_WCop = r.p_WVrp - Eigen::Vector3d::UnitZ() * com_height_m_;
   // CoM reference: Hopkins (2), x' = omega (xi - x).
   com_ref_ += dt_s * omega_ * (r.xi - com_ref_);
   r.p_WCom = com_ref_;

@@ -84,6 +84,13 @@ class StandBehaviour {
   bool Start(const StandMeasurement& measured, const StandConfig& config, int num_upper_joints);
   /// Requests a support change; false while a transition runs or for a no-op.
   bool RequestSupport(Support target);
+  /// The CoM height above the soles to balance at, from now on (a squat,
+  /// teleoperation's waist height): the DCM reference's height and
+  /// ω = sqrt(g / h) follow it, so that the DCM law is the one of the
+  /// pendulum the robot is, and its vertical reference does not pull the CoM
+  /// back to the height it started at. False (nothing changed) before Start
+  /// or for a height that is not finite or under 0.1 m.
+  bool SetComHeight(double height_m);
   /// Replaces the upper-body trajectory (its time runs from the call).
   bool SetUpperBodyTrajectory(const JointTrajectory& trajectory);
   bool Tick(const StandMeasurement& measured, double dt_s, StandReferences& out);
@@ -103,6 +110,7 @@ class StandBehaviour {
   StandState state_ = StandState::kSteady;
   double state_time_ = 0.0;
   double omega_ = 3.4;
+  double com_height_m_ = 0.85;  // SetComHeight's; config_.com_height_m until then
   std::array<Quintic, 3> dcm_move_{};
   Eigen::Vector3d xi_nominal_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d com_ref_ = Eigen::Vector3d::Zero();

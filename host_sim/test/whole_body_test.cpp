@@ -9,6 +9,7 @@
 //  - a bad controller file stops before the run with the file named.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -40,6 +41,33 @@ std::string ReadFile(const std::string& path) {
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+// One column of a run's log.csv (out_dir), every row; a missing column fails the test.
+std::vector<double> LogColumn(const std::string& dir, const std::string& name) {
+  std::stringstream log(ReadFile(dir + "/log.csv"));
+  auto split = [](const std::string& csv) {
+    std::stringstream ss(csv);
+    std::vector<std::string> cells;
+    for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
+    return cells;
+  };
+  std::string line;
+  std::getline(log, line);
+  const std::vector<std::string> names = split(line);
+  std::size_t k = 0;
+  while (k < names.size() && names[k] != name) ++k;
+  std::vector<double> column;
+  if (k == names.size()) {
+    ADD_FAILURE() << "no column " << name << " in " << dir << "/log.csv";
+    return {0.0};
+  }
+  while (std::getline(log, line)) {
+    const std::vector<std::string> cells = split(line);
+    if (k < cells.size()) column.push_back(std::stod(cells[k]));
+  }
+  if (column.empty()) column.push_back(0.0);
+  return column;
 }
 
 // 10 s natively; 3 s under the sanitizers and qemu (10x slower there), which
@@ -74,6 +102,30 @@ TEST(SimWholeBody, KeyframesShiftTheWeight) {
   // The feet are 0.2 m apart: 80 % on the left puts the CoM 0.06 m toward it.
   EXPECT_GT(s.com_error_max_m, 0.04);
   EXPECT_LT(s.com_error_max_m, 0.08);
+}
+
+// squat.yaml asks the CoM 9 cm down (com_height keyframe at 1 s, reached by
+// 2.5 s). The stand's DCM reference and ω follow that height
+// (StandBehaviour::SetComHeight); when they stayed at the start height the
+// momentum task pulled the CoM back up and it went 5.6 cm down (8.6 cm now).
+TEST(SimWholeBody, ASquatReachesTheCommandedDepth) {
+  const auto& in = DefaultRobot();
+  const std::string dir = ::testing::TempDir() + "/wbc_sim_squat";
+  std::filesystem::create_directories(dir);
+  SimulationOptions options;
+  options.out_dir = dir;
+  UseWholeBodyController(options, kRobotDir + "controller.yaml");
+  Simulation sim(in.model, in.can, in.settings, NamedScenario("squat", 3.0), options);
+  sim.Run();
+  const SimulationSummary& s = sim.Finish();
+  EXPECT_FALSE(s.fell) << "fell at " << s.fall_time_s << " s: " << s.fall_reason;
+  EXPECT_EQ(Statistic(s, "qp_failures"), 0.0);
+  const std::vector<double> z = LogColumn(dir, "com_z");
+  // Against the settled height at 0.5 s (the log's rows are 10 ms apart).
+  const double depth = z[std::min<std::size_t>(50, z.size() - 1)] - *std::min_element(z.begin(), z.end());
+  EXPECT_GT(depth, 0.08);
+  EXPECT_LT(depth, 0.10);
+  std::printf("squat: the CoM went %.4f m down (0.09 m asked)\n", depth);
 }
 
 TEST(SimWholeBody, RunsAreByteIdentical) {
@@ -239,26 +291,7 @@ TEST(SimWholeBody, TheCopIntegratorCentresAnUnmodelledComOffset) {
     const SimulationSummary& s = sim.Finish();
     EXPECT_FALSE(s.fell) << "fell at " << s.fall_time_s << " s: " << s.fall_reason;
     // log.csv's last row: the measured CoP against the middle of the feet.
-    std::stringstream log(ReadFile(dir + "/log.csv"));
-    std::string header, line, last;
-    std::getline(log, header);
-    while (std::getline(log, line)) {
-      if (!line.empty()) last = line;
-    }
-    auto split = [](const std::string& csv) {
-      std::stringstream ss(csv);
-      std::vector<std::string> cells;
-      for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
-      return cells;
-    };
-    const std::vector<std::string> names = split(header), values = split(last);
-    auto value = [&](const std::string& name) {
-      for (std::size_t k = 0; k < names.size() && k < values.size(); ++k) {
-        if (names[k] == name) return std::stod(values[k]);
-      }
-      ADD_FAILURE() << "no column " << name;
-      return 0.0;
-    };
+    auto value = [&](const std::string& name) { return LogColumn(dir, name).back(); };
     cop_ahead_m[on] = value("cop_x") - 0.5 * (value("l_foot_x") + value("r_foot_x"));
   }
   EXPECT_GT(cop_ahead_m[0], 0.008) << "the model error should show without the integrator";

@@ -244,6 +244,23 @@ TEST(BehaviourStand, AMissingMeasuredCopHoldsTheIntegratorOnly) {
   EXPECT_EQ(rig->ref.com_offset, offset);
 }
 
+// A squat: the DCM reference's height and ω follow the CoM height asked for
+// (before, the reference stayed at the start height and pulled the CoM back up).
+TEST(BehaviourStand, ALoweredComMovesTheDcmHeightAndOmega) {
+  EXPECT_FALSE(StandBehaviour{}.SetComHeight(0.8));  // not started
+  auto rig = std::make_unique<Rig>();
+  rig->Run(0.5);
+  EXPECT_NEAR(rig->ref.dcm.omega, std::sqrt(9.81 / 0.85), 1e-12);
+  ASSERT_TRUE(rig->stand.SetComHeight(0.75));
+  rig->Tick();
+  EXPECT_NEAR(rig->ref.dcm.omega, std::sqrt(9.81 / 0.75), 1e-12);
+  EXPECT_NEAR(rig->ref.dcm.xi.z(), 0.75, 1e-12);      // the soles are at z = 0
+  EXPECT_NEAR(rig->ref.dcm.p_WCop.z(), 0.0, 1e-12);   // the CoP stays on the ground
+  for (double bad : {std::nan(""), 0.05, -0.8}) EXPECT_FALSE(rig->stand.SetComHeight(bad));
+  rig->Tick();
+  EXPECT_NEAR(rig->ref.dcm.omega, std::sqrt(9.81 / 0.75), 1e-12);
+}
+
 TEST(BehaviourStand, BadInputIsNeverApplied) {
   auto rig = std::make_unique<Rig>();
   rig->Run(0.1);

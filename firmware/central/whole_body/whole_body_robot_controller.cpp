@@ -295,6 +295,7 @@ void WholeBodyRobotController<Model>::StartReferences() {
     behaviour::StandConfig config = setup_.stand;
     config.mass_kg = Model::kTotalMass;
     config.com_height_m = com.z() - 0.5 * (p_l.z() + p_r.z());
+    stand_com_height_m_ = config.com_height_m;
     if (!stand_.Start(stand_measured_, config, 0)) dcm_balance_ = false;
   }
 }
@@ -319,6 +320,9 @@ void WholeBodyRobotController<Model>::SetReferences() {
                                 com_d.y() - 0.5 * (p_W_left_sole_.y() + p_W_right_sole_.y()), 0.0);
     stand_measured_.p_WCom -= shift;
     stand_measured_.p_WCop -= shift;  // the integrator compares the two in the same shifted frame
+    // A lowered CoM (a squat, teleoperation's waist height) is the pendulum
+    // the DCM law must use, and the height its vertical reference holds.
+    stand_.SetComHeight(stand_com_height_m_ + com_height_offset_);
     if (stand_.Tick(stand_measured_, setup_.controller.dt, stand_refs_) && stand_refs_.valid) {
       // Hopkins (19): the DCM tracker's linear momentum rate.
       wbc_->SetMomentumReference(task_linear_momentum_, Model::kTotalMass * stand_measured_.v_WCom,

@@ -213,6 +213,7 @@ class WholeBodyRobotController final : public RobotController {
   void ApplyStandSupport();
   std::array<double, 2> sole_force_sensor_N_{};  // this tick's sole sensors' normal forces (NaN: invalid)
   std::array<behaviour::SoleWrenchSample, 2> sole_wrench_{};  // this tick's sole sensors' samples
+  double stand_com_height_m_ = 0.0;  // the stand's CoM height over the soles at its start
   // Walking.
   BehaviourMode mode_ = BehaviourMode::kStand;
   bool walk_requested_ = false;
