@@ -32,7 +32,7 @@ constexpr int ContactNumVars(const ContactConfig& c) {
 /// Inequality rows (beyond variable bounds) a contact adds to the QP.
 constexpr int ContactNumRows(const ContactConfig& c) {
   switch (c.model) {
-    case ContactModel::kSurface: return 8;                    // 4 friction + 4 CoP
+    case ContactModel::kSurface: return 16;                   // 4 friction + 4 CoP + 8 yaw moment
     case ContactModel::kPoints: return 4 * c.num_corners + 1;  // 4 friction per corner + total normal
     case ContactModel::kPyramid: return 1;                    // total normal force
   }
@@ -112,13 +112,62 @@ inline void LocalWrenchMap(const ContactConfig& c, LocalWrenchMatrix& L) {
   }
 }
 
+/// The yaw moment a rectangular surface contact can take (Caron, Pham,
+/// Nakamura 2015, "Stability of surface contacts for humanoid robots", the
+/// contact wrench cone of a rectangle): the wrench of forces at the box's 4
+/// corners, each in its linearised friction pyramid |f_t| <= μ f_n, has, with
+/// X, Y the box's half-lengths and τ the moment about its centre,
+///   τz >= -μ(X+Y) fz + |Y fx - μ τx| + |X fy - μ τy|,
+///   τz <=  μ(X+Y) fz - |Y fx + μ τx| - |X fy + μ τy|;
+/// each |.| unfolds into its two signs: 8 rows, linear in [f; m] at the sole
+/// origin (τ = m - c × f for the box centre c). With the friction and CoP rows
+/// they are that cone exactly. The box (the CoP box, inset or a partial
+/// foothold's) lies inside the sole, so its cone is inside the sole's: a
+/// conservative bound on the real contact. Without it a surface contact's
+/// torsional moment was free, and the QP could put an internal yaw couple of
+/// ±95 Nm on two soles that can take about 7 (docs/whole-body-controller.md,
+/// "Torsional moment of the soles (session 8)"). Returns the rows written (8).
+template <class MatC, class VecL, class VecU>
+int WriteYawMomentRows(const SoleRectangle& box, double mu, Eigen::Index col, Eigen::Index row, MatC& C,
+                       VecL& c_lower, VecU& c_upper) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const double cx = 0.5 * (box.x_min + box.x_max), cy = 0.5 * (box.y_min + box.y_max);
+  const double hx = 0.5 * (box.x_max - box.x_min), hy = 0.5 * (box.y_max - box.y_min);
+  using Row6 = Eigen::Matrix<double, 1, 6>;  // coefficients of [fx, fy, fz, mx, my, mz]
+  Row6 fx, fy, fz, tx, ty, tz;
+  fx << 1, 0, 0, 0, 0, 0;
+  fy << 0, 1, 0, 0, 0, 0;
+  fz << 0, 0, 1, 0, 0, 0;
+  tx << 0, 0, -cy, 1, 0, 0;   // τx = mx - cy fz
+  ty << 0, 0, cx, 0, 1, 0;    // τy = my + cx fz
+  tz << cy, -cx, 0, 0, 0, 1;  // τz = mz - cx fy + cy fx
+  int r = 0;
+  for (const double s1 : {1.0, -1.0}) {
+    for (const double s2 : {1.0, -1.0}) {
+      // τz + μ(X+Y) fz - s1 (Y fx - μ τx) - s2 (X fy - μ τy) >= 0
+      const Row6 lower = tz + mu * (hx + hy) * fz - s1 * (hy * fx - mu * tx) - s2 * (hx * fy - mu * ty);
+      // μ(X+Y) fz - s1 (Y fx + μ τx) - s2 (X fy + μ τy) - τz >= 0
+      const Row6 upper = mu * (hx + hy) * fz - s1 * (hy * fx + mu * tx) - s2 * (hx * fy + mu * ty) - tz;
+      for (const Row6* a : {&lower, &upper}) {
+        for (Eigen::Index k = 0; k < 6; ++k) C(row + r, col + k) = (*a)(k);
+        c_lower(row + r) = 0.0;
+        c_upper(row + r) = kInf;
+        ++r;
+      }
+    }
+  }
+  return r;
+}
+
 /// Writes the contact's inequality rows into C (rows row.., columns col..)
 /// with their sides, and its variable bounds into x_lower/x_upper (from
 /// col), for a normal force in [fz_min, fz_max]. Returns the rows written
 /// (ContactNumRows). The constraints, in sole axes:
 ///   kSurface: |fx|, |fy| <= μ fz (Feng III-B, linearised cone on the
 ///             resultant), x_min <= -my/fz <= x_max, y_min <= mx/fz <= y_max
-///             (CoP in the sole, Feng III-B), fz in [fz_min, fz_max] (bound);
+///             (CoP in the sole, Feng III-B), fz in [fz_min, fz_max] (bound),
+///             and the yaw moment inside the surface contact wrench cone of
+///             the CoP box (WriteYawMomentRows);
 ///   kPoints:  per corner |fx_i|, |fy_i| <= μ fz_i, fz_i >= 0 (bounds), Σ fz_i
 ///             in [fz_min, fz_max];
 ///   kPyramid: ρ >= 0 (bounds; Hopkins (16)), Σ normal in [fz_min, fz_max].
@@ -168,6 +217,7 @@ int WriteContactConstraints(const ContactConfig& c, double fz_min, double fz_max
       C(row + r, mx) = 1.0;
       C(row + r, fz) = -s.y_min;
       one_sided(0.0, kInf);
+      r += WriteYawMomentRows(s, mu, col, row + r, C, c_lower, c_upper);
       break;
     }
     case ContactModel::kPoints: {

@@ -373,6 +373,42 @@ TEST(wbc_controller, CopMarginKeepsTheSolvedCopInsideTheSole) {
   EXPECT_GT(cop_x[1], cop_x[0] + 0.019);
 }
 
+// The surface contact's yaw moment: the whole robot asked to spin up about
+// z at 400 N m (far more than two soles can give) gets each sole's torsional
+// moment only up to its wrench cone's bound (contact_model.hpp
+// WriteYawMomentRows), checked here from the solved wrench independently of
+// the QP's rows; without those rows the soles were given all of it.
+TEST(wbc_controller, SurfaceContactsYawMomentStaysInsideTheSolesWrenchCone) {
+  const auto q = StandingQ();
+  for (const Formulation formulation : {Formulation::kFull, Formulation::kReduced}) {
+    ControllerConfig cfg = DefaultConfig(ContactModel::kSurface, formulation);
+    auto ctrl = std::make_unique<Controller>(cfg);
+    const auto ids = testing::FindStandingTasks(*ctrl);
+    ASSERT_TRUE(ctrl->SetTaskEnabled(ids.momentum, true));
+    ASSERT_TRUE(ctrl->SetTaskWeight(ids.momentum, 100.0));
+    ASSERT_TRUE(ctrl->SetMomentumReference(ids.momentum, Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, 400.0)));
+    ctrl->SetState(q, model::TangentVector<Model, double>::Zero());
+    const auto& o = ctrl->Solve();
+    ASSERT_EQ(o.status, SolveStatus::kOk) << qp::ToString(o.qp_status);
+    double yaw_total = 0.0;
+    for (int c = 0; c < 2; ++c) {
+      const auto cu = static_cast<std::size_t>(c);
+      const SoleRectangle b = CopRectangleOf(cfg.contacts[cu]);
+      const double X = 0.5 * (b.x_max - b.x_min), Y = 0.5 * (b.y_max - b.y_min), mu = cfg.contacts[cu].friction;
+      const Eigen::Vector3d centre(0.5 * (b.x_min + b.x_max), 0.5 * (b.y_min + b.y_max), 0.0);
+      const auto& w = o.wrench_local[cu];
+      const Eigen::Vector3d f = w.head<3>(), tau = w.tail<3>() - centre.cross(f);  // about the box centre
+      const double tz_max = mu * (X + Y) * f.z() - std::abs(Y * f.x() + mu * tau.x()) - std::abs(X * f.y() + mu * tau.y());
+      const double tz_min = -mu * (X + Y) * f.z() + std::abs(Y * f.x() - mu * tau.x()) + std::abs(X * f.y() - mu * tau.y());
+      EXPECT_LE(tau.z(), tz_max + 1e-6) << c;
+      EXPECT_GE(tau.z(), tz_min - 1e-6) << c;
+      yaw_total += w(5);
+    }
+    // It still turns as far as the soles allow: the bound binds, the moment is not zero.
+    EXPECT_GT(yaw_total, 0.5 * 0.7 * (0.12 + 0.06) * 300.0);
+  }
+}
+
 // A step state machine's own ramp drives the bound tick by tick; 0 takes
 // the contact off; SetContactActive gives it back to the built-in ramp.
 TEST(wbc_controller, CallersRampBoundsTheNormalForceAndTakesOffAtZero) {

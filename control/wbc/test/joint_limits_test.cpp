@@ -136,9 +136,15 @@ TEST(wbc_joint_limits, KneeIntoItsLimitWithBothSolesHeldIsSolvedWithSoftBoundsAn
       // soft row still decelerates the knee, harder than without any bound.
       const double qdd_knee = o.qdd(kNv - kNj + kLKnee);
       const double bound = (0.0 - kKneeQ - 0.05 * kKneeV) / (0.05 * 0.05);
+      // Until the surface contact's yaw moment was bounded (contact_model.hpp
+      // WriteYawMomentRows) it even reversed the knee (+15.8 rad/s²), on
+      // ±89 N m of torsional moment, one of them on the unloaded left sole;
+      // within the soles' wrench cones it slows the knee from about -300 to
+      // about -22 rad/s².
+      const double qdd_free = free_ctrl->outputs().qdd(kNv - kNj + kLKnee);
       EXPECT_LT(qdd_knee, bound);
-      EXPECT_GT(qdd_knee, 0.0);
-      EXPECT_GT(qdd_knee, free_ctrl->outputs().qdd(kNv - kNj + kLKnee));
+      EXPECT_LT(qdd_free, -100.0);
+      EXPECT_GT(qdd_knee, 0.2 * qdd_free);
       // Level 1: only the knee's bound was soft; every other joint's bound
       // (recomputed here from Hopkins (14) and the velocity limit) held.
       // Level 2 (no joint bound hard) is the fallback when level 1 fails
