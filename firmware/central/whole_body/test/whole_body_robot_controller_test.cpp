@@ -360,6 +360,39 @@ TEST(WholeBodyRobotController, WalkDrivesTheContactRampsFromTheStepMachine) {
   EXPECT_GT(zero, 50);     // and a foot swung
 }
 
+// The estimator's edge rule (LoadedContacts, estimator_edge_margin_m) reads
+// the WHOLE sole even when the QP's CoP box is inset by cop_margin; only the
+// partial foothold starts from the inset box. 6e5f5ed had put both on the
+// inset box (fixed in fc30c65): then a sole whose measured CoP is 15 mm
+// inside its toe edge, 10 mm past the 0.01 m edge margin, was dropped from
+// the estimator because it is only 5 mm inside the inset box.
+TEST(WholeBodyRobotController, WalkEstimatorEdgeRuleReadsTheWholeSoleNotTheCopBox) {
+  auto setup = WalkSetup();
+  for (int s = 0; s < 2; ++s) setup.controller.contacts[static_cast<size_t>(s)].cop_margin = 0.01;
+  ASSERT_DOUBLE_EQ(setup.walking.estimator_edge_margin_m, 0.01);
+  const whole_body::SoleRectangle sole = whole_body::SoleRectangleOf(setup.controller.contacts[0]);
+  for (const double inside_m : {0.015, 0.005}) {
+    Controller controller(setup, IdentityOrder());
+    ASSERT_TRUE(controller.ConfigOk()) << controller.ConfigError();
+    WalkCommand walk;
+    walk.steps = 2;
+    walk.distance = 0.1;
+    walk.start_after_s = 0.002;
+    ASSERT_TRUE(controller.Walk(walk));
+    StandingInput in(setup);
+    // Left sole: CoP inside_m behind its toe edge (x = -τy / fz); right sole: CoP at its origin.
+    const double fz = in.input.sole_wrench[0].force_S_N[2];
+    in.input.sole_wrench[0].torque_S_Nm[1] = static_cast<float>(-(sole.x_max - inside_m) * fz);
+    std::vector<hal::JointCommand> commands(kNj);
+    for (int i = 0; i < 30; ++i) controller.Compute(in.input, commands);
+    ASSERT_EQ(controller.Mode(), BehaviourMode::kWalk);
+    ASSERT_EQ(controller.WalkRefs().phase, behaviour::StepPhase::kDoubleSupport);
+    // 15 mm inside the sole: standing on it; 5 mm: on its edge (the rule is live).
+    EXPECT_EQ(controller.EstimatorFeet()[0], inside_m > 0.01) << inside_m;
+    EXPECT_TRUE(controller.EstimatorFeet()[1]) << inside_m;
+  }
+}
+
 TEST(WholeBodyRobotController, ActuatorFeedForwardAddsRotorInertiaTimesQdd) {
   // The coefficients from the model's actuator data.
   const auto c = ActuatorFeedForward<Model>(8.0, 1.0, 0.5);
