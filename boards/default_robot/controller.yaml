@@ -75,9 +75,9 @@ controller:
 # sensors measure while the stand is steady (control/behaviour/stand_behaviour):
 # gain (1/s; 0: off), limit (m). It centres the true CoM over the feet when the
 # model's CoM is wrong (a 6 cm torso CoM error: the measured CoP 11.8 mm -> 0.5 mm
-# off the feet's middle in 4 s). Off: at 0.5 it also raised the double-support
-# push to 193.3 N, but the weight shift turned the feet 15 deg
-# (docs/balance-walking.md, "Feng's CoM offset integrator (session 8)").
+# off the feet's middle in 4 s). Off: at 0.5 the weight shift turns the feet
+# 4 deg, and the pushes survived are no larger (docs/balance-walking.md,
+# "Feng's CoM offset integrator (session 8)").
 stand: {com_offset_gain: 0, com_offset_limit: 0.03}
 
 # Actuator inertia feed-forward (firmware/central/whole_body,
