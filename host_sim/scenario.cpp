@@ -263,6 +263,28 @@ Scenario LoadScenario(const std::string& path) {
       Read(w, "contact_ramp", sc.contact_ramp_s);
       Read(w, "touchdown_speed", sc.touchdown_speed_mps);
       Read(w, "replan_vrp_bridge", sc.replan_vrp_bridge_s);
+      if (const YAML::Node r = w["recovery"]) {
+        sc.recovery_set = true;
+        Read(r, "enabled", sc.recovery_enabled);
+        Read(r, "min_swing", sc.recovery_min_swing_s);
+        Read(r, "foothold_gain", sc.recovery_foothold_gain);
+        Read(r, "margin", sc.recovery_margin_m);
+        Read(r, "reach", sc.recovery_reach_m);
+        if (r["min_swing"] && !(sc.recovery_min_swing_s > 0.0)) {
+          throw std::runtime_error(Where(path, r) + "walk.recovery.min_swing: a duration above 0 s");
+        }
+        if (r["foothold_gain"] && !(sc.recovery_foothold_gain >= 0.0)) {
+          throw std::runtime_error(Where(path, r) + "walk.recovery.foothold_gain: a gain >= 0");
+        }
+        if (r["margin"] && !(sc.recovery_margin_m >= 0.0)) {
+          throw std::runtime_error(Where(path, r) + "walk.recovery.margin: a distance >= 0 m");
+        }
+        const std::vector<double>& b = sc.recovery_reach_m;
+        if (r["reach"] && !(b.size() == 4 && b[0] < b[1] && b[2] < b[3] && b[2] > 0.0)) {
+          throw std::runtime_error(Where(path, r) +
+                                   "walk.recovery.reach: [x_min, x_max, y_min, y_max] m, x_min < x_max, 0 < y_min < y_max");
+        }
+      }
       if (w["replan_vrp_bridge"] && !(sc.replan_vrp_bridge_s >= 0.0)) {
         throw std::runtime_error(Where(path, w) + "walk.replan_vrp_bridge: a duration >= 0 s (0: off)");
       }

@@ -143,6 +143,15 @@ struct Scenario {
   double contact_ramp_s = -1.0;        ///< StepMachineConfig::contact_ramp_s
   double touchdown_speed_mps = -1.0;   ///< WalkingConfig::touchdown_speed_mps
   double replan_vrp_bridge_s = -1.0;   ///< WalkingConfig::replan_vrp_bridge_s (0: off)
+  // `walk: {recovery: {enabled, min_swing, foothold_gain, margin, reach: [x_min, x_max, y_min, y_max]}}`
+  // (behaviour::RecoveryStepConfig, docs/unmodelled-terrain.md "Recovery step (session 8)");
+  // absent keys: the controller's defaults (recovery_set says which were given).
+  bool recovery_enabled = false;
+  double recovery_min_swing_s = -1.0;
+  double recovery_foothold_gain = -1.0;
+  double recovery_margin_m = -1.0;
+  std::vector<double> recovery_reach_m;  ///< empty: the default reach box
+  bool recovery_set = false;             ///< the scenario has a walk.recovery map
 };
 
 /// Reads the `rates:` and `sim:` sections (and can.board_period_us) of robot.yaml.

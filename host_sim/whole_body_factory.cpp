@@ -65,6 +65,19 @@ void UseWholeBodyController(SimulationOptions& options, const std::string& contr
       if (sc.contact_ramp_s > 0.0) setup.walking.machine.contact_ramp_s = sc.contact_ramp_s;
       if (sc.touchdown_speed_mps > 0.0) setup.walking.touchdown_speed_mps = sc.touchdown_speed_mps;
       if (sc.replan_vrp_bridge_s >= 0.0) setup.walking.replan_vrp_bridge_s = sc.replan_vrp_bridge_s;
+      if (sc.recovery_set) {
+        behaviour::RecoveryStepConfig& r = setup.walking.recovery;
+        r.enabled = sc.recovery_enabled;
+        if (sc.recovery_min_swing_s > 0.0) r.min_swing_s = sc.recovery_min_swing_s;
+        if (sc.recovery_foothold_gain >= 0.0) r.foothold_gain = sc.recovery_foothold_gain;
+        if (sc.recovery_margin_m >= 0.0) r.stance_margin_m = sc.recovery_margin_m;
+        if (sc.recovery_reach_m.size() == 4) {
+          r.reach_x_min_m = sc.recovery_reach_m[0];
+          r.reach_x_max_m = sc.recovery_reach_m[1];
+          r.reach_y_min_m = sc.recovery_reach_m[2];
+          r.reach_y_max_m = sc.recovery_reach_m[3];
+        }
+      }
       if (context.scenario->estimator_edge_margin_m >= 0.0) {
         setup.walking.estimator_edge_margin_m = context.scenario->estimator_edge_margin_m;
       }

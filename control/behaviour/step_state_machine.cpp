@@ -40,6 +40,15 @@ bool StepStateMachine::SetFoothold(int step, const SolePose& target) {
   return true;
 }
 
+bool StepStateMachine::SetSwingDuration(int step, double swing_duration_s) {
+  const int first_free = phase_ == StepPhase::kSingleSupport && time_ > 0.0 ? step_ + 1 : step_;
+  if (step < first_free || step >= plan_.num_steps || !std::isfinite(swing_duration_s) || swing_duration_s <= 0.0) {
+    return false;
+  }
+  plan_.steps[static_cast<std::size_t>(step)].swing_duration_s = swing_duration_s;
+  return true;
+}
+
 double StepStateMachine::TransferDuration() const {
   return step_ < plan_.num_steps ? plan_[step_].transfer_duration_s : plan_.final_transfer_duration_s;
 }

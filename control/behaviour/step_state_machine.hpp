@@ -129,6 +129,12 @@ class StepStateMachine {
   /// false (unchanged) for a step already swinging or done, or a non-finite
   /// or non-unit pose.
   bool SetFoothold(int step, const SolePose& target);
+  /// Shortens (or sets) the swing of a step under the same rule as
+  /// SetFoothold (a recovery step lands sooner: recovery_step.hpp); the
+  /// heel-strike window and the late/missed logic follow the new duration.
+  /// False (unchanged) for a step already swinging or done, or a duration
+  /// not finite or <= 0.
+  bool SetSwingDuration(int step, double swing_duration_s);
   StepPhase Phase() const { return phase_; }
   std::uint32_t RejectedInputs() const { return rejected_; }
 

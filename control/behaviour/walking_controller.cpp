@@ -59,6 +59,11 @@ WalkingStatus WalkingController::Start(const FootstepPlan& plan, const WalkingMe
   swing_integrator_ = SwingFootIntegrator(config_.swing_integrator_gain_per_s, config_.swing_integrator_limit_m);
   replans_ = 0;
   footholds_adapted_ = 0;
+  recovery_steps_ = 0;
+  last_recovery_ = RecoveryStepDecision{};
+  recovering_ = false;
+  replan_from_measured_ = false;
+  recovery_offset_W_.setZero();
   planned_ = machine_.Plan();
   started_ = false;
   blend_offset_.setZero();
@@ -158,8 +163,9 @@ WalkingStatus WalkingController::Replan(const WalkingMeasurement& measured, int 
   Eigen::Vector3d xi_target = last_dcm_.xi + last_dt_s_ * last_dcm_.xi_dot;
   dcm::DcmReference first;
   planner_.Evaluate(0.0, first);
-  if (replans_ == 0) {
-    // The measured DCM with the plan's own omega (Hopkins (1)).
+  if (replans_ == 0 || replan_from_measured_) {
+    // The measured DCM with the plan's own omega (Hopkins (1)); also after a
+    // recovery step, whose landing the running reference knew nothing of.
     xi_target = measured.p_WCom + measured.v_WCom / first.omega;
   }
   initial_cop_shift_.setZero();
@@ -221,6 +227,61 @@ void WalkingController::AdaptFootholds(const WalkingMeasurement& measured, int s
   }
 }
 
+void WalkingController::DecideRecovery(const WalkingMeasurement& measured, int step) {
+  // At the lift-off: the plan's reference (last tick's, advanced to this
+  // one, as the replan's initial condition) against the measured DCM.
+  const FootstepPlan& plan = machine_.Plan();
+  const Footstep& s = plan[step];
+  const double omega = last_dcm_.omega;
+  if (!(omega > 0.0)) return;
+  RecoveryStepInput in;
+  in.stance_W = measured.sole[static_cast<std::size_t>(Index(Other(s.swing_foot)))];
+  in.swing_foot = s.swing_foot;
+  in.target_W = s.target;
+  in.swing_duration_s = s.swing_duration_s;
+  in.omega = omega;
+  in.xi_measured_W = (measured.p_WCom + measured.v_WCom / omega).head<2>();
+  in.xi_ref_W = (last_dcm_.xi + last_dt_s_ * last_dcm_.xi_dot).head<2>();
+  in.cop_ref_W = last_dcm_.p_WVrp.head<2>();
+  dcm::DcmReference at_touchdown;
+  planner_.Evaluate(plan_time_s_ + s.swing_duration_s, at_touchdown);
+  in.xi_ref_touchdown_W = at_touchdown.xi.head<2>();
+  last_recovery_ = DecideRecoveryStep(in, config_.recovery);
+  if (!last_recovery_.recover) return;
+  const bool timed = machine_.SetSwingDuration(step, last_recovery_.swing_duration_s);
+  const bool placed = machine_.SetFoothold(step, last_recovery_.target_W);
+  if (timed || placed) {
+    ++recovery_steps_;
+    recovering_ = true;
+    recovery_in_ = in;
+    recovery_in_.swing_duration_s = last_recovery_.swing_duration_s;
+    recovery_offset_W_.setZero();
+  }
+}
+
+Eigen::Vector2d WalkingController::RecoverySwingOffset(const WalkingMeasurement& measured, double t_s, double dt_s) {
+  const RecoveryStepConfig& c = config_.recovery;
+  const double T = recovery_in_.swing_duration_s;
+  const double tau = std::clamp(t_s / T, 0.0, 1.0);
+  if (c.retarget_in_swing && !swing_touched_ && tau < c.retarget_until_fraction && last_dcm_.omega > 0.0) {
+    // The lift-off's prediction again, from the DCM measured now over the swing time left.
+    RecoveryStepInput in = recovery_in_;
+    in.stance_W = measured.sole[static_cast<std::size_t>(Index(Other(in.swing_foot)))];
+    in.xi_measured_W = (measured.p_WCom + measured.v_WCom / last_dcm_.omega).head<2>();
+    in.xi_ref_W = last_dcm_.xi.head<2>();
+    in.cop_ref_W = last_dcm_.p_WVrp.head<2>();
+    const SolePose now = RecoveryFoothold(in, c, T - t_s, nullptr);
+    const Eigen::Vector2d wanted = now.p_W.head<2>() - last_recovery_.target_W.p_W.head<2>();
+    if (wanted.allFinite()) {
+      const double k = c.retarget_filter_s > 0.0 ? dt_s / (c.retarget_filter_s + dt_s) : 1.0;
+      recovery_offset_W_ += k * (wanted - recovery_offset_W_);
+    }
+  }
+  // Carried along the swing's own progress (its horizontal quintic runs 0 -> 1 rest to rest).
+  const double progress = tau * tau * tau * (10.0 - 15.0 * tau + 6.0 * tau * tau);
+  return progress * recovery_offset_W_;
+}
+
 bool WalkingController::Tick(const WalkingMeasurement& measured, double dt_s, WalkingReferences& out) {
   if (!started_ || !MeasurementFinite(measured) || !std::isfinite(dt_s) || dt_s < 0.0) {
     status_ = started_ ? WalkingStatus::kBadMeasurement : WalkingStatus::kNotStarted;
@@ -246,7 +307,10 @@ bool WalkingController::Tick(const WalkingMeasurement& measured, double dt_s, Wa
   last_dt_s_ = dt_s;
 
   if ((mo.events & kStepStart) != 0u) {
+    replan_from_measured_ = recovering_ && config_.recovery.replan_from_measured;
+    recovering_ = false;
     const WalkingStatus s = Replan(measured, mo.step);
+    replan_from_measured_ = false;
     if (s != WalkingStatus::kOk) {
       // Keep the previous plan running: it is still a valid reference.
       status_ = s;
@@ -256,6 +320,10 @@ bool WalkingController::Tick(const WalkingMeasurement& measured, double dt_s, Wa
   if ((mo.events & kLiftOff) != 0u) {
     swing_touched_ = false;
     if (config_.terrain.enabled) AdaptFootholds(measured, mo.step);
+    if (config_.recovery.enabled) {
+      DecideRecovery(measured, mo.step);
+      mo.phase_duration_s = plan[mo.step].swing_duration_s;
+    }
     const Footstep& step = plan[mo.step];
     const std::size_t sw = static_cast<std::size_t>(Index(step.swing_foot));
     SwingParameters p;
@@ -305,6 +373,7 @@ bool WalkingController::Tick(const WalkingMeasurement& measured, double dt_s, Wa
   out.swing_touching = false;
   if (out.swing_active) {
     SwingState s = swing_.Evaluate(mo.phase_time_s);
+    if (recovering_) s.p_W.head<2>() += RecoverySwingOffset(measured, mo.phase_time_s, dt_s);
     if (config_.swing_integrator) {
       s.p_W = swing_integrator_.Update(s.p_W, measured.sole[static_cast<std::size_t>(Index(mo.swing_foot))].p_W, dt_s);
     }

@@ -34,6 +34,7 @@
 #include "control/behaviour/step_state_machine.hpp"
 #include "control/behaviour/swing_trajectory.hpp"
 #include "control/behaviour/partial_foothold.hpp"
+#include "control/behaviour/recovery_step.hpp"
 #include "control/behaviour/terrain_footholds.hpp"
 #include "control/dcm/dcm_tracker.hpp"
 #include "control/dcm/time_varying_dcm_planner.hpp"
@@ -96,6 +97,10 @@ struct WalkingConfig {
   // A landed sole on an edge: its CoP box shrinks to the supported part
   // (partial_foothold.hpp; the whole-body pipeline applies it).
   PartialFootholdConfig partial_foothold{};
+  // A recovery step at a lift-off whose stance sole cannot hold the measured
+  // DCM: a shorter swing to a foothold moved with the DCM error
+  // (recovery_step.hpp). Off by default.
+  RecoveryStepConfig recovery{};
 };
 
 struct WalkingMeasurement {
@@ -142,6 +147,10 @@ class WalkingController {
   std::uint32_t Replans() const { return replans_; }
   /// Footholds moved onto the measured terrain (TerrainFootholdConfig), since Start().
   std::uint32_t FootholdsAdapted() const { return footholds_adapted_; }
+  /// Recovery steps taken (RecoveryStepConfig), since Start().
+  std::uint32_t RecoverySteps() const { return recovery_steps_; }
+  /// The recovery decision at the last lift-off (recover = false: the step as planned).
+  const RecoveryStepDecision& LastRecovery() const { return last_recovery_; }
   /// The footstep plan as it is now (footholds adapted to the terrain).
   const FootstepPlan& Plan() const { return machine_.Plan(); }
   /// The horizontal shift of the first CoP point that met the initial condition at the last replan.
@@ -151,6 +160,9 @@ class WalkingController {
   WalkingStatus Replan(const WalkingMeasurement& measured, int step);
   bool MeasurementFinite(const WalkingMeasurement& m) const;
   void AdaptFootholds(const WalkingMeasurement& measured, int step);
+  void DecideRecovery(const WalkingMeasurement& measured, int step);
+  // The recovery swing's horizontal reference offset (retarget_in_swing), added to the swing trajectory.
+  Eigen::Vector2d RecoverySwingOffset(const WalkingMeasurement& measured, double t_s, double dt_s);
 
   WalkingConfig config_{};
   StepStateMachine machine_{};
@@ -170,6 +182,12 @@ class WalkingController {
   WalkingStatus status_ = WalkingStatus::kNotStarted;
   std::uint32_t replans_ = 0;
   std::uint32_t footholds_adapted_ = 0;
+  std::uint32_t recovery_steps_ = 0;
+  RecoveryStepDecision last_recovery_{};
+  bool recovering_ = false;          // the swing under way is a recovery step
+  bool replan_from_measured_ = false;  // the next replan starts at the measured DCM
+  RecoveryStepInput recovery_in_{};    // its lift-off input (the planned foothold, the plan's touchdown DCM)
+  Eigen::Vector2d recovery_offset_W_ = Eigen::Vector2d::Zero();  // filtered foothold move since the lift-off
   FootstepPlan planned_{};  // the plan as given (flat-ground footholds)
   Eigen::Vector2d initial_cop_shift_ = Eigen::Vector2d::Zero();
 };

@@ -41,6 +41,7 @@ struct WalkResult {
   double final_dcm_error_m = 0.0;
   double worst_time_s = 0.0, worst_margin_time_s = 0.0, max_initial_shift_m = 0.0;
   std::uint32_t replans = 0;
+  std::uint32_t recovery_steps = 0;
   double max_vrp_jump_at_step_start_m = 0.0;  // horizontal VRP reference change in a step-onset tick
 };
 
@@ -58,6 +59,7 @@ struct Disturbance {
   double push_time_s = -1.0;                          // ... starting then
   bool terrain_footholds = false;  // WalkingConfig::terrain.enabled
   double vrp_bridge_s = 0.0;       // WalkingConfig::replan_vrp_bridge_s
+  bool recovery_step = false;      // WalkingConfig::recovery, on the plant's soles
 };
 
 WalkResult Walk(const FootstepPlan& plan, const StanceFeet& start, const char* name, bool count_allocations = false,
@@ -71,6 +73,9 @@ WalkResult Walk(const FootstepPlan& plan, const StanceFeet& start, const char* n
   plant.sole = start.sole;
   plant.platform_x = platform_x;
   plant.platform_height = platform_height;
+  config.recovery.enabled = disturbance.recovery_step;
+  const CopBox sole_box{-plant.half_length, plant.half_length, -plant.half_width, plant.half_width};
+  config.recovery.stance_cop_box_S = {sole_box, sole_box};
   plant.p = Eigen::Vector3d(MidFeet(start.sole[0], start.sole[1]).p_W.x(), MidFeet(start.sole[0], start.sole[1]).p_W.y(),
                             config.com_height_m);
   WalkingMeasurement m;
@@ -151,6 +156,7 @@ WalkResult Walk(const FootstepPlan& plan, const StanceFeet& start, const char* n
   }
   if (counter) r.allocations = counter->Count();
   r.replans = controller->Replans();
+  r.recovery_steps = controller->RecoverySteps();
   r.final_dcm_error_m = (plant.Dcm(ref.dcm.omega) - ref.dcm.xi).head<2>().norm();
   r.dcm_error_rms_m = std::sqrt(sum_sq / std::max(samples, 1));
   // The CoM comes to rest between the final feet (after the hold segment it
@@ -260,6 +266,38 @@ TEST(BehaviourWalkLipm, ThorGaitWithABiasForceAndASidewaysPush) {
   EXPECT_GT(r.dcm_error_max_m, 0.01);  // the push did move the DCM ...
   EXPECT_LT(r.dcm_error_max_m, 0.06);
   EXPECT_LT(r.final_dcm_error_m, 2e-3);  // ... and the tracker brought it back
+}
+
+TEST(BehaviourWalkLipm, APushBeforeALiftOffGetsARecoveryStep) {
+  // A 20 N s push to the right in the last 0.1 s of the fourth step's
+  // transfer (the right foot lifts off next; the left stance sole cannot
+  // hold a DCM that far inwards). Without the recovery step the 2.8 s swing
+  // leaves the DCM to run away from the stance sole; with it the swing
+  // lands after 0.7 s, out to the right, and the walk ends.
+  GaitTiming timing = ThorTiming();
+  timing.swing_apex_m = 0.09;
+  FootstepPlan plan;
+  ASSERT_TRUE(WalkStraight(Standing(), 6, 0.175, timing, plan));
+  ASSERT_EQ(plan[3].swing_foot, Foot::kRight);
+  Disturbance d;
+  d.push_N = Eigen::Vector3d(0.0, -200.0, 0.0);
+  d.push_time_s = 0.3 + 3.5 * 3 + 0.6;  // first transfer stretched by 0.3 s; 0.1 s before the lift-off
+  const WalkResult off = Walk(plan, Standing(), "push, no recovery step", false, 1e9, 0.0, d);
+  EXPECT_EQ(off.recovery_steps, 0u);
+  EXPECT_GT(off.dcm_error_max_m, 0.3);
+  d.recovery_step = true;
+  const WalkResult on = Walk(plan, Standing(), "push, recovery step", true, 1e9, 0.0, d);
+  EXPECT_TRUE(on.finished);
+  EXPECT_EQ(on.heel_strikes, 6);
+  EXPECT_GE(on.recovery_steps, 1u);
+  EXPECT_LT(on.dcm_error_max_m, 0.5);  // against a reference that the recovery replans from the landing
+  EXPECT_LT(on.final_dcm_error_m, 0.01);
+  EXPECT_EQ(on.allocations, 0u);
+  // Unpushed, the stance soles hold the DCM at every lift-off: the same walk as without it.
+  d.push_N.setZero();
+  const WalkResult calm = Walk(plan, Standing(), "no push, recovery step on", false, 1e9, 0.0, d);
+  EXPECT_EQ(calm.recovery_steps, 0u);
+  ExpectWalked(calm, 6, 0.002);
 }
 
 TEST(BehaviourWalkLipm, ReactiveToeOffReachesTheContactReferences) {

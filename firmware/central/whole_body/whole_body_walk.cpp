@@ -95,6 +95,8 @@ bool WholeBodyRobotController<Model>::StartWalk(const RobotInput& input) {
   // The contact modes of toe-off need toe contact points the controller's
   // contacts do not have: the feet stay flat.
   config.machine.enable_toe_off = false;
+  // The recovery step's stance test: the CoP the QP can reach on each sole.
+  config.recovery.stance_cop_box_S = cop_box_S_;
   // StepMachineConfig::full_ramp_force_N (a landing ramp starting at the
   // measured load) stays off: measured, it did not lower the CoP tracking
   // error at touchdowns (docs/balance-walking.md).
