@@ -50,6 +50,17 @@ struct RecoveryStepConfig {
   // DCM (as the first step does) instead of the running reference, which
   // the recovery has left.
   bool replan_from_measured = true;
+  // With the recovery on, a lift-off also replans the DCM (from the single
+  // support on) when the stance sole is this far from where the last replan
+  // had it (a landed sole that slid: the plan's CoP is no longer on it), and
+  // at every recovery step (through its new foothold and timing). 0: only
+  // at recovery steps.
+  double liftoff_replan_distance_m = 0.02;
+  // The same test runs on every tick of a single support until this
+  // fraction of its swing (a DCM that runs off the stance sole after the
+  // lift-off: a sole rolling over, a push): then the swing under way becomes
+  // a recovery step from there on. 0: at lift-offs only.
+  double mid_swing_until_fraction = 0.5;
   // The stance soles' CoP boxes (sole frames, by Index(Foot)); the whole-body
   // pipeline fills them from its contacts. An empty box (x_max <= x_min): no recovery.
   std::array<CopBox, 2> stance_cop_box_S{};

@@ -49,6 +49,18 @@ bool StepStateMachine::SetSwingDuration(int step, double swing_duration_s) {
   return true;
 }
 
+bool StepStateMachine::RetargetSwing(double swing_duration_s, const SolePose& target) {
+  if (phase_ != StepPhase::kSingleSupport || step_ >= plan_.num_steps || !std::isfinite(swing_duration_s) ||
+      swing_duration_s < time_ || swing_duration_s <= 0.0 || !target.p_W.allFinite() ||
+      !target.q_W.coeffs().allFinite() || std::abs(target.q_W.norm() - 1.0) > 1e-6) {
+    return false;
+  }
+  Footstep& s = plan_.steps[static_cast<std::size_t>(step_)];
+  s.swing_duration_s = swing_duration_s;
+  s.target = target;
+  return true;
+}
+
 double StepStateMachine::TransferDuration() const {
   return step_ < plan_.num_steps ? plan_[step_].transfer_duration_s : plan_.final_transfer_duration_s;
 }

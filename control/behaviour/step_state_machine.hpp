@@ -135,6 +135,11 @@ class StepStateMachine {
   /// False (unchanged) for a step already swinging or done, or a duration
   /// not finite or <= 0.
   bool SetSwingDuration(int step, double swing_duration_s);
+  /// The swing under way (single support) gets a new duration, counted from
+  /// its lift-off and not before now, and a new foothold (a recovery step
+  /// decided during the swing; the caller re-plans the swing trajectory).
+  /// False (unchanged) outside single support or for bad values.
+  bool RetargetSwing(double swing_duration_s, const SolePose& target);
   StepPhase Phase() const { return phase_; }
   std::uint32_t RejectedInputs() const { return rejected_; }
 

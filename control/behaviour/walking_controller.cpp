@@ -64,6 +64,7 @@ WalkingStatus WalkingController::Start(const FootstepPlan& plan, const WalkingMe
   recovering_ = false;
   replan_from_measured_ = false;
   recovery_offset_W_.setZero();
+  lift_off_replans_ = 0;
   planned_ = machine_.Plan();
   started_ = false;
   blend_offset_.setZero();
@@ -79,12 +80,14 @@ WalkingStatus WalkingController::Start(const FootstepPlan& plan, const WalkingMe
   return status_ = WalkingStatus::kOk;
 }
 
-WalkingStatus WalkingController::Replan(const WalkingMeasurement& measured, int k) {
+WalkingStatus WalkingController::Replan(const WalkingMeasurement& measured, int k, bool single_support,
+                                        double first_swing_s) {
   const FootstepPlan& plan = machine_.Plan();
   const int n_steps = plan.num_steps;
   const double h = config_.com_height_m;
   const double shift = config_.cop_heel_to_toe_m;
-  std::array<SolePose, 2> feet = measured.sole;  // both feet are down at a step onset
+  std::array<SolePose, 2> feet = measured.sole;  // both feet are down at a step onset (at a lift-off: the stance)
+  plan_feet_ = measured.sole;
   dcm::DcmPlanRequest& req = request_;
   req.num_segments = 0;
   req.gravity_mps2 = config_.gravity_mps2;
@@ -105,8 +108,11 @@ WalkingStatus WalkingController::Replan(const WalkingMeasurement& measured, int 
     const SolePose& stance = feet[static_cast<std::size_t>(Index(Other(plan[j].swing_foot)))];
     const Eigen::Vector3d a = SolePoint(stance, -shift), b = SolePoint(stance, shift);
     const double z = stance.p_W.z() + h;
-    push(Segment(plan[j].transfer_duration_s, prev, a, z));  // double support: CoP onto the stance foot
-    push(Segment(plan[j].swing_duration_s, a, b, z));        // single support: heel to toe
+    if (!(single_support && j == k)) {
+      push(Segment(plan[j].transfer_duration_s, prev, a, z));  // double support: CoP onto the stance foot
+    }
+    const double T_swing = single_support && j == k && first_swing_s > 0.0 ? first_swing_s : plan[j].swing_duration_s;
+    push(Segment(T_swing, a, b, z));  // single support: heel to toe
     prev = b;
     feet[static_cast<std::size_t>(Index(plan[j].swing_foot))] = plan[j].target;
   }
@@ -227,41 +233,49 @@ void WalkingController::AdaptFootholds(const WalkingMeasurement& measured, int s
   }
 }
 
-void WalkingController::DecideRecovery(const WalkingMeasurement& measured, int step) {
-  // At the lift-off: the plan's reference (last tick's, advanced to this
-  // one, as the replan's initial condition) against the measured DCM.
+bool WalkingController::DecideRecovery(const WalkingMeasurement& measured, int step, double t_swing_s) {
+  // The plan's reference (last tick's, advanced to this one, as the
+  // replan's initial condition) against the measured DCM.
   const FootstepPlan& plan = machine_.Plan();
   const Footstep& s = plan[step];
   const double omega = last_dcm_.omega;
-  if (!(omega > 0.0)) return;
+  const double t_left = s.swing_duration_s - t_swing_s;
+  if (!(omega > 0.0) || !(t_left > 0.0)) return false;
   RecoveryStepInput in;
   in.stance_W = measured.sole[static_cast<std::size_t>(Index(Other(s.swing_foot)))];
   in.swing_foot = s.swing_foot;
   in.target_W = s.target;
-  in.swing_duration_s = s.swing_duration_s;
+  in.swing_duration_s = t_left;
   in.omega = omega;
   in.xi_measured_W = (measured.p_WCom + measured.v_WCom / omega).head<2>();
   in.xi_ref_W = (last_dcm_.xi + last_dt_s_ * last_dcm_.xi_dot).head<2>();
   in.cop_ref_W = last_dcm_.p_WVrp.head<2>();
   dcm::DcmReference at_touchdown;
-  planner_.Evaluate(plan_time_s_ + s.swing_duration_s, at_touchdown);
+  planner_.Evaluate(plan_time_s_ + t_left, at_touchdown);
   in.xi_ref_touchdown_W = at_touchdown.xi.head<2>();
-  last_recovery_ = DecideRecoveryStep(in, config_.recovery);
-  if (!last_recovery_.recover) return;
-  const bool timed = machine_.SetSwingDuration(step, last_recovery_.swing_duration_s);
-  const bool placed = machine_.SetFoothold(step, last_recovery_.target_W);
-  if (timed || placed) {
-    ++recovery_steps_;
-    recovering_ = true;
-    recovery_in_ = in;
-    recovery_in_.swing_duration_s = last_recovery_.swing_duration_s;
-    recovery_offset_W_.setZero();
+  const RecoveryStepDecision d = DecideRecoveryStep(in, config_.recovery);
+  if (t_swing_s <= 0.0 || d.recover) last_recovery_ = d;
+  if (!d.recover) return false;
+  bool changed = false;
+  if (t_swing_s <= 0.0) {
+    const bool timed = machine_.SetSwingDuration(step, d.swing_duration_s);
+    const bool placed = machine_.SetFoothold(step, d.target_W);
+    changed = timed || placed;
+  } else {
+    changed = machine_.RetargetSwing(t_swing_s + d.swing_duration_s, d.target_W);
   }
+  if (!changed) return false;
+  ++recovery_steps_;
+  recovering_ = true;
+  recovery_in_ = in;
+  recovery_in_.swing_duration_s = d.swing_duration_s;
+  recovery_offset_W_.setZero();
+  return true;
 }
 
 Eigen::Vector2d WalkingController::RecoverySwingOffset(const WalkingMeasurement& measured, double t_s, double dt_s) {
   const RecoveryStepConfig& c = config_.recovery;
-  const double T = recovery_in_.swing_duration_s;
+  const double T = recovery_in_.swing_duration_s;  // from swing_t0_s_
   const double tau = std::clamp(t_s / T, 0.0, 1.0);
   if (c.retarget_in_swing && !swing_touched_ && tau < c.retarget_until_fraction && last_dcm_.omega > 0.0) {
     // The lift-off's prediction again, from the DCM measured now over the swing time left.
@@ -320,9 +334,21 @@ bool WalkingController::Tick(const WalkingMeasurement& measured, double dt_s, Wa
   if ((mo.events & kLiftOff) != 0u) {
     swing_touched_ = false;
     if (config_.terrain.enabled) AdaptFootholds(measured, mo.step);
+    swing_t0_s_ = 0.0;
     if (config_.recovery.enabled) {
-      DecideRecovery(measured, mo.step);
+      DecideRecovery(measured, mo.step, 0.0);
       mo.phase_duration_s = plan[mo.step].swing_duration_s;
+      const std::size_t st = static_cast<std::size_t>(Index(Other(plan[mo.step].swing_foot)));
+      const double moved = (measured.sole[st].p_W - plan_feet_[st].p_W).head<2>().norm();
+      const double d = config_.recovery.liftoff_replan_distance_m;
+      if (recovering_ || (d > 0.0 && moved > d)) {
+        // The DCM plan from this single support on, on the measured stance
+        // sole, from the measured DCM (the running reference belongs to the
+        // feet the last plan had).
+        replan_from_measured_ = config_.recovery.replan_from_measured;
+        if (Replan(measured, mo.step, true) == WalkingStatus::kOk) ++lift_off_replans_;
+        replan_from_measured_ = false;
+      }
     }
     const Footstep& step = plan[mo.step];
     const std::size_t sw = static_cast<std::size_t>(Index(step.swing_foot));
@@ -336,6 +362,30 @@ bool WalkingController::Tick(const WalkingMeasurement& measured, double dt_s, Wa
     // Pelvis: to the heading between the stance foot and the foothold.
     const SolePose heading = MidFeet(measured.sole[static_cast<std::size_t>(Index(Other(step.swing_foot)))], step.target);
     pelvis_.Configure(step.swing_duration_s, last_.pelvis.R, YawRotation(Yaw(heading.q_W)));
+  }
+
+  if (config_.recovery.enabled && mo.phase == StepPhase::kSingleSupport && (mo.events & kLiftOff) == 0u &&
+      !recovering_ && !swing_touched_ &&
+      mo.phase_time_s < config_.recovery.mid_swing_until_fraction * mo.phase_duration_s &&
+      DecideRecovery(measured, mo.step, mo.phase_time_s)) {
+    // The swing under way becomes a recovery step: a new swing trajectory
+    // from where its reference is now, and the DCM plan from the measured
+    // DCM through the new foothold.
+    const Footstep& step = plan[mo.step];
+    const double T = step.swing_duration_s - mo.phase_time_s;
+    SwingParameters p;
+    p.duration_s = T;
+    p.apex_m = step.swing_apex_m;
+    p.touchdown_speed_mps = config_.touchdown_speed_mps;
+    p.max_extension_m = config_.max_extension_m;
+    SolePose from;
+    from.p_W = last_.swing.p_W;
+    from.q_W = Eigen::Quaterniond(last_.swing.R_W);
+    if (swing_.Configure(from, step.target, p)) swing_t0_s_ = mo.phase_time_s;
+    mo.phase_duration_s = step.swing_duration_s;
+    replan_from_measured_ = config_.recovery.replan_from_measured;
+    if (Replan(measured, mo.step, true, T) == WalkingStatus::kOk) ++lift_off_replans_;
+    replan_from_measured_ = false;
   }
 
   dcm::DcmReference ref;
@@ -372,8 +422,8 @@ bool WalkingController::Tick(const WalkingMeasurement& measured, double dt_s, Wa
   out.swing_active = mo.phase == StepPhase::kSingleSupport;
   out.swing_touching = false;
   if (out.swing_active) {
-    SwingState s = swing_.Evaluate(mo.phase_time_s);
-    if (recovering_) s.p_W.head<2>() += RecoverySwingOffset(measured, mo.phase_time_s, dt_s);
+    SwingState s = swing_.Evaluate(mo.phase_time_s - swing_t0_s_);
+    if (recovering_) s.p_W.head<2>() += RecoverySwingOffset(measured, mo.phase_time_s - swing_t0_s_, dt_s);
     if (config_.swing_integrator) {
       s.p_W = swing_integrator_.Update(s.p_W, measured.sole[static_cast<std::size_t>(Index(mo.swing_foot))].p_W, dt_s);
     }

@@ -149,6 +149,8 @@ class WalkingController {
   std::uint32_t FootholdsAdapted() const { return footholds_adapted_; }
   /// Recovery steps taken (RecoveryStepConfig), since Start().
   std::uint32_t RecoverySteps() const { return recovery_steps_; }
+  /// Lift-off replans (RecoveryStepConfig::liftoff_replan_distance_m, recovery steps), since Start().
+  std::uint32_t LiftOffReplans() const { return lift_off_replans_; }
   /// The recovery decision at the last lift-off (recover = false: the step as planned).
   const RecoveryStepDecision& LastRecovery() const { return last_recovery_; }
   /// The footstep plan as it is now (footholds adapted to the terrain).
@@ -157,10 +159,15 @@ class WalkingController {
   Eigen::Vector2d InitialCopShift() const { return initial_cop_shift_; }
 
  private:
-  WalkingStatus Replan(const WalkingMeasurement& measured, int step);
+  /// single_support: at a lift-off, the plan starts with the step's single
+  /// support on the measured stance sole (no transfer segment).
+  /// first_swing_s > 0: that single support's duration (the rest of a swing under way).
+  WalkingStatus Replan(const WalkingMeasurement& measured, int step, bool single_support = false,
+                       double first_swing_s = -1.0);
   bool MeasurementFinite(const WalkingMeasurement& m) const;
   void AdaptFootholds(const WalkingMeasurement& measured, int step);
-  void DecideRecovery(const WalkingMeasurement& measured, int step);
+  /// t_swing_s: the time since the lift-off (0: at it). True when the step became a recovery step.
+  bool DecideRecovery(const WalkingMeasurement& measured, int step, double t_swing_s);
   // The recovery swing's horizontal reference offset (retarget_in_swing), added to the swing trajectory.
   Eigen::Vector2d RecoverySwingOffset(const WalkingMeasurement& measured, double t_s, double dt_s);
 
@@ -188,6 +195,9 @@ class WalkingController {
   bool replan_from_measured_ = false;  // the next replan starts at the measured DCM
   RecoveryStepInput recovery_in_{};    // its lift-off input (the planned foothold, the plan's touchdown DCM)
   Eigen::Vector2d recovery_offset_W_ = Eigen::Vector2d::Zero();  // filtered foothold move since the lift-off
+  std::array<SolePose, 2> plan_feet_{};  // the measured feet the last replan started from
+  std::uint32_t lift_off_replans_ = 0;
+  double swing_t0_s_ = 0.0;  // the swing trajectory's start, in the single support's time
   FootstepPlan planned_{};  // the plan as given (flat-ground footholds)
   Eigen::Vector2d initial_cop_shift_ = Eigen::Vector2d::Zero();
 };
