@@ -191,5 +191,39 @@ TEST(BehaviourRecoveryStep, TheStepMachineRunsTheShortenedSwing) {
   EXPECT_DOUBLE_EQ(m.Plan()[1].swing_duration_s, 1.5);
 }
 
+TEST(BehaviourRecoveryStep, ASwingUnderWayCanBeRetargetedButNotIntoThePast) {
+  FootstepPlan plan;
+  plan.num_steps = 1;
+  plan.steps[0].swing_foot = Foot::kLeft;
+  plan.steps[0].target.p_W = Eigen::Vector3d(0.2, 0.1, 0.0);
+  plan.steps[0].transfer_duration_s = 0.5;
+  plan.steps[0].swing_duration_s = 2.0;
+  StepStateMachine m;
+  SolePose target;
+  target.p_W = Eigen::Vector3d(0.1, 0.3, 0.0);
+  EXPECT_FALSE(m.RetargetSwing(1.0, target));  // not started
+  ASSERT_TRUE(m.Start(plan, StepMachineConfig{}));
+  StepMachineInput in;
+  in.dt_s = 0.01;
+  in.sole_force_z_N = {300.0, 300.0};
+  StepMachineOutput out;
+  EXPECT_FALSE(m.RetargetSwing(1.0, target));  // double support
+  for (int i = 0; i < 200 && out.phase != StepPhase::kSingleSupport; ++i) m.Tick(in, out);
+  ASSERT_EQ(out.phase, StepPhase::kSingleSupport);
+  in.sole_force_z_N = {0.0, 600.0};
+  for (int i = 0; i < 50; ++i) m.Tick(in, out);  // 0.5 s into the swing
+  EXPECT_FALSE(m.RetargetSwing(0.4, target));    // would have ended already
+  SolePose bad = target;
+  bad.p_W.x() = std::nan("");
+  EXPECT_FALSE(m.RetargetSwing(1.0, bad));
+  EXPECT_TRUE(m.RetargetSwing(1.0, target));
+  EXPECT_TRUE(m.Plan()[0].target.p_W.isApprox(target.p_W));
+  m.Tick(in, out);
+  EXPECT_DOUBLE_EQ(out.phase_duration_s, 1.0);
+  // Past the new end the machine counts the swing late.
+  for (int i = 0; i < 50; ++i) m.Tick(in, out);
+  EXPECT_TRUE(out.late);
+}
+
 }  // namespace
 }  // namespace wbc::behaviour

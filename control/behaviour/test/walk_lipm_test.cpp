@@ -293,6 +293,18 @@ TEST(BehaviourWalkLipm, APushBeforeALiftOffGetsARecoveryStep) {
   EXPECT_LT(on.dcm_error_max_m, 0.5);  // against a reference that the recovery replans from the landing
   EXPECT_LT(on.final_dcm_error_m, 0.01);
   EXPECT_EQ(on.allocations, 0u);
+  // The same push 1 s into that swing: the swing under way becomes the recovery step.
+  d.push_time_s = 0.3 + 3.5 * 3 + 0.7 + 1.0;
+  d.recovery_step = false;
+  const WalkResult mid_off = Walk(plan, Standing(), "mid-swing push, none", false, 1e9, 0.0, d);
+  EXPECT_GT(mid_off.dcm_error_max_m, 0.3);
+  d.recovery_step = true;
+  const WalkResult mid_on = Walk(plan, Standing(), "mid-swing push, recovery", true, 1e9, 0.0, d);
+  EXPECT_TRUE(mid_on.finished);
+  EXPECT_EQ(mid_on.heel_strikes, 6);
+  EXPECT_GE(mid_on.recovery_steps, 1u);
+  EXPECT_LT(mid_on.final_dcm_error_m, 0.01);
+  EXPECT_EQ(mid_on.allocations, 0u);
   // Unpushed, the stance soles hold the DCM at every lift-off: the same walk as without it.
   d.push_N.setZero();
   const WalkResult calm = Walk(plan, Standing(), "no push, recovery step on", false, 1e9, 0.0, d);
