@@ -270,6 +270,18 @@ Scenario LoadScenario(const std::string& path) {
         Read(r, "foothold_gain", sc.recovery_foothold_gain);
         Read(r, "margin", sc.recovery_margin_m);
         Read(r, "reach", sc.recovery_reach_m);
+        Read(r, "liftoff_replan_distance", sc.recovery_liftoff_replan_m);
+        Read(r, "mid_swing_until", sc.recovery_mid_swing_until);
+        Read(r, "mid_swing_persist", sc.recovery_mid_swing_persist_s);
+        if (r["mid_swing_persist"] && !(sc.recovery_mid_swing_persist_s >= 0.0)) {
+          throw std::runtime_error(Where(path, r) + "walk.recovery.mid_swing_persist: a duration >= 0 s");
+        }
+        if (r["liftoff_replan_distance"] && !(sc.recovery_liftoff_replan_m >= 0.0)) {
+          throw std::runtime_error(Where(path, r) + "walk.recovery.liftoff_replan_distance: a distance >= 0 m (0: off)");
+        }
+        if (r["mid_swing_until"] && !(sc.recovery_mid_swing_until >= 0.0 && sc.recovery_mid_swing_until <= 1.0)) {
+          throw std::runtime_error(Where(path, r) + "walk.recovery.mid_swing_until: a share of the swing in [0, 1] (0: off)");
+        }
         if (r["min_swing"] && !(sc.recovery_min_swing_s > 0.0)) {
           throw std::runtime_error(Where(path, r) + "walk.recovery.min_swing: a duration above 0 s");
         }

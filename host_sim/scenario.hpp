@@ -151,6 +151,9 @@ struct Scenario {
   double recovery_foothold_gain = -1.0;
   double recovery_margin_m = -1.0;
   std::vector<double> recovery_reach_m;  ///< empty: the default reach box
+  double recovery_liftoff_replan_m = -1.0;  ///< RecoveryStepConfig::liftoff_replan_distance_m (0: at recovery steps only)
+  double recovery_mid_swing_until = -1.0;   ///< RecoveryStepConfig::mid_swing_until_fraction (0: at lift-offs only)
+  double recovery_mid_swing_persist_s = -1.0;  ///< RecoveryStepConfig::mid_swing_persist_s
   bool recovery_set = false;             ///< the scenario has a walk.recovery map
 };
 

@@ -71,6 +71,9 @@ void UseWholeBodyController(SimulationOptions& options, const std::string& contr
         if (sc.recovery_min_swing_s > 0.0) r.min_swing_s = sc.recovery_min_swing_s;
         if (sc.recovery_foothold_gain >= 0.0) r.foothold_gain = sc.recovery_foothold_gain;
         if (sc.recovery_margin_m >= 0.0) r.stance_margin_m = sc.recovery_margin_m;
+        if (sc.recovery_liftoff_replan_m >= 0.0) r.liftoff_replan_distance_m = sc.recovery_liftoff_replan_m;
+        if (sc.recovery_mid_swing_until >= 0.0) r.mid_swing_until_fraction = sc.recovery_mid_swing_until;
+        if (sc.recovery_mid_swing_persist_s >= 0.0) r.mid_swing_persist_s = sc.recovery_mid_swing_persist_s;
         if (sc.recovery_reach_m.size() == 4) {
           r.reach_x_min_m = sc.recovery_reach_m[0];
           r.reach_x_max_m = sc.recovery_reach_m[1];

@@ -61,6 +61,11 @@ struct RecoveryStepConfig {
   // lift-off: a sole rolling over, a push): then the swing under way becomes
   // a recovery step from there on. 0: at lift-offs only.
   double mid_swing_until_fraction = 0.5;
+  // ... and only once the stance has failed the test this long in a row
+  // (against the estimated DCM's 10-20 ms jumps on a rocking sole). 0: at
+  // once. 0.1 s was measured no help (walk_step_up with the edge at 0.35 m:
+  // 0 of 3 either way) and it let the LIPM test's mid-swing push diverge.
+  double mid_swing_persist_s = 0.0;
   // The stance soles' CoP boxes (sole frames, by Index(Foot)); the whole-body
   // pipeline fills them from its contacts. An empty box (x_max <= x_min): no recovery.
   std::array<CopBox, 2> stance_cop_box_S{};

@@ -65,6 +65,7 @@ WalkingStatus WalkingController::Start(const FootstepPlan& plan, const WalkingMe
   replan_from_measured_ = false;
   recovery_offset_W_.setZero();
   lift_off_replans_ = 0;
+  mid_swing_failing_s_ = 0.0;
   planned_ = machine_.Plan();
   started_ = false;
   blend_offset_.setZero();
@@ -254,6 +255,13 @@ bool WalkingController::DecideRecovery(const WalkingMeasurement& measured, int s
   planner_.Evaluate(plan_time_s_ + t_left, at_touchdown);
   in.xi_ref_touchdown_W = at_touchdown.xi.head<2>();
   const RecoveryStepDecision d = DecideRecoveryStep(in, config_.recovery);
+  if (t_swing_s > 0.0) {
+    // During a swing: only a stance that keeps failing the test.
+    mid_swing_failing_s_ = d.recover ? mid_swing_failing_s_ + last_dt_s_ : 0.0;
+    if (mid_swing_failing_s_ < config_.recovery.mid_swing_persist_s) return false;
+  } else {
+    mid_swing_failing_s_ = 0.0;
+  }
   if (t_swing_s <= 0.0 || d.recover) last_recovery_ = d;
   if (!d.recover) return false;
   bool changed = false;

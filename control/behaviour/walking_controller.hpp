@@ -198,6 +198,7 @@ class WalkingController {
   std::array<SolePose, 2> plan_feet_{};  // the measured feet the last replan started from
   std::uint32_t lift_off_replans_ = 0;
   double swing_t0_s_ = 0.0;  // the swing trajectory's start, in the single support's time
+  double mid_swing_failing_s_ = 0.0;  // how long the stance has failed the recovery test in this swing
   FootstepPlan planned_{};  // the plan as given (flat-ground footholds)
   Eigen::Vector2d initial_cop_shift_ = Eigen::Vector2d::Zero();
 };
