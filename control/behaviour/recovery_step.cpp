@@ -28,16 +28,29 @@ bool Finite(const RecoveryStepInput& in) {
          in.xi_ref_touchdown_W.allFinite();
 }
 
-// The stance sole's CoP box point nearest to the CoP that would hold the DCM, world.
-Eigen::Vector2d SaturatedHoldCop(const RecoveryStepInput& in, const RecoveryStepConfig& config) {
+// The CoP that would stop the DCM error from growing (the plan's CoP moved by
+// that error) and the stance CoP box's point nearest to it (the box less the
+// margin), both in the stance sole's yaw frame.
+struct HoldCop {
+  Eigen::Vector2d hold_S, saturated_S;
+};
+
+HoldCop HoldCopOnStance(const RecoveryStepInput& in, const RecoveryStepConfig& config) {
   const CopBox& box = config.stance_cop_box_S[static_cast<std::size_t>(Index(Other(in.swing_foot)))];
   const Eigen::Matrix2d R_WS = Rotation2(Yaw(in.stance_W.q_W));
   const Eigen::Vector2d p_stance = in.stance_W.p_W.head<2>();
-  const Eigen::Vector2d p_hold_S = R_WS.transpose() * (in.cop_ref_W + (in.xi_measured_W - in.xi_ref_W) - p_stance);
+  HoldCop h;
+  h.hold_S = R_WS.transpose() * (in.cop_ref_W + (in.xi_measured_W - in.xi_ref_W) - p_stance);
   const double m = std::max(config.stance_margin_m, 0.0);
-  const Eigen::Vector2d p_sat_S(ClampToInterval(p_hold_S.x(), box.x_min + m, box.x_max - m),
-                                ClampToInterval(p_hold_S.y(), box.y_min + m, box.y_max - m));
-  return p_stance + R_WS * p_sat_S;
+  h.saturated_S = {ClampToInterval(h.hold_S.x(), box.x_min + m, box.x_max - m),
+                   ClampToInterval(h.hold_S.y(), box.y_min + m, box.y_max - m)};
+  return h;
+}
+
+// The stance sole's CoP box point nearest to the CoP that would hold the DCM, world.
+Eigen::Vector2d SaturatedHoldCop(const RecoveryStepInput& in, const RecoveryStepConfig& config) {
+  const Eigen::Matrix2d R_WS = Rotation2(Yaw(in.stance_W.q_W));
+  return in.stance_W.p_W.head<2>() + R_WS * HoldCopOnStance(in, config).saturated_S;
 }
 
 }  // namespace
@@ -78,13 +91,10 @@ RecoveryStepDecision DecideRecoveryStep(const RecoveryStepInput& in, const Recov
       !(in.swing_duration_s > 0.0)) {
     return out;
   }
-  const Eigen::Matrix2d R_WS = Rotation2(Yaw(in.stance_W.q_W));
-  const Eigen::Vector2d p_stance = in.stance_W.p_W.head<2>();
-  // The CoP that would stop the error from growing, in the stance sole's frame.
-  const Eigen::Vector2d p_hold_S = R_WS.transpose() * (in.cop_ref_W + (in.xi_measured_W - in.xi_ref_W) - p_stance);
+  const HoldCop hold = HoldCopOnStance(in, config);
+  const Eigen::Vector2d& p_hold_S = hold.hold_S;
+  const Eigen::Vector2d& p_sat_S = hold.saturated_S;
   const double m = std::max(config.stance_margin_m, 0.0);
-  const Eigen::Vector2d p_sat_S(ClampToInterval(p_hold_S.x(), box.x_min + m, box.x_max - m),
-                                ClampToInterval(p_hold_S.y(), box.y_min + m, box.y_max - m));
   out.excess_m = (p_hold_S - p_sat_S).norm();
   if (!(out.excess_m > 0.0)) {
     // Inside (or on) the inset box: the stance can hold the DCM. Report how far inside.
