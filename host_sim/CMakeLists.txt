@@ -55,11 +55,10 @@ if(WBC_BUILD_TESTS)
     set_tests_properties(sim_cli_push_whole_body PROPERTIES LABELS "unit" TIMEOUT 300
                          PASS_REGULAR_EXPRESSION "stood: did not fall.*\n.*CoM error")
     # Push recovery in double support with the DCM balance (issue 8): the
-    # largest 0.1 s shove at the torso survived is 170.0 N on the exact
-    # contact solver (bisection, docs/simulator.md; 171-178 N fall, some
-    # stronger ones stand: the survived set is not an interval above it);
-    # this keeps a margin below it, with the 7 s the bisection runs (falls
-    # near the limit come 1-3 s after the shove).
+    # largest 0.1 s shove at the torso survived is 200.3 N since the soles'
+    # yaw-moment rows (d062765; 170.0 N before, when the survived forces were
+    # not an interval: docs/simulator.md); this keeps a margin below it, with
+    # the 7 s the bisection runs (falls near the limit come 1-3 s after the shove).
     add_test(NAME sim_cli_push_recovery_whole_body
              COMMAND wbc-sim --scenario push --push-force 150 --duration 7 --no-capture
                      --out ${CMAKE_BINARY_DIR}/sim_cli_push_recovery)
@@ -80,6 +79,14 @@ if(WBC_BUILD_TESTS)
     add_test(NAME sim_cli_walk_fast_1s
              COMMAND wbc-sim --scenario walk_fast_1s --no-capture --out ${CMAKE_BINARY_DIR}/sim_cli_walk_fast_1s)
     set_tests_properties(sim_cli_walk_fast_1s PROPERTIES LABELS "unit" TIMEOUT 300
+                         PASS_REGULAR_EXPRESSION "walks_finished: 1\n.*\n.*\n.*walk_heel_strikes: 6\n(.*\n)*.*stood: did not fall")
+    # Issue 8's 1 cm debris step, its edge under a landing sole (walk_step_up,
+    # THOR's gait, 26 s simulated): stands on 5 of 5 seeds with the recovery
+    # step (on by default since session 8), 3 of 5 without
+    # (docs/unmodelled-terrain.md, "A recovery step after a bad landing").
+    add_test(NAME sim_cli_walk_step_up
+             COMMAND wbc-sim --scenario walk_step_up --no-capture --out ${CMAKE_BINARY_DIR}/sim_cli_walk_step_up)
+    set_tests_properties(sim_cli_walk_step_up PROPERTIES LABELS "unit" TIMEOUT 300
                          PASS_REGULAR_EXPRESSION "walks_finished: 1\n.*\n.*\n.*walk_heel_strikes: 6\n(.*\n)*.*stood: did not fall")
   endif()
 endif()

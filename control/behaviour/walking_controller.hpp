@@ -99,8 +99,11 @@ struct WalkingConfig {
   PartialFootholdConfig partial_foothold{};
   // A recovery step at a lift-off whose stance sole cannot hold the measured
   // DCM: a shorter swing to a foothold moved with the DCM error
-  // (recovery_step.hpp). Off by default.
-  RecoveryStepConfig recovery{};
+  // (recovery_step.hpp). On by default since session 8: walk_step_up stands
+  // on 5 of 5 seeds (3 of 5 without), the edge at 0.35 m on 2 of 3 (3 of 3
+  // without), every flat, slope and balance-board walk unchanged
+  // (docs/unmodelled-terrain.md, "A recovery step after a bad landing").
+  RecoveryStepConfig recovery{.enabled = true};
 };
 
 struct WalkingMeasurement {
