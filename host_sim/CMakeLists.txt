@@ -57,10 +57,11 @@ if(WBC_BUILD_TESTS)
     # Push recovery in double support with the DCM balance (issue 8): the
     # largest 0.1 s shove at the torso survived is 200.3 N since the soles'
     # yaw-moment rows (d062765; 170.0 N before, when the survived forces were
-    # not an interval: docs/simulator.md); this keeps a margin below it, with
-    # the 7 s the bisection runs (falls near the limit come 1-3 s after the shove).
+    # not an interval: docs/simulator.md; now 150-195 N all stand, without a
+    # failed QP tick); 180 N keeps a margin below it, with the 7 s the
+    # bisection runs (falls near the limit come 1-3 s after the shove).
     add_test(NAME sim_cli_push_recovery_whole_body
-             COMMAND wbc-sim --scenario push --push-force 150 --duration 7 --no-capture
+             COMMAND wbc-sim --scenario push --push-force 180 --duration 7 --no-capture
                      --out ${CMAKE_BINARY_DIR}/sim_cli_push_recovery)
     set_tests_properties(sim_cli_push_recovery_whole_body PROPERTIES LABELS "unit" TIMEOUT 300
                          PASS_REGULAR_EXPRESSION "stood: did not fall")
