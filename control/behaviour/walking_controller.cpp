@@ -62,7 +62,6 @@ WalkingStatus WalkingController::Start(const FootstepPlan& plan, const WalkingMe
   recovery_steps_ = 0;
   last_recovery_ = RecoveryStepDecision{};
   recovering_ = false;
-  replan_from_measured_ = false;
   recovery_offset_W_.setZero();
   lift_off_replans_ = 0;
   mid_swing_failing_s_ = 0.0;
@@ -82,7 +81,7 @@ WalkingStatus WalkingController::Start(const FootstepPlan& plan, const WalkingMe
 }
 
 WalkingStatus WalkingController::Replan(const WalkingMeasurement& measured, int k, bool single_support,
-                                        double first_swing_s) {
+                                        double first_swing_s, bool from_measured) {
   const FootstepPlan& plan = machine_.Plan();
   const int n_steps = plan.num_steps;
   const double h = config_.com_height_m;
@@ -170,7 +169,7 @@ WalkingStatus WalkingController::Replan(const WalkingMeasurement& measured, int 
   Eigen::Vector3d xi_target = last_dcm_.xi + last_dt_s_ * last_dcm_.xi_dot;
   dcm::DcmReference first;
   planner_.Evaluate(0.0, first);
-  if (replans_ == 0 || replan_from_measured_) {
+  if (replans_ == 0 || from_measured) {
     // The measured DCM with the plan's own omega (Hopkins (1)); also after a
     // recovery step, whose landing the running reference knew nothing of.
     xi_target = measured.p_WCom + measured.v_WCom / first.omega;
@@ -232,6 +231,15 @@ void WalkingController::AdaptFootholds(const WalkingMeasurement& measured, int s
       if (machine_.SetFoothold(j, moved)) ++footholds_adapted_;
     }
   }
+}
+
+SwingParameters WalkingController::SwingParametersOf(const Footstep& step, double duration_s) const {
+  SwingParameters p;
+  p.duration_s = duration_s;
+  p.apex_m = step.swing_apex_m;
+  p.touchdown_speed_mps = config_.touchdown_speed_mps;
+  p.max_extension_m = config_.max_extension_m;
+  return p;
 }
 
 bool WalkingController::DecideRecovery(const WalkingMeasurement& measured, int step, double t_swing_s) {
@@ -329,10 +337,9 @@ bool WalkingController::Tick(const WalkingMeasurement& measured, double dt_s, Wa
   last_dt_s_ = dt_s;
 
   if ((mo.events & kStepStart) != 0u) {
-    replan_from_measured_ = recovering_ && config_.recovery.replan_from_measured;
+    const bool after_recovery = recovering_ && config_.recovery.replan_from_measured;
     recovering_ = false;
-    const WalkingStatus s = Replan(measured, mo.step);
-    replan_from_measured_ = false;
+    const WalkingStatus s = Replan(measured, mo.step, false, -1.0, after_recovery);
     if (s != WalkingStatus::kOk) {
       // Keep the previous plan running: it is still a valid reference.
       status_ = s;
@@ -353,19 +360,14 @@ bool WalkingController::Tick(const WalkingMeasurement& measured, double dt_s, Wa
         // The DCM plan from this single support on, on the measured stance
         // sole, from the measured DCM (the running reference belongs to the
         // feet the last plan had).
-        replan_from_measured_ = config_.recovery.replan_from_measured;
-        if (Replan(measured, mo.step, true) == WalkingStatus::kOk) ++lift_off_replans_;
-        replan_from_measured_ = false;
+        if (Replan(measured, mo.step, true, -1.0, config_.recovery.replan_from_measured) == WalkingStatus::kOk) {
+          ++lift_off_replans_;
+        }
       }
     }
     const Footstep& step = plan[mo.step];
     const std::size_t sw = static_cast<std::size_t>(Index(step.swing_foot));
-    SwingParameters p;
-    p.duration_s = step.swing_duration_s;
-    p.apex_m = step.swing_apex_m;
-    p.touchdown_speed_mps = config_.touchdown_speed_mps;
-    p.max_extension_m = config_.max_extension_m;
-    swing_.Configure(measured.sole[sw], step.target, p);
+    swing_.Configure(measured.sole[sw], step.target, SwingParametersOf(step, step.swing_duration_s));
     swing_integrator_.Reset();
     // Pelvis: to the heading between the stance foot and the foothold.
     const SolePose heading = MidFeet(measured.sole[static_cast<std::size_t>(Index(Other(step.swing_foot)))], step.target);
@@ -381,19 +383,14 @@ bool WalkingController::Tick(const WalkingMeasurement& measured, double dt_s, Wa
     // DCM through the new foothold.
     const Footstep& step = plan[mo.step];
     const double T = step.swing_duration_s - mo.phase_time_s;
-    SwingParameters p;
-    p.duration_s = T;
-    p.apex_m = step.swing_apex_m;
-    p.touchdown_speed_mps = config_.touchdown_speed_mps;
-    p.max_extension_m = config_.max_extension_m;
     SolePose from;
     from.p_W = last_.swing.p_W;
     from.q_W = Eigen::Quaterniond(last_.swing.R_W);
-    if (swing_.Configure(from, step.target, p)) swing_t0_s_ = mo.phase_time_s;
+    if (swing_.Configure(from, step.target, SwingParametersOf(step, T))) swing_t0_s_ = mo.phase_time_s;
     mo.phase_duration_s = step.swing_duration_s;
-    replan_from_measured_ = config_.recovery.replan_from_measured;
-    if (Replan(measured, mo.step, true, T) == WalkingStatus::kOk) ++lift_off_replans_;
-    replan_from_measured_ = false;
+    if (Replan(measured, mo.step, true, T, config_.recovery.replan_from_measured) == WalkingStatus::kOk) {
+      ++lift_off_replans_;
+    }
   }
 
   dcm::DcmReference ref;

@@ -165,8 +165,11 @@ class WalkingController {
   /// single_support: at a lift-off, the plan starts with the step's single
   /// support on the measured stance sole (no transfer segment).
   /// first_swing_s > 0: that single support's duration (the rest of a swing under way).
+  /// from_measured: start at the measured DCM, not the running reference (the
+  /// first plan always does; after a recovery step the reference knew nothing of it).
   WalkingStatus Replan(const WalkingMeasurement& measured, int step, bool single_support = false,
-                       double first_swing_s = -1.0);
+                       double first_swing_s = -1.0, bool from_measured = false);
+  SwingParameters SwingParametersOf(const Footstep& step, double duration_s) const;
   bool MeasurementFinite(const WalkingMeasurement& m) const;
   void AdaptFootholds(const WalkingMeasurement& measured, int step);
   /// t_swing_s: the time since the lift-off (0: at it). True when the step became a recovery step.
@@ -195,7 +198,6 @@ class WalkingController {
   std::uint32_t recovery_steps_ = 0;
   RecoveryStepDecision last_recovery_{};
   bool recovering_ = false;          // the swing under way is a recovery step
-  bool replan_from_measured_ = false;  // the next replan starts at the measured DCM
   RecoveryStepInput recovery_in_{};    // its lift-off input (the planned foothold, the plan's touchdown DCM)
   Eigen::Vector2d recovery_offset_W_ = Eigen::Vector2d::Zero();  // filtered foothold move since the lift-off
   std::array<SolePose, 2> plan_feet_{};  // the measured feet the last replan started from
