@@ -269,7 +269,7 @@ void WholeBodyRobotController<Model>::MeasureForStand() {
   }
   // Feng V-A.3's integrator reads the CoP the soles measure; a sole under
   // kCopMinForce_N (lifted, touching down) has no CoP worth weighting.
-  m.p_WCop = behaviour::NetMeasuredCop_W(m.sole, sole_wrench_, kCopMinForce_N);
+  if (setup_.stand.com_offset_integrator) m.p_WCop = behaviour::NetMeasuredCop_W(m.sole, sole_wrench_, kCopMinForce_N);
 }
 
 template <class Model>
