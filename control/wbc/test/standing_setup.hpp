@@ -158,6 +158,15 @@ ControllerConfig DefaultRobotStandingConfig(ContactModel model, Formulation form
                         Model::kFrame_l_palm, Model::kFrame_r_palm, model, formulation);
 }
 
+/// The default robot standing with slightly bent knees and its arms down: a
+/// regular, statically stable stance (joint indices of the default robot's model).
+template <class Model>
+model::ConfigVector<Model, double> DefaultRobotStandingQ() {
+  return StandingConfiguration<Model>(
+      Model::kFrame_l_sole, Model::kFrame_r_sole,
+      {{{2, -0.2}, {3, 0.4}, {4, -0.2}, {8, -0.2}, {9, 0.4}, {10, -0.2}, {19, -0.3}, {26, -0.3}}});
+}
+
 /// Semi-implicit Euler step of the model's state with the acceleration a
 /// (base twist in the base frame, quaternion x y z w).
 template <class Model>
