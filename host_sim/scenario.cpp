@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <initializer_list>
 #include <stdexcept>
 
 namespace wbc::sim {
@@ -17,6 +18,23 @@ std::string Where(const std::string& file, const YAML::Node& node) {
 template <typename T>
 void Read(const YAML::Node& node, const char* key, T& out) {
   if (node && node[key]) out = node[key].as<T>();
+}
+
+/// A section whose keys are all read by name: any other key is refused,
+/// naming its line, so that a misspelt or retired key is never silently
+/// ignored (the run would go on with the default it meant to change).
+void RefuseUnknownKeys(const std::string& file, const YAML::Node& section, const char* name,
+                       std::initializer_list<const char*> known) {
+  if (!section.IsMap()) throw std::runtime_error(Where(file, section) + name + ": expected a map of keys");
+  for (const auto& kv : section) {
+    const std::string key = kv.first.as<std::string>();
+    bool found = false;
+    for (const char* k : known) found = found || key == k;
+    if (found) continue;
+    std::string list;
+    for (const char* k : known) list += (list.empty() ? "" : ", ") + std::string(k);
+    throw std::runtime_error(Where(file, kv.first) + name + ": unknown key '" + key + "' (" + list + ")");
+  }
 }
 
 Eigen::Vector3d Vec3(const std::string& file, const YAML::Node& node) {
@@ -237,6 +255,12 @@ Scenario LoadScenario(const std::string& path) {
       }
     }
     if (const YAML::Node w = root["walk"]) {
+      RefuseUnknownKeys(path, w, "walk",
+                        {"type", "step_length", "step_duration", "transfer_fraction", "apex", "turn_angle_deg",
+                         "max_turn_step_deg", "start", "footsteps", "steps", "hold_plan_while_late",
+                         "late_heel_strike_force", "terrain_footholds", "touchdown_force", "partial_footholds",
+                         "touchdown_tilt_deg", "estimator_edge_margin", "heel_strike_force", "contact_ramp",
+                         "touchdown_speed", "replan_vrp_bridge", "recovery"});
       sc.walk = true;
       Read(w, "type", sc.walk_type);
       Read(w, "step_length", sc.step_length_m);
@@ -259,11 +283,13 @@ Scenario LoadScenario(const std::string& path) {
       if (w["touchdown_tilt_deg"]) sc.touchdown_tilt_rad = w["touchdown_tilt_deg"].as<double>() * M_PI / 180.0;
       Read(w, "estimator_edge_margin", sc.estimator_edge_margin_m);
       Read(w, "heel_strike_force", sc.heel_strike_force_N);
-      Read(w, "full_ramp_force", sc.full_ramp_force_N);
       Read(w, "contact_ramp", sc.contact_ramp_s);
       Read(w, "touchdown_speed", sc.touchdown_speed_mps);
       Read(w, "replan_vrp_bridge", sc.replan_vrp_bridge_s);
       if (const YAML::Node r = w["recovery"]) {
+        RefuseUnknownKeys(path, r, "walk.recovery",
+                          {"enabled", "min_swing", "foothold_gain", "margin", "reach", "liftoff_replan_distance",
+                           "mid_swing_until", "mid_swing_persist"});
         sc.recovery_set = true;
         Read(r, "enabled", sc.recovery_enabled);
         Read(r, "min_swing", sc.recovery_min_swing_s);
@@ -302,9 +328,6 @@ Scenario LoadScenario(const std::string& path) {
       }
       if (w["heel_strike_force"] && !(sc.heel_strike_force_N > 0.0)) {
         throw std::runtime_error(Where(path, w) + "walk.heel_strike_force: a force above 0 N");
-      }
-      if (w["full_ramp_force"] && !(sc.full_ramp_force_N >= 0.0)) {
-        throw std::runtime_error(Where(path, w) + "walk.full_ramp_force: a force >= 0 N (0: off)");
       }
       if (w["contact_ramp"] && !(sc.contact_ramp_s > 0.0)) {
         throw std::runtime_error(Where(path, w) + "walk.contact_ramp: a duration above 0 s");

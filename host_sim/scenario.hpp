@@ -139,7 +139,6 @@ struct Scenario {
   // The touchdown's own parameters (docs/balance-walking.md, "CoP tracking
   // through touchdowns (session 7)"); < 0: the controller's default.
   double heel_strike_force_N = -1.0;   ///< StepMachineConfig::heel_strike_force_N (before the nominal end)
-  double full_ramp_force_N = -1.0;     ///< StepMachineConfig::full_ramp_force_N (0: the landing ramp starts at 0)
   double contact_ramp_s = -1.0;        ///< StepMachineConfig::contact_ramp_s
   double touchdown_speed_mps = -1.0;   ///< WalkingConfig::touchdown_speed_mps
   double replan_vrp_bridge_s = -1.0;   ///< WalkingConfig::replan_vrp_bridge_s (0: off)

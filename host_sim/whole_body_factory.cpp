@@ -61,7 +61,6 @@ void UseWholeBodyController(SimulationOptions& options, const std::string& contr
       setup.walking.partial_foothold.enabled = context.scenario->partial_footholds;
       const Scenario& sc = *context.scenario;
       if (sc.heel_strike_force_N > 0.0) setup.walking.machine.heel_strike_force_N = sc.heel_strike_force_N;
-      if (sc.full_ramp_force_N >= 0.0) setup.walking.machine.full_ramp_force_N = sc.full_ramp_force_N;
       if (sc.contact_ramp_s > 0.0) setup.walking.machine.contact_ramp_s = sc.contact_ramp_s;
       if (sc.touchdown_speed_mps > 0.0) setup.walking.touchdown_speed_mps = sc.touchdown_speed_mps;
       if (sc.replan_vrp_bridge_s >= 0.0) setup.walking.replan_vrp_bridge_s = sc.replan_vrp_bridge_s;

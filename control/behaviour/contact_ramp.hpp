@@ -16,16 +16,10 @@ namespace wbc::behaviour {
 
 class ContactRamp {
  public:
-  /// Jumps to a value (start-up only: this and StartAt are the discontinuous calls).
+  /// Jumps to a value (start-up only: the one discontinuous call).
   void Reset(double value) {
     phase_ = std::clamp(std::isfinite(value) ? value : 0.0, 0.0, 1.0);
     target_ = phase_;
-  }
-  /// Jumps so that Value() == value (the inverse smoothstep), keeping the
-  /// target: a landing foot's ramp starts at the load it already carries.
-  void StartAt(double value) {
-    const double v = std::clamp(std::isfinite(value) ? value : 0.0, 0.0, 1.0);
-    phase_ = std::clamp(0.5 - std::sin(std::asin(1.0 - 2.0 * v) / 3.0), 0.0, 1.0);
   }
   void RampTo(double target, double duration_s) {
     target_ = std::clamp(std::isfinite(target) ? target : 0.0, 0.0, 1.0);

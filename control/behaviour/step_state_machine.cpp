@@ -72,8 +72,7 @@ void StepStateMachine::EnterDoubleSupport(std::uint32_t& events) {
   events |= kStepStart;
 }
 
-void StepStateMachine::StartLandingRamp(std::size_t foot, double force_N) {
-  if (config_.full_ramp_force_N > 0.0) ramp_[foot].StartAt(force_N / config_.full_ramp_force_N);
+void StepStateMachine::StartLandingRamp(std::size_t foot) {
   ramp_[foot].RampTo(1.0, config_.contact_ramp_s);
 }
 
@@ -154,7 +153,7 @@ void StepStateMachine::Tick(const StepMachineInput& in, StepMachineOutput& out) 
       mode_[sw] = ContactMode::kFull;
       ++step_;
       EnterDoubleSupport(events);
-      StartLandingRamp(sw, force);
+      StartLandingRamp(sw);
     } else if (!missed_reported_ && time_ > s.swing_duration_s + config_.late_wait_s) {
       missed_reported_ = true;
       events |= kTouchdownMissed;

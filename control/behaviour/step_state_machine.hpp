@@ -79,11 +79,6 @@ struct StepMachineConfig {
   double heel_strike_earliest_fraction = 0.5;
   double on_time_tolerance_s = 0.02;
   double contact_ramp_s = 0.15;
-  // The normal force a ramp of 1 stands for (the WBC contact's bound): at a
-  // heel strike the landing foot's ramp starts at its measured force over
-  // this instead of 0, so the QP may put on it what it already carries
-  // (the commanded CoP then follows the touchdown). <= 0: starts at 0.
-  double full_ramp_force_N = 0.0;
   double late_wait_s = 1.0;
   bool enable_toe_off = true;
   // Soft limits of the trailing leg (toe-off triggers outside [min, max]).
@@ -146,7 +141,7 @@ class StepStateMachine {
  private:
   void EnterDoubleSupport(std::uint32_t& events);
   double TransferDuration() const;
-  void StartLandingRamp(std::size_t foot, double force_N);
+  void StartLandingRamp(std::size_t foot);
 
   FootstepPlan plan_{};
   StepMachineConfig config_{};

@@ -29,7 +29,6 @@
 
 #include "control/behaviour/feng_integrators.hpp"
 #include "control/behaviour/footstep_plan.hpp"
-#include "control/behaviour/landing_load.hpp"
 #include "control/behaviour/min_jerk.hpp"
 #include "control/behaviour/step_state_machine.hpp"
 #include "control/behaviour/swing_trajectory.hpp"
@@ -87,11 +86,6 @@ struct WalkingConfig {
   // only while its sole carries this (LoadedContacts, estimator_contacts.hpp):
   // an unloaded landed foot slides. 0 N: every foot not swinging.
   double estimator_contact_force_N = 200.0;
-  // The QP's split between the feet right after a heel strike from the
-  // measured sole forces (landing_load.hpp); applied by the whole-body
-  // controller's walk mode. Off by default: measured, it did not lower the
-  // CoP tracking error (docs/balance-walking.md, "CoP tracking").
-  LandingLoadConfig landing_load{};
   // ... and while its measured CoP is this far inside its sole (0: not looked at).
   double estimator_edge_margin_m = 0.01;
   // A landed sole on an edge: its CoP box shrinks to the supported part

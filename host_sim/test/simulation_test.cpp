@@ -238,27 +238,46 @@ TEST(SimRun, AScenarioCanChooseTheSolver) {
 }
 
 TEST(SimRun, AScenarioSetsTheTouchdownParameters) {
-  // walk: heel_strike_force, full_ramp_force, contact_ramp, touchdown_speed,
+  // walk: heel_strike_force, contact_ramp, touchdown_speed,
   // replan_vrp_bridge (docs/balance-walking.md, "CoP tracking through
   // touchdowns (session 7)"); absent: < 0, the controller's defaults.
   const std::string file = ::testing::TempDir() + "/touchdown_scenario.yaml";
   std::ofstream(file) << "name: touchdown_scenario\nwalk: {type: straight, steps: 2, step_length: 0.1, step_duration: 1.0,"
-                         " heel_strike_force: 40, full_ramp_force: 1500, contact_ramp: 0.06, touchdown_speed: 0.03,"
+                         " heel_strike_force: 40, contact_ramp: 0.06, touchdown_speed: 0.03,"
                          " replan_vrp_bridge: 0.1}\n";
   const Scenario s = LoadScenario(file);
   EXPECT_DOUBLE_EQ(s.heel_strike_force_N, 40.0);
-  EXPECT_DOUBLE_EQ(s.full_ramp_force_N, 1500.0);
   EXPECT_DOUBLE_EQ(s.contact_ramp_s, 0.06);
   EXPECT_DOUBLE_EQ(s.touchdown_speed_mps, 0.03);
   EXPECT_DOUBLE_EQ(s.replan_vrp_bridge_s, 0.1);
   const Scenario d = LoadScenario(kSource + "/host_sim/scenarios/walk.yaml");
   EXPECT_LT(d.heel_strike_force_N, 0.0);
   EXPECT_LT(d.replan_vrp_bridge_s, 0.0);
-  for (const char* bad : {"heel_strike_force: 0", "full_ramp_force: -1", "contact_ramp: 0", "touchdown_speed: -0.1",
+  for (const char* bad : {"heel_strike_force: 0", "contact_ramp: 0", "touchdown_speed: -0.1",
                           "replan_vrp_bridge: -0.1"}) {
     std::ofstream(file) << "name: touchdown_scenario\nwalk: {type: straight, steps: 2, " << bad << "}\n";
     EXPECT_THROW((void)LoadScenario(file), std::runtime_error) << bad;
   }
+}
+
+TEST(SimRun, AWalkKeyTheReaderDoesNotKnowIsRefusedWithItsLine) {
+  // A misspelt or retired walk key (full_ramp_force went with its option)
+  // used to be ignored: the run went on with the default it meant to change.
+  const std::string file = ::testing::TempDir() + "/unknown_walk_key.yaml";
+  for (const char* walk : {"{type: straight, steps: 2, full_ramp_force: 1500}",
+                           "{type: straight, steps: 2, recovery: {enabeld: false}}"}) {
+    std::ofstream(file) << "name: unknown_walk_key\nwalk: " << walk << "\n";
+    try {
+      (void)LoadScenario(file);
+      ADD_FAILURE() << "accepted: " << walk;
+    } catch (const std::runtime_error& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(file + ":2:"), std::string::npos) << what;
+      EXPECT_NE(what.find("unknown key"), std::string::npos) << what;
+    }
+  }
+  std::ofstream(file) << "name: unknown_walk_key\nwalk: {type: straight, steps: 2, recovery: {enabled: false}}\n";
+  EXPECT_FALSE(LoadScenario(file).recovery_enabled);
 }
 
 TEST(SimRun, AHardShoveIsAFallAndIsReportedAsOne) {

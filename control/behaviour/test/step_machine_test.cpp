@@ -121,45 +121,39 @@ TEST(BehaviourStepMachine, EarlyAndLateHeelStrikes) {
   EXPECT_EQ(run.last.phase, StepPhase::kDone);
 }
 
-TEST(BehaviourStepMachine, LandingRampStartsAtTheMeasuredLoad) {
-  // At the heel strike the landing foot already carries 400 N: with a ramp of
-  // 1 standing for 1500 N its ramp starts at 400 / 1500 (the QP may command
-  // what the foot carries), not at 0, and still rises continuously to 1.
-  for (const double full : {0.0, 1500.0}) {
-    StepMachineConfig config;
-    config.full_ramp_force_N = full;
-    StepStateMachine m;
-    ASSERT_TRUE(m.Start(TwoSteps(), config));
-    StepMachineOutput out;
-    double at_strike = -1.0, prev = -1.0, max_step_after = 0.0;
-    std::size_t landed = 0;
-    for (int k = 0; k < 3000; ++k) {
-      StepMachineInput in;
-      in.dt_s = kDt;
-      in.sole_force_z_N = {300.0, 300.0};
-      if (m.Phase() == StepPhase::kSingleSupport) {
-        in.sole_force_z_N[static_cast<std::size_t>(Index(out.swing_foot))] = out.phase_time_s >= 1.0 ? 400.0 : 0.0;
-      }
-      in.knee_pitch_rad = {0.5, 0.5};
-      const Foot swing = out.swing_foot;
-      m.Tick(in, out);
-      if (at_strike < 0.0 && (out.events & kHeelStrikeOnTime)) {
-        landed = static_cast<std::size_t>(Index(swing));
-        at_strike = out.contacts[landed].ramp;
-        prev = at_strike;
-      } else if (at_strike >= 0.0 && out.phase == StepPhase::kDoubleSupport) {
-        max_step_after = std::max(max_step_after, out.contacts[landed].ramp - prev);
-        prev = out.contacts[landed].ramp;
-      }
+TEST(BehaviourStepMachine, LandingRampRisesFromZeroWithoutAJump) {
+  // At the heel strike the landing foot already carries 400 N; its ramp (the
+  // QP's force bound on it) still starts at 0 and rises by at most one
+  // tick's share of contact_ramp_s per tick: the QP never sees a bound jump.
+  StepMachineConfig config;
+  StepStateMachine m;
+  ASSERT_TRUE(m.Start(TwoSteps(), config));
+  StepMachineOutput out;
+  double at_strike = -1.0, prev = -1.0, max_step_after = 0.0;
+  std::size_t landed = 0;
+  for (int k = 0; k < 3000; ++k) {
+    StepMachineInput in;
+    in.dt_s = kDt;
+    in.sole_force_z_N = {300.0, 300.0};
+    if (m.Phase() == StepPhase::kSingleSupport) {
+      in.sole_force_z_N[static_cast<std::size_t>(Index(out.swing_foot))] = out.phase_time_s >= 1.0 ? 400.0 : 0.0;
     }
-    ASSERT_GE(at_strike, 0.0) << "no heel strike";
-    if (full > 0.0) {
-      EXPECT_NEAR(at_strike, 400.0 / 1500.0, 0.02);
-    } else {
-      EXPECT_LT(at_strike, 0.01);
+    in.knee_pitch_rad = {0.5, 0.5};
+    const Foot swing = out.swing_foot;
+    m.Tick(in, out);
+    if (at_strike < 0.0 && (out.events & kHeelStrikeOnTime)) {
+      landed = static_cast<std::size_t>(Index(swing));
+      at_strike = out.contacts[landed].ramp;
+      prev = at_strike;
+    } else if (at_strike >= 0.0 && out.phase == StepPhase::kDoubleSupport) {
+      max_step_after = std::max(max_step_after, out.contacts[landed].ramp - prev);
+      prev = out.contacts[landed].ramp;
     }
-    EXPECT_LT(max_step_after, 1.5 * kDt / config.contact_ramp_s + 1e-9);
   }
+  ASSERT_GE(at_strike, 0.0) << "no heel strike";
+  EXPECT_LT(at_strike, 0.01);
+  EXPECT_GT(prev, 0.99) << "the landing foot's ramp reaches 1";
+  EXPECT_LT(max_step_after, 1.5 * kDt / config.contact_ramp_s + 1e-9);
 }
 
 TEST(BehaviourStepMachine, PastTheNominalSwingEndALightEdgeLandingCounts) {

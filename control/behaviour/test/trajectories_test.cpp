@@ -106,27 +106,6 @@ TEST(BehaviourSwing, EndsApexAndLateExtension) {
   EXPECT_EQ(s.Evaluate(5.0).v_W.z(), 0.0);
 }
 
-TEST(BehaviourContactRamp, StartAtJumpsToTheValueAndRampsOnFromThere) {
-  for (const double v : {0.0, 0.1, 0.27, 0.5, 0.9, 1.0}) {
-    ContactRamp r;
-    r.Reset(0.0);
-    r.RampTo(1.0, 0.15);
-    r.StartAt(v);
-    EXPECT_NEAR(r.Value(), v, 1e-12);
-    EXPECT_DOUBLE_EQ(r.Target(), 1.0);
-    int k = 0;
-    for (; k < 1000 && !r.Settled(); ++k) r.Step(1e-3);
-    EXPECT_DOUBLE_EQ(r.Value(), 1.0);
-    EXPECT_LE(k, 151);  // the rest of the 0.15 s ramp only
-    if (v > 0.2) {
-      EXPECT_LT(k, 140);
-    }
-  }
-  ContactRamp r;
-  r.StartAt(std::nan(""));  // a bad value starts at 0
-  EXPECT_NEAR(r.Value(), 0.0, 1e-15);
-}
-
 TEST(BehaviourContactRamp, ContinuousAndSettles) {
   ContactRamp r;
   r.Reset(1.0);

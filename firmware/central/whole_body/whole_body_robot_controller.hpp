@@ -226,7 +226,6 @@ class WholeBodyRobotController final : public RobotController {
   behaviour::WalkingMeasurement walk_measured_{};
   behaviour::WalkingReferences walk_refs_{};
   std::array<bool, 2> foot_in_contact_{true, true};
-  double time_since_heel_strike_s_ = -1.0;  // the landing window (LandingLoad); < 0: none
   std::array<behaviour::PartialFoothold, 2> partial_foothold_{};  // the stance soles' CoP boxes
   std::array<Eigen::Vector2d, 2> sole_cop_measured_S_{};  // this tick's sole F/T CoPs, sole frames (NaN: none)
   std::array<behaviour::CopBox, 2> sole_box_S_{};  // the whole soles (configuration), sole frames

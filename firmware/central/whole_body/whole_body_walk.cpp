@@ -97,9 +97,6 @@ bool WholeBodyRobotController<Model>::StartWalk(const RobotInput& input) {
   config.machine.enable_toe_off = false;
   // The recovery step's stance test: the CoP the QP can reach on each sole.
   config.recovery.stance_cop_box_S = cop_box_S_;
-  // StepMachineConfig::full_ramp_force_N (a landing ramp starting at the
-  // measured load) stays off: measured, it did not lower the CoP tracking
-  // error at touchdowns (docs/balance-walking.md).
   if (!built || walking_->Start(plan, walk_measured_, config) != behaviour::WalkingStatus::kOk) {
     ++walks_refused_;
     return false;
@@ -122,7 +119,6 @@ void WholeBodyRobotController<Model>::EndWalk() {
     wbc_->SetTaskEnabled(task_split_, true);
     wbc_->SetTaskWeight(task_split_, setup_.controller.tasks[static_cast<std::size_t>(task_split_)].weight);
   }
-  time_since_heel_strike_s_ = -1.0;
   if (task_pelvis_ >= 0) wbc_->SetTaskEnabled(task_pelvis_, false);
   setup_.support_fraction_left = 0.5;
   com_offset_.setZero();
@@ -167,10 +163,6 @@ void WholeBodyRobotController<Model>::SetWalkReferences(const RobotInput& input)
   if (r.events & behaviour::kLiftOff) ++stats_.walk_steps_started;
   if (r.events & (behaviour::kHeelStrikeEarly | behaviour::kHeelStrikeOnTime | behaviour::kHeelStrikeLate)) {
     ++stats_.walk_heel_strikes;
-    time_since_heel_strike_s_ = 0.0;
-  } else if (time_since_heel_strike_s_ >= 0.0) {
-    time_since_heel_strike_s_ += setup_.controller.dt;
-    if (r.phase != behaviour::StepPhase::kDoubleSupport) time_since_heel_strike_s_ = -1.0;
   }
   if (r.events & behaviour::kTouchdownMissed) ++stats_.walk_touchdowns_missed;
   const double dcm_error = (r.momentum.xi - r.dcm.xi).template head<2>().norm();
@@ -215,17 +207,6 @@ void WholeBodyRobotController<Model>::SetWalkReferences(const RobotInput& input)
     SetSwingCompliance(s, swinging && r.swing_touching);
   }
   ApplyContacts(r.contacts);
-  // Through the first instants of a landing the QP's split follows the
-  // soles' measured one, fading out (LandingLoad, landing_load.hpp).
-  if (task_split_ >= 0) {
-    const behaviour::LandingLoadTarget landing =
-        behaviour::LandingLoad(setup_.walking.landing_load, time_since_heel_strike_s_, walk_measured_.sole_force_z_N);
-    wbc_->SetTaskEnabled(task_split_, landing.active);
-    if (landing.active) {
-      wbc_->SetTaskWeight(task_split_, landing.weight);
-      wbc_->SetWeightDistribution(task_split_, landing.share_left);
-    }
-  }
   UpdatePartialFootholds(r.contacts);
   if (r.phase == behaviour::StepPhase::kDone) {
     ++walks_finished_;
