@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <initializer_list>
+#include <optional>
 #include <stdexcept>
 
 namespace wbc::sim {
@@ -18,6 +19,18 @@ std::string Where(const std::string& file, const YAML::Node& node) {
 template <typename T>
 void Read(const YAML::Node& node, const char* key, T& out) {
   if (node && node[key]) out = node[key].as<T>();
+}
+
+template <typename T>
+void Read(const YAML::Node& node, const char* key, std::optional<T>& out) {
+  if (node && node[key]) out = node[key].as<T>();
+}
+
+/// A given setting outside its range is refused with the section's line.
+template <typename T, typename Valid>
+void Check(const std::string& file, const YAML::Node& section, const std::optional<T>& value, Valid valid,
+           const char* what) {
+  if (value && !valid(*value)) throw std::runtime_error(Where(file, section) + what);
 }
 
 /// A section whose keys are all read by name: any other key is refused,
@@ -290,7 +303,6 @@ Scenario LoadScenario(const std::string& path) {
         RefuseUnknownKeys(path, r, "walk.recovery",
                           {"enabled", "min_swing", "foothold_gain", "margin", "reach", "liftoff_replan_distance",
                            "mid_swing_until", "mid_swing_persist"});
-        sc.recovery_set = true;
         Read(r, "enabled", sc.recovery_enabled);
         Read(r, "min_swing", sc.recovery_min_swing_s);
         Read(r, "foothold_gain", sc.recovery_foothold_gain);
@@ -299,46 +311,30 @@ Scenario LoadScenario(const std::string& path) {
         Read(r, "liftoff_replan_distance", sc.recovery_liftoff_replan_m);
         Read(r, "mid_swing_until", sc.recovery_mid_swing_until);
         Read(r, "mid_swing_persist", sc.recovery_mid_swing_persist_s);
-        if (r["mid_swing_persist"] && !(sc.recovery_mid_swing_persist_s >= 0.0)) {
-          throw std::runtime_error(Where(path, r) + "walk.recovery.mid_swing_persist: a duration >= 0 s");
-        }
-        if (r["liftoff_replan_distance"] && !(sc.recovery_liftoff_replan_m >= 0.0)) {
-          throw std::runtime_error(Where(path, r) + "walk.recovery.liftoff_replan_distance: a distance >= 0 m (0: off)");
-        }
-        if (r["mid_swing_until"] && !(sc.recovery_mid_swing_until >= 0.0 && sc.recovery_mid_swing_until <= 1.0)) {
-          throw std::runtime_error(Where(path, r) + "walk.recovery.mid_swing_until: a share of the swing in [0, 1] (0: off)");
-        }
-        if (r["min_swing"] && !(sc.recovery_min_swing_s > 0.0)) {
-          throw std::runtime_error(Where(path, r) + "walk.recovery.min_swing: a duration above 0 s");
-        }
-        if (r["foothold_gain"] && !(sc.recovery_foothold_gain >= 0.0)) {
-          throw std::runtime_error(Where(path, r) + "walk.recovery.foothold_gain: a gain >= 0");
-        }
-        if (r["margin"] && !(sc.recovery_margin_m >= 0.0)) {
-          throw std::runtime_error(Where(path, r) + "walk.recovery.margin: a distance >= 0 m");
-        }
-        const std::vector<double>& b = sc.recovery_reach_m;
-        if (r["reach"] && !(b.size() == 4 && b[0] < b[1] && b[2] < b[3] && b[2] > 0.0)) {
-          throw std::runtime_error(Where(path, r) +
-                                   "walk.recovery.reach: [x_min, x_max, y_min, y_max] m, x_min < x_max, 0 < y_min < y_max");
-        }
+        const auto at_least = [](double lo) { return [lo](double v) { return v >= lo; }; };
+        const auto above = [](double lo) { return [lo](double v) { return v > lo; }; };
+        Check(path, r, sc.recovery_mid_swing_persist_s, at_least(0.0), "walk.recovery.mid_swing_persist: a duration >= 0 s");
+        Check(path, r, sc.recovery_liftoff_replan_m, at_least(0.0),
+              "walk.recovery.liftoff_replan_distance: a distance >= 0 m (0: off)");
+        Check(path, r, sc.recovery_mid_swing_until, [](double v) { return v >= 0.0 && v <= 1.0; },
+              "walk.recovery.mid_swing_until: a share of the swing in [0, 1] (0: off)");
+        Check(path, r, sc.recovery_min_swing_s, above(0.0), "walk.recovery.min_swing: a duration above 0 s");
+        Check(path, r, sc.recovery_foothold_gain, at_least(0.0), "walk.recovery.foothold_gain: a gain >= 0");
+        Check(path, r, sc.recovery_margin_m, at_least(0.0), "walk.recovery.margin: a distance >= 0 m");
+        Check(path, r, sc.recovery_reach_m,
+              [](const std::vector<double>& b) { return b.size() == 4 && b[0] < b[1] && b[2] < b[3] && b[2] > 0.0; },
+              "walk.recovery.reach: [x_min, x_max, y_min, y_max] m, x_min < x_max, 0 < y_min < y_max");
       }
-      if (w["replan_vrp_bridge"] && !(sc.replan_vrp_bridge_s >= 0.0)) {
-        throw std::runtime_error(Where(path, w) + "walk.replan_vrp_bridge: a duration >= 0 s (0: off)");
-      }
-      if (w["heel_strike_force"] && !(sc.heel_strike_force_N > 0.0)) {
-        throw std::runtime_error(Where(path, w) + "walk.heel_strike_force: a force above 0 N");
-      }
-      if (w["contact_ramp"] && !(sc.contact_ramp_s > 0.0)) {
-        throw std::runtime_error(Where(path, w) + "walk.contact_ramp: a duration above 0 s");
-      }
-      if (w["touchdown_speed"] && !(sc.touchdown_speed_mps > 0.0)) {
-        throw std::runtime_error(Where(path, w) + "walk.touchdown_speed: a speed above 0 m/s");
-      }
-      if (!(sc.touchdown_force_N >= 0.0)) throw std::runtime_error(Where(path, w) + "walk.touchdown_force: a force >= 0 N");
-      if (!(sc.late_heel_strike_force_N > 0.0)) {
-        throw std::runtime_error(Where(path, w) + "walk.late_heel_strike_force: a force above 0 N");
-      }
+      const auto positive = [](double v) { return v > 0.0; };
+      const auto non_negative = [](double v) { return v >= 0.0; };
+      Check(path, w, sc.replan_vrp_bridge_s, non_negative, "walk.replan_vrp_bridge: a duration >= 0 s (0: off)");
+      Check(path, w, sc.heel_strike_force_N, positive, "walk.heel_strike_force: a force above 0 N");
+      Check(path, w, sc.contact_ramp_s, positive, "walk.contact_ramp: a duration above 0 s");
+      Check(path, w, sc.touchdown_speed_mps, positive, "walk.touchdown_speed: a speed above 0 m/s");
+      Check(path, w, sc.touchdown_force_N, non_negative, "walk.touchdown_force: a force >= 0 N");
+      Check(path, w, sc.late_heel_strike_force_N, positive, "walk.late_heel_strike_force: a force above 0 N");
+      Check(path, w, sc.touchdown_tilt_rad, non_negative, "walk.touchdown_tilt_deg: an angle >= 0 deg");
+      Check(path, w, sc.estimator_edge_margin_m, non_negative, "walk.estimator_edge_margin: a distance >= 0 m");
       if (sc.walk_type != "straight" && sc.walk_type != "sideways" && sc.walk_type != "turn" && sc.walk_type != "plan") {
         throw std::runtime_error(Where(path, w) + "walk.type: straight, sideways, turn or plan, not '" + sc.walk_type + "'");
       }

@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -121,39 +122,36 @@ struct Scenario {
   double walk_start_s = 1.0;     ///< standing time before the first step
   std::string footsteps_file;    ///< plan: FootstepPlan YAML (footholds in the start mid-feet frame); empty: inline
   int steps = 0;
-  // The walk's late-touchdown handling (behaviour::WalkingConfig,
-  // StepMachineConfig; docs/balance-walking.md): off / 150 N by default.
-  bool hold_plan_while_late = false;      ///< the DCM plan waits for a late heel strike
-  double late_heel_strike_force_N = 60.0;  ///< heel-strike threshold past the nominal swing end (StepMachineConfig's default)
-  // Unmodelled terrain (docs/unmodelled-terrain.md): the
-  // footholds ahead follow the ground plane measured under the stance sole
-  // (behaviour::TerrainFootholdConfig), and a swing sole that touches down
-  // is let tilt onto what it hit (WalkingConfig::touchdown_force_N); a sole
-  // on an edge gets a smaller CoP box (partial_foothold.hpp). On by default,
-  // as in behaviour::WalkingConfig.
-  bool terrain_footholds = true;
-  double touchdown_force_N = 30.0;  ///< touchdown compliance of the swing foot; 0: off
-  double touchdown_tilt_rad = -1.0;  ///< compliance only with the sole tilted this much; < 0: WalkingConfig's
-  bool partial_footholds = true;     ///< CoP box of a sole on an edge shrinks
-  double estimator_edge_margin_m = -1.0;  ///< WalkingConfig::estimator_edge_margin_m; < 0: its default
+  // The walk's own settings: each one given overrides that member of the
+  // controller's behaviour::WalkingConfig (ApplyScenarioWalkSettings,
+  // whole_body_factory.hpp); an absent key leaves the controller's value, so a
+  // scenario never restates, or silently overrides, a controller default.
+  // Late touchdowns (docs/balance-walking.md):
+  std::optional<bool> hold_plan_while_late;         ///< WalkingConfig::hold_plan_while_late
+  std::optional<double> late_heel_strike_force_N;   ///< StepMachineConfig::late_heel_strike_force_N
+  // Unmodelled terrain (docs/unmodelled-terrain.md):
+  std::optional<bool> terrain_footholds;            ///< TerrainFootholdConfig::enabled
+  std::optional<double> touchdown_force_N;          ///< WalkingConfig::touchdown_force_N (0: no touchdown compliance)
+  std::optional<double> touchdown_tilt_rad;         ///< WalkingConfig::touchdown_tilt_rad (key in degrees)
+  std::optional<bool> partial_footholds;            ///< PartialFootholdConfig::enabled
+  std::optional<double> estimator_edge_margin_m;    ///< WalkingConfig::estimator_edge_margin_m
   // The touchdown's own parameters (docs/balance-walking.md, "CoP tracking
-  // through touchdowns (session 7)"); < 0: the controller's default.
-  double heel_strike_force_N = -1.0;   ///< StepMachineConfig::heel_strike_force_N (before the nominal end)
-  double contact_ramp_s = -1.0;        ///< StepMachineConfig::contact_ramp_s
-  double touchdown_speed_mps = -1.0;   ///< WalkingConfig::touchdown_speed_mps
-  double replan_vrp_bridge_s = -1.0;   ///< WalkingConfig::replan_vrp_bridge_s (0: off)
-  // `walk: {recovery: {enabled, min_swing, foothold_gain, margin, reach: [x_min, x_max, y_min, y_max]}}`
-  // (behaviour::RecoveryStepConfig, docs/unmodelled-terrain.md "Recovery step (session 8)");
-  // absent keys: the controller's defaults (recovery_set says which were given).
-  bool recovery_enabled = false;
-  double recovery_min_swing_s = -1.0;
-  double recovery_foothold_gain = -1.0;
-  double recovery_margin_m = -1.0;
-  std::vector<double> recovery_reach_m;  ///< empty: the default reach box
-  double recovery_liftoff_replan_m = -1.0;  ///< RecoveryStepConfig::liftoff_replan_distance_m (0: at recovery steps only)
-  double recovery_mid_swing_until = -1.0;   ///< RecoveryStepConfig::mid_swing_until_fraction (0: at lift-offs only)
-  double recovery_mid_swing_persist_s = -1.0;  ///< RecoveryStepConfig::mid_swing_persist_s
-  bool recovery_set = false;             ///< the scenario has a walk.recovery map
+  // through touchdowns (session 7)"):
+  std::optional<double> heel_strike_force_N;        ///< StepMachineConfig::heel_strike_force_N (before the nominal end)
+  std::optional<double> contact_ramp_s;             ///< StepMachineConfig::contact_ramp_s
+  std::optional<double> touchdown_speed_mps;        ///< WalkingConfig::touchdown_speed_mps
+  std::optional<double> replan_vrp_bridge_s;        ///< WalkingConfig::replan_vrp_bridge_s (0: off)
+  // `walk: {recovery: {enabled, min_swing, foothold_gain, margin, reach: [x_min, x_max, y_min, y_max],
+  // liftoff_replan_distance, mid_swing_until, mid_swing_persist}}` (behaviour::RecoveryStepConfig,
+  // docs/unmodelled-terrain.md "A recovery step after a bad landing (session 8)").
+  std::optional<bool> recovery_enabled;
+  std::optional<double> recovery_min_swing_s;
+  std::optional<double> recovery_foothold_gain;
+  std::optional<double> recovery_margin_m;          ///< RecoveryStepConfig::stance_margin_m
+  std::optional<std::vector<double>> recovery_reach_m;  ///< [x_min, x_max, y_min, y_max]
+  std::optional<double> recovery_liftoff_replan_m;  ///< RecoveryStepConfig::liftoff_replan_distance_m (0: at recovery steps only)
+  std::optional<double> recovery_mid_swing_until;   ///< RecoveryStepConfig::mid_swing_until_fraction (0: at lift-offs only)
+  std::optional<double> recovery_mid_swing_persist_s;  ///< RecoveryStepConfig::mid_swing_persist_s
 };
 
 /// Reads the `rates:` and `sim:` sections (and can.board_period_us) of robot.yaml.

@@ -43,6 +43,38 @@ central::WalkCommand WalkCommandOf(const Scenario& sc) {
 
 }  // namespace
 
+void ApplyScenarioWalkSettings(const Scenario& sc, behaviour::WalkingConfig& walking) {
+  auto set = [](const auto& given, auto& member) {
+    if (given) member = *given;
+  };
+  set(sc.hold_plan_while_late, walking.hold_plan_while_late);
+  set(sc.late_heel_strike_force_N, walking.machine.late_heel_strike_force_N);
+  set(sc.heel_strike_force_N, walking.machine.heel_strike_force_N);
+  set(sc.contact_ramp_s, walking.machine.contact_ramp_s);
+  set(sc.terrain_footholds, walking.terrain.enabled);
+  set(sc.touchdown_force_N, walking.touchdown_force_N);
+  set(sc.touchdown_tilt_rad, walking.touchdown_tilt_rad);
+  set(sc.partial_footholds, walking.partial_foothold.enabled);
+  set(sc.estimator_edge_margin_m, walking.estimator_edge_margin_m);
+  set(sc.touchdown_speed_mps, walking.touchdown_speed_mps);
+  set(sc.replan_vrp_bridge_s, walking.replan_vrp_bridge_s);
+  behaviour::RecoveryStepConfig& r = walking.recovery;
+  set(sc.recovery_enabled, r.enabled);
+  set(sc.recovery_min_swing_s, r.min_swing_s);
+  set(sc.recovery_foothold_gain, r.foothold_gain);
+  set(sc.recovery_margin_m, r.stance_margin_m);
+  set(sc.recovery_liftoff_replan_m, r.liftoff_replan_distance_m);
+  set(sc.recovery_mid_swing_until, r.mid_swing_until_fraction);
+  set(sc.recovery_mid_swing_persist_s, r.mid_swing_persist_s);
+  if (sc.recovery_reach_m && sc.recovery_reach_m->size() == 4) {
+    const std::vector<double>& b = *sc.recovery_reach_m;
+    r.reach_x_min_m = b[0];
+    r.reach_x_max_m = b[1];
+    r.reach_y_min_m = b[2];
+    r.reach_y_max_m = b[3];
+  }
+}
+
 void UseWholeBodyController(SimulationOptions& options, const std::string& controller_yaml) {
   using Controller = central::WholeBodyRobotController<DefaultModel>;
   central::WholeBodyRobotSetup<DefaultModel> setup;
@@ -53,36 +85,7 @@ void UseWholeBodyController(SimulationOptions& options, const std::string& contr
     setup.posture_rad = context.standing_posture;
     setup.use_input_base = context.cheater;
     if (context.scenario != nullptr && context.scenario->walk) {
-      setup.walking.hold_plan_while_late = context.scenario->hold_plan_while_late;
-      setup.walking.machine.late_heel_strike_force_N = context.scenario->late_heel_strike_force_N;
-      setup.walking.terrain.enabled = context.scenario->terrain_footholds;
-      setup.walking.touchdown_force_N = context.scenario->touchdown_force_N;
-      if (context.scenario->touchdown_tilt_rad >= 0.0) setup.walking.touchdown_tilt_rad = context.scenario->touchdown_tilt_rad;
-      setup.walking.partial_foothold.enabled = context.scenario->partial_footholds;
-      const Scenario& sc = *context.scenario;
-      if (sc.heel_strike_force_N > 0.0) setup.walking.machine.heel_strike_force_N = sc.heel_strike_force_N;
-      if (sc.contact_ramp_s > 0.0) setup.walking.machine.contact_ramp_s = sc.contact_ramp_s;
-      if (sc.touchdown_speed_mps > 0.0) setup.walking.touchdown_speed_mps = sc.touchdown_speed_mps;
-      if (sc.replan_vrp_bridge_s >= 0.0) setup.walking.replan_vrp_bridge_s = sc.replan_vrp_bridge_s;
-      if (sc.recovery_set) {
-        behaviour::RecoveryStepConfig& r = setup.walking.recovery;
-        r.enabled = sc.recovery_enabled;
-        if (sc.recovery_min_swing_s > 0.0) r.min_swing_s = sc.recovery_min_swing_s;
-        if (sc.recovery_foothold_gain >= 0.0) r.foothold_gain = sc.recovery_foothold_gain;
-        if (sc.recovery_margin_m >= 0.0) r.stance_margin_m = sc.recovery_margin_m;
-        if (sc.recovery_liftoff_replan_m >= 0.0) r.liftoff_replan_distance_m = sc.recovery_liftoff_replan_m;
-        if (sc.recovery_mid_swing_until >= 0.0) r.mid_swing_until_fraction = sc.recovery_mid_swing_until;
-        if (sc.recovery_mid_swing_persist_s >= 0.0) r.mid_swing_persist_s = sc.recovery_mid_swing_persist_s;
-        if (sc.recovery_reach_m.size() == 4) {
-          r.reach_x_min_m = sc.recovery_reach_m[0];
-          r.reach_x_max_m = sc.recovery_reach_m[1];
-          r.reach_y_min_m = sc.recovery_reach_m[2];
-          r.reach_y_max_m = sc.recovery_reach_m[3];
-        }
-      }
-      if (context.scenario->estimator_edge_margin_m >= 0.0) {
-        setup.walking.estimator_edge_margin_m = context.scenario->estimator_edge_margin_m;
-      }
+      ApplyScenarioWalkSettings(*context.scenario, setup.walking);
     }
     auto c = std::make_unique<Controller>(setup, context.can_index);
     if (!c->ConfigOk()) throw std::runtime_error(std::string("whole-body controller: ") + c->ConfigError());

@@ -6,6 +6,7 @@
 // statistics that become summary.json's "qp".
 #include <string>
 
+#include "control/behaviour/walking_controller.hpp"
 #include "host_sim/simulation.hpp"
 
 namespace wbc::sim {
@@ -13,5 +14,10 @@ namespace wbc::sim {
 /// Loads `controller_yaml` (controller: and joint_output: sections) now, so
 /// a bad file stops before the run; throws std::runtime_error naming the file and key.
 void UseWholeBodyController(SimulationOptions& options, const std::string& controller_yaml);
+
+/// The scenario's walk settings over the controller's: each setting the
+/// scenario gives replaces that member of `walking`, every other member keeps
+/// the controller's value.
+void ApplyScenarioWalkSettings(const Scenario& scenario, behaviour::WalkingConfig& walking);
 
 }  // namespace wbc::sim

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <utility>
 
@@ -240,19 +241,19 @@ TEST(SimRun, AScenarioCanChooseTheSolver) {
 TEST(SimRun, AScenarioSetsTheTouchdownParameters) {
   // walk: heel_strike_force, contact_ramp, touchdown_speed,
   // replan_vrp_bridge (docs/balance-walking.md, "CoP tracking through
-  // touchdowns (session 7)"); absent: < 0, the controller's defaults.
+  // touchdowns (session 7)"); absent: not set, the controller's values.
   const std::string file = ::testing::TempDir() + "/touchdown_scenario.yaml";
   std::ofstream(file) << "name: touchdown_scenario\nwalk: {type: straight, steps: 2, step_length: 0.1, step_duration: 1.0,"
                          " heel_strike_force: 40, contact_ramp: 0.06, touchdown_speed: 0.03,"
                          " replan_vrp_bridge: 0.1}\n";
   const Scenario s = LoadScenario(file);
-  EXPECT_DOUBLE_EQ(s.heel_strike_force_N, 40.0);
-  EXPECT_DOUBLE_EQ(s.contact_ramp_s, 0.06);
-  EXPECT_DOUBLE_EQ(s.touchdown_speed_mps, 0.03);
-  EXPECT_DOUBLE_EQ(s.replan_vrp_bridge_s, 0.1);
+  EXPECT_DOUBLE_EQ(s.heel_strike_force_N.value_or(0.0), 40.0);
+  EXPECT_DOUBLE_EQ(s.contact_ramp_s.value_or(0.0), 0.06);
+  EXPECT_DOUBLE_EQ(s.touchdown_speed_mps.value_or(0.0), 0.03);
+  EXPECT_DOUBLE_EQ(s.replan_vrp_bridge_s.value_or(0.0), 0.1);
   const Scenario d = LoadScenario(kSource + "/host_sim/scenarios/walk.yaml");
-  EXPECT_LT(d.heel_strike_force_N, 0.0);
-  EXPECT_LT(d.replan_vrp_bridge_s, 0.0);
+  EXPECT_FALSE(d.heel_strike_force_N.has_value());
+  EXPECT_FALSE(d.replan_vrp_bridge_s.has_value());
   for (const char* bad : {"heel_strike_force: 0", "contact_ramp: 0", "touchdown_speed: -0.1",
                           "replan_vrp_bridge: -0.1"}) {
     std::ofstream(file) << "name: touchdown_scenario\nwalk: {type: straight, steps: 2, " << bad << "}\n";
@@ -277,7 +278,7 @@ TEST(SimRun, AWalkKeyTheReaderDoesNotKnowIsRefusedWithItsLine) {
     }
   }
   std::ofstream(file) << "name: unknown_walk_key\nwalk: {type: straight, steps: 2, recovery: {enabled: false}}\n";
-  EXPECT_FALSE(LoadScenario(file).recovery_enabled);
+  EXPECT_EQ(LoadScenario(file).recovery_enabled, std::optional<bool>(false));
 }
 
 TEST(SimRun, AHardShoveIsAFallAndIsReportedAsOne) {
