@@ -13,6 +13,7 @@
 #include <limits>
 
 #include "control/wbc/controller_config.hpp"
+#include "control/wbc/pivot_line.hpp"
 
 namespace wbc::whole_body {
 
@@ -127,36 +128,40 @@ inline void LocalWrenchMap(const ContactConfig& c, LocalWrenchMatrix& L) {
 /// torsional moment was free, and the QP could put an internal yaw couple of
 /// ±95 Nm on two soles that can take about 7 (docs/whole-body-controller.md,
 /// "Torsional moment of the soles (session 8)"). Returns the rows written (8).
-template <class MatC, class VecL, class VecU>
-int WriteYawMomentRows(const SoleRectangle& box, double mu, Eigen::Index col, Eigen::Index row, MatC& C,
-                       VecL& c_lower, VecU& c_upper) {
-  constexpr double kInf = std::numeric_limits<double>::infinity();
+using WrenchRow = Eigen::Matrix<double, 1, 6>;  ///< coefficients of [fx, fy, fz, mx, my, mz]
+
+/// Row k (0..7) of the rows above: each >= 0.
+inline WrenchRow YawMomentRow(const SoleRectangle& box, double mu, int k) {
   const double cx = 0.5 * (box.x_min + box.x_max), cy = 0.5 * (box.y_min + box.y_max);
   const double hx = 0.5 * (box.x_max - box.x_min), hy = 0.5 * (box.y_max - box.y_min);
-  using Row6 = Eigen::Matrix<double, 1, 6>;  // coefficients of [fx, fy, fz, mx, my, mz]
-  Row6 fx, fy, fz, tx, ty, tz;
+  WrenchRow fx, fy, fz, tx, ty, tz;
   fx << 1, 0, 0, 0, 0, 0;
   fy << 0, 1, 0, 0, 0, 0;
   fz << 0, 0, 1, 0, 0, 0;
   tx << 0, 0, -cy, 1, 0, 0;   // τx = mx - cy fz
   ty << 0, 0, cx, 0, 1, 0;    // τy = my + cx fz
   tz << cy, -cx, 0, 0, 0, 1;  // τz = mz - cx fy + cy fx
-  int r = 0;
-  for (const double s1 : {1.0, -1.0}) {
-    for (const double s2 : {1.0, -1.0}) {
-      // τz + μ(X+Y) fz - s1 (Y fx - μ τx) - s2 (X fy - μ τy) >= 0
-      const Row6 lower = tz + mu * (hx + hy) * fz - s1 * (hy * fx - mu * tx) - s2 * (hx * fy - mu * ty);
-      // μ(X+Y) fz - s1 (Y fx + μ τx) - s2 (X fy + μ τy) - τz >= 0
-      const Row6 upper = mu * (hx + hy) * fz - s1 * (hy * fx + mu * tx) - s2 * (hx * fy + mu * ty) - tz;
-      for (const Row6* a : {&lower, &upper}) {
-        for (Eigen::Index k = 0; k < 6; ++k) C(row + r, col + k) = (*a)(k);
-        c_lower(row + r) = 0.0;
-        c_upper(row + r) = kInf;
-        ++r;
-      }
-    }
+  const double s1 = k < 4 ? 1.0 : -1.0;
+  const double s2 = (k / 2) % 2 == 0 ? 1.0 : -1.0;
+  if (k % 2 == 0) {
+    // τz + μ(X+Y) fz - s1 (Y fx - μ τx) - s2 (X fy - μ τy) >= 0
+    return tz + mu * (hx + hy) * fz - s1 * (hy * fx - mu * tx) - s2 * (hx * fy - mu * ty);
   }
-  return r;
+  // μ(X+Y) fz - s1 (Y fx + μ τx) - s2 (X fy + μ τy) - τz >= 0
+  return mu * (hx + hy) * fz - s1 * (hy * fx + mu * tx) - s2 * (hx * fy + mu * ty) - tz;
+}
+
+template <class MatC, class VecL, class VecU>
+int WriteYawMomentRows(const SoleRectangle& box, double mu, Eigen::Index col, Eigen::Index row, MatC& C,
+                       VecL& c_lower, VecU& c_upper) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  for (int r = 0; r < 8; ++r) {
+    const WrenchRow a = YawMomentRow(box, mu, r);
+    for (Eigen::Index k = 0; k < 6; ++k) C(row + r, col + k) = a(k);
+    c_lower(row + r) = 0.0;
+    c_upper(row + r) = kInf;
+  }
+  return 8;
 }
 
 /// Writes the contact's inequality rows into C (rows row.., columns col..)
@@ -172,11 +177,14 @@ int WriteYawMomentRows(const SoleRectangle& box, double mu, Eigen::Index col, Ei
 ///             in [fz_min, fz_max];
 ///   kPyramid: ρ >= 0 (bounds; Hopkins (16)), Σ normal in [fz_min, fz_max].
 /// cop_box (kSurface only): a CoP box other than CopRectangleOf(c).
+/// pivot (kSurface only; wins over cop_box): the contact pivots about a line
+/// of its sole (pivot_line.hpp): the rows of the line's segment, the CoP on
+/// the line.
 /// An inactive contact (LQP (5), taken off) has no variables at all.
 template <class MatC, class VecL, class VecU, class VecX>
 int WriteContactConstraints(const ContactConfig& c, double fz_min, double fz_max, Eigen::Index col,
                             Eigen::Index row, MatC& C, VecL& c_lower, VecU& c_upper, VecX& x_lower,
-                            VecX& x_upper, const SoleRectangle* cop_box = nullptr) {
+                            VecX& x_upper, const SoleRectangle* cop_box = nullptr, const PivotFrame* pivot = nullptr) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   const double mu = c.friction;
   int r = 0;
@@ -187,8 +195,20 @@ int WriteContactConstraints(const ContactConfig& c, double fz_min, double fz_max
   };
   switch (c.model) {
     case ContactModel::kSurface: {
-      const SoleRectangle s = cop_box != nullptr ? *cop_box : CopRectangleOf(c);  // a partial foothold's box
-      const Eigen::Index fx = col, fy = col + 1, fz = col + 2, mx = col + 3, my = col + 4;
+      // A pivoting contact's rows are those of its line's segment, in the
+      // line frame, mapped onto the sole-frame variables (pivot_line.hpp).
+      const bool pivoting = pivot != nullptr;
+      const SoleRectangle s = pivoting ? SoleRectangle{0.0, 0.0, -pivot->half_length_m, pivot->half_length_m}
+                              : cop_box != nullptr ? *cop_box  // a partial foothold's box
+                                                   : CopRectangleOf(c);
+      const Eigen::Matrix<double, 6, 6> T =
+          pivoting ? SoleToLineWrench(*pivot) : Eigen::Matrix<double, 6, 6>::Identity();
+      auto row_of = [&](double lower, double upper, const WrenchRow& a) {
+        const WrenchRow a_S = pivoting ? WrenchRow(a * T) : a;
+        for (Eigen::Index k = 0; k < 6; ++k) C(row + r, col + k) = a_S(k);
+        one_sided(lower, upper);
+      };
+      const Eigen::Index fz = col + 2;
       for (Eigen::Index k = 0; k < 6; ++k) {
         x_lower(col + k) = -kInf;
         x_upper(col + k) = kInf;
@@ -196,28 +216,35 @@ int WriteContactConstraints(const ContactConfig& c, double fz_min, double fz_max
       x_lower(fz) = fz_min;
       x_upper(fz) = fz_max;
       // fx - μ fz <= 0, fx + μ fz >= 0, and the same for fy.
-      for (Eigen::Index t : {fx, fy}) {
-        C(row + r, t) = 1.0;
-        C(row + r, fz) = -mu;
-        one_sided(-kInf, 0.0);
-        C(row + r, t) = 1.0;
-        C(row + r, fz) = mu;
-        one_sided(0.0, kInf);
+      for (int t : {0, 1}) {
+        WrenchRow a = WrenchRow::Zero();
+        a(t) = 1.0;
+        a(2) = -mu;
+        row_of(-kInf, 0.0, a);
+        a(2) = mu;
+        row_of(0.0, kInf, a);
       }
-      // x_min fz <= -my <= x_max fz; y_min fz <= mx <= y_max fz.
-      C(row + r, my) = -1.0;
-      C(row + r, fz) = -s.x_max;
-      one_sided(-kInf, 0.0);
-      C(row + r, my) = -1.0;
-      C(row + r, fz) = -s.x_min;
-      one_sided(0.0, kInf);
-      C(row + r, mx) = 1.0;
-      C(row + r, fz) = -s.y_max;
-      one_sided(-kInf, 0.0);
-      C(row + r, mx) = 1.0;
-      C(row + r, fz) = -s.y_min;
-      one_sided(0.0, kInf);
-      r += WriteYawMomentRows(s, mu, col, row + r, C, c_lower, c_upper);
+      // x_min fz <= -my <= x_max fz; y_min fz <= mx <= y_max fz. On a pivot
+      // line x_min = x_max = 0: one row my_L = 0 (and an empty one, so
+      // that the contact's row count stays ContactNumRows).
+      WrenchRow a = WrenchRow::Zero();
+      a(4) = -1.0;
+      if (pivoting) {
+        row_of(0.0, 0.0, a);
+        row_of(-kInf, kInf, WrenchRow::Zero());
+      } else {
+        a(2) = -s.x_max;
+        row_of(-kInf, 0.0, a);
+        a(2) = -s.x_min;
+        row_of(0.0, kInf, a);
+      }
+      a.setZero();
+      a(3) = 1.0;
+      a(2) = -s.y_max;
+      row_of(-kInf, 0.0, a);
+      a(2) = -s.y_min;
+      row_of(0.0, kInf, a);
+      for (int k = 0; k < 8; ++k) row_of(0.0, kInf, YawMomentRow(s, mu, k));
       break;
     }
     case ContactModel::kPoints: {

@@ -74,6 +74,11 @@ void WholeBodyController<Model, kMaxContactsT>::BuildConstraints() {
     const auto cu = static_cast<std::size_t>(c);
     if (!ctx_.active[cu] || !config_.contacts[cu].hard_no_acceleration) continue;
     const FrameTerms<Model>& f = terms_.frames[static_cast<std::size_t>(ctx_.frame_slot[cu])];
+    if (pivot_set_[cu]) {  // the line held, the rotation about it free (pivot_line.hpp)
+      eq += WritePivotAccelerationRows(f.R_WF, f.J, f.velocity, f.bias, pivot_frame_[cu], pivot_line_[cu], eq, A,
+                                       problem_.b_eq);
+      continue;
+    }
     A.block(eq, 0, 6, kNv) = f.J;
     problem_.b_eq.segment(eq, 6) = -f.bias;
     eq += 6;
@@ -141,7 +146,8 @@ void WholeBodyController<Model, kMaxContactsT>::BuildConstraints() {
     const int col = ctx_.rho_column[cu] - kNv - kNj + rho_x;
     ineq += WriteContactConstraints(k, fz_min, fz_max, col, ineq, problem_.C, problem_.c_lower,
                                     problem_.c_upper, problem_.x_lower, problem_.x_upper,
-                                    cop_box_set_[cu] ? &cop_box_[cu] : nullptr);
+                                    cop_box_set_[cu] ? &cop_box_[cu] : nullptr,
+                                    pivot_set_[cu] ? &pivot_frame_[cu] : nullptr);
   }
   problem_.num_eq = eq;
   problem_.num_ineq = ineq;
@@ -203,9 +209,15 @@ void WholeBodyController<Model, kMaxContactsT>::BuildCost(int level) {
     if (!ctx_.active[cu] || config_.contacts[cu].hard_no_acceleration) continue;
     const FrameTerms<Model>& f = terms_.frames[static_cast<std::size_t>(ctx_.frame_slot[cu])];
     rows_x_.topLeftCorner(6, nx_).setZero();
-    rows_x_.topLeftCorner(6, kNv) = f.J;
-    b_x_.head(6) = -f.bias;
-    qp::AddLeastSquaresTask(problem_, rows_x_.topLeftCorner(6, nx_), b_x_.head(6),
+    int r = 6;
+    if (pivot_set_[cu]) {
+      r = WritePivotAccelerationRows(f.R_WF, f.J, f.velocity, f.bias, pivot_frame_[cu], pivot_line_[cu], 0, rows_x_,
+                                     b_x_);
+    } else {
+      rows_x_.topLeftCorner(6, kNv) = f.J;
+      b_x_.head(6) = -f.bias;
+    }
+    qp::AddLeastSquaresTask(problem_, rows_x_.topLeftCorner(r, nx_), b_x_.head(r),
                             config_.contacts[cu].no_acceleration_weight, cost_rows_);
   }
   // The relaxed solves: a joint whose bounds exclude q̈ = 0 (it is heading

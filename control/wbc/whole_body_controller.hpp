@@ -51,6 +51,7 @@
 #include "control/wbc/contact_model.hpp"
 #include "control/wbc/controller_config.hpp"
 #include "control/wbc/model_terms.hpp"
+#include "control/wbc/pivot_line.hpp"
 #include "control/wbc/task_rows.hpp"
 
 namespace wbc::whole_body {
@@ -109,6 +110,7 @@ class WholeBodyController {
     std::array<Eigen::Vector2d, kMaxContacts> cop{};   ///< CoP in the sole frame (0 when fz ~ 0)
     std::array<double, kMaxContacts> ramp{};           ///< 0..1: share of the normal force bound
     std::array<bool, kMaxContacts> active{};           ///< has variables this tick
+    std::array<bool, kMaxContacts> pivoting{};         ///< active and pivoting about its line (SetContactPivotLine)
     SolveStatus status = SolveStatus::kNoState;
     qp::Status qp_status = qp::Status::kInvalidInput;
     int iterations = 0;        ///< add/drop steps, over all levels and any relaxed re-solve
@@ -233,6 +235,40 @@ class WholeBodyController {
     if (contact < 0 || contact >= config_.num_contacts || contact >= kMaxContacts) return Reject();
     cop_box_set_[static_cast<std::size_t>(contact)] = false;
     return true;
+  }
+  /// A surface contact pivoting about a line of its sole (a toe-off:
+  /// pivot_line.hpp): from the next tick its no-acceleration rows hold the
+  /// line, not the sole (the rotation about the line free, or damped to
+  /// rest with hold_rotation), and its wrench rows put the CoP on the line
+  /// (its CoP box is not used meanwhile). Refused (counted) for a contact
+  /// that is not a surface contact, a line MakePivotFrame refuses, or end
+  /// points outside the corners' rectangle (SoleRectangleOf); kept until
+  /// the next call or ClearContactPivotLine.
+  bool SetContactPivotLine(int contact, const PivotLine& line) {
+    if (contact < 0 || contact >= config_.num_contacts || contact >= kMaxContacts) return Reject();
+    const auto cu = static_cast<std::size_t>(contact);
+    const ContactConfig& c = config_.contacts[cu];
+    PivotFrame frame;
+    if (c.model != ContactModel::kSurface || !MakePivotFrame(line, frame)) return Reject();
+    const SoleRectangle sole = SoleRectangleOf(c);
+    for (const Eigen::Vector2d* p : {&line.a_S, &line.b_S}) {
+      if (p->x() < sole.x_min - 1e-9 || p->x() > sole.x_max + 1e-9 || p->y() < sole.y_min - 1e-9 ||
+          p->y() > sole.y_max + 1e-9)
+        return Reject();
+    }
+    pivot_line_[cu] = line;
+    pivot_frame_[cu] = frame;
+    pivot_set_[cu] = true;
+    return true;
+  }
+  /// Back to a flat contact (the whole sole held, its CoP box).
+  bool ClearContactPivotLine(int contact) {
+    if (contact < 0 || contact >= config_.num_contacts || contact >= kMaxContacts) return Reject();
+    pivot_set_[static_cast<std::size_t>(contact)] = false;
+    return true;
+  }
+  bool ContactPivoting(int contact) const {
+    return contact >= 0 && contact < kMaxContacts && pivot_set_[static_cast<std::size_t>(contact)];
   }
   bool SetFrameReference(int task, const Eigen::Matrix3d& R_WD, const Eigen::Vector3d& p_WD,
                          const Vector6& velocity = Vector6::Zero(), const Vector6& acceleration = Vector6::Zero()) {
@@ -398,6 +434,9 @@ class WholeBodyController {
   std::array<bool, kMaxContacts> external_ramp_{};  ///< ramp_ set by SetContactRamp
   std::array<SoleRectangle, kMaxContacts> cop_box_{};  ///< SetContactCopBox, used while cop_box_set_
   std::array<bool, kMaxContacts> cop_box_set_{};
+  std::array<PivotLine, kMaxContacts> pivot_line_{};    ///< SetContactPivotLine, used while pivot_set_
+  std::array<PivotFrame, kMaxContacts> pivot_frame_{};
+  std::array<bool, kMaxContacts> pivot_set_{};
   int nx_ = 0;
   int layout_signature_ = -1;
   int hierarchy_rows_used_ = 0;

@@ -125,6 +125,7 @@ void WholeBodyController<Model, kMaxContactsT>::LayoutVariables() {
     const bool active = c < config_.num_contacts && (contact_target_[cu] || ramp_[cu] > 0.0);
     ctx_.active[cu] = active;
     outputs_.active[cu] = active;
+    outputs_.pivoting[cu] = active && pivot_set_[cu];
     ctx_.num_vars[cu] = active ? ContactNumVars(config_.contacts[cu]) : 0;
     ctx_.rho_column[cu] = kNv + kNj + rho;
     rho += ctx_.num_vars[cu];
@@ -153,6 +154,11 @@ void WholeBodyController<Model, kMaxContactsT>::LayoutVariables() {
   // layout (contact set, formulation) starts cold.
   int signature = (Reduced() ? 1 : 0) + 2 * ctx_.num_rho;
   for (int c = 0; c < kMaxContacts; ++c) signature = 3 * signature + (ctx_.active[static_cast<std::size_t>(c)] ? 1 : 0);
+  // A pivoting contact has 5 or 6 equality rows instead of 6 (pivot_line.hpp).
+  for (int c = 0; c < kMaxContacts; ++c) {
+    const auto cu = static_cast<std::size_t>(c);
+    signature = 3 * signature + (!pivot_set_[cu] ? 0 : pivot_line_[cu].hold_rotation ? 2 : 1);
+  }
   if (signature != layout_signature_) workspace_.ClearWarmStart();
   layout_signature_ = signature;
 }
