@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <stdexcept>
+#include <utility>
 
 namespace wbc::sim {
 
@@ -295,6 +296,16 @@ Scenario LoadScenario(const std::string& path) {
         if (r["reach"] && !(b.size() == 4 && b[0] < b[1] && b[2] < b[3] && b[2] > 0.0)) {
           throw std::runtime_error(Where(path, r) +
                                    "walk.recovery.reach: [x_min, x_max, y_min, y_max] m, x_min < x_max, 0 < y_min < y_max");
+        }
+      }
+      if (w["toe_off"]) sc.toe_off = w["toe_off"].as<bool>() ? 1 : 0;
+      for (const auto& [key, out] : {std::pair<const char*, std::vector<double>*>{"knee_soft", &sc.knee_soft_rad},
+                                     std::pair<const char*, std::vector<double>*>{"ankle_soft", &sc.ankle_soft_rad}}) {
+        if (!w[key]) continue;
+        const YAML::Node n = w[key];
+        if (n.IsSequence()) *out = n.as<std::vector<double>>();
+        if (!(out->size() == 2 && std::isfinite((*out)[0]) && std::isfinite((*out)[1]) && (*out)[0] < (*out)[1])) {
+          throw std::runtime_error(Where(path, n) + "walk." + key + ": [min, max] rad, finite, min < max");
         }
       }
       if (w["replan_vrp_bridge"] && !(sc.replan_vrp_bridge_s >= 0.0)) {

@@ -155,6 +155,12 @@ struct Scenario {
   double recovery_mid_swing_until = -1.0;   ///< RecoveryStepConfig::mid_swing_until_fraction (0: at lift-offs only)
   double recovery_mid_swing_persist_s = -1.0;  ///< RecoveryStepConfig::mid_swing_persist_s
   bool recovery_set = false;             ///< the scenario has a walk.recovery map
+  // `walk: {toe_off: true, knee_soft: [min, max], ankle_soft: [min, max]}`
+  // (rad): the step machine's reactive toe-off and its soft limits
+  // (StepMachineConfig); absent: the robot's configuration (controller.yaml toe_off:).
+  int toe_off = -1;                      ///< -1: the robot's; 0 off; 1 on
+  std::vector<double> knee_soft_rad;     ///< empty: the robot's
+  std::vector<double> ankle_soft_rad;
 };
 
 /// Reads the `rates:` and `sim:` sections (and can.board_period_us) of robot.yaml.

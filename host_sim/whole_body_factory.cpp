@@ -81,6 +81,15 @@ void UseWholeBodyController(SimulationOptions& options, const std::string& contr
           r.reach_y_max_m = sc.recovery_reach_m[3];
         }
       }
+      if (sc.toe_off >= 0) setup.walking.machine.enable_toe_off = sc.toe_off == 1;
+      if (sc.knee_soft_rad.size() == 2) {
+        setup.walking.machine.knee_soft_min_rad = sc.knee_soft_rad[0];
+        setup.walking.machine.knee_soft_max_rad = sc.knee_soft_rad[1];
+      }
+      if (sc.ankle_soft_rad.size() == 2) {
+        setup.walking.machine.ankle_soft_min_rad = sc.ankle_soft_rad[0];
+        setup.walking.machine.ankle_soft_max_rad = sc.ankle_soft_rad[1];
+      }
       if (context.scenario->estimator_edge_margin_m >= 0.0) {
         setup.walking.estimator_edge_margin_m = context.scenario->estimator_edge_margin_m;
       }
@@ -156,6 +165,8 @@ void UseWholeBodyController(SimulationOptions& options, const std::string& contr
       out.push_back({std::string(side) + "_machine_ramp", w.contacts[su].ramp});
       out.push_back({std::string(side) + "_cop_x", o.cop[su].x()});
       out.push_back({std::string(side) + "_cop_y", o.cop[su].y()});
+      out.push_back({std::string(side) + "_contact_mode", static_cast<double>(w.contacts[su].mode)});
+      out.push_back({std::string(side) + "_pivoting", o.pivoting[su] ? 1.0 : 0.0});
     }
     out.push_back({"swing_x", w.swing.p_W.x()});
     out.push_back({"swing_y", w.swing.p_W.y()});
@@ -168,6 +179,9 @@ void UseWholeBodyController(SimulationOptions& options, const std::string& contr
       out.push_back({std::string(side) + "_sole_y", m.sole[su].p_W.y()});
       out.push_back({std::string(side) + "_sole_z", m.sole[su].p_W.z()});
       out.push_back({std::string(side) + "_fz_sensor", m.sole_force_z_N[su]});
+      out.push_back({std::string(side) + "_knee", m.knee_pitch_rad[su]});
+      out.push_back({std::string(side) + "_ankle", m.ankle_pitch_rad[su]});
+      out.push_back({std::string(side) + "_toe_pitch", m.toe_pitch_rad[su]});
     }
     // The net CoP of the commanded contact wrenches (world axes at the sole
     // origins), on the plane of the soles, relative to their middle.
@@ -261,6 +275,10 @@ void UseWholeBodyController(SimulationOptions& options, const std::string& contr
       out.push_back({"walk_heel_strikes", static_cast<double>(s.walk_heel_strikes)});
       out.push_back({"walk_touchdowns_missed", static_cast<double>(s.walk_touchdowns_missed)});
       out.push_back({"walk_cop_boxes_shrunk", static_cast<double>(s.walk_cop_boxes_shrunk)});
+      out.push_back({"walk_toe_offs", static_cast<double>(s.walk_toe_offs)});
+      out.push_back({"walk_toe_pivots", static_cast<double>(s.walk_toe_pivots)});
+      out.push_back({"walk_toe_pitch_hold_ticks", static_cast<double>(s.walk_toe_pitch_hold_ticks)});
+      out.push_back({"walk_toe_pitch_max_rad", s.walk_toe_pitch_max_rad});
       out.push_back({"walk_dcm_error_max_m", s.walk_dcm_error_max_m});
       out.push_back({"walk_dcm_error_rms_m", std::sqrt(s.walk_dcm_error_sq_sum / static_cast<double>(s.walk_ticks))});
     }

@@ -80,6 +80,17 @@ controller:
 # "Feng's CoM offset integrator (session 8)").
 stand: {com_offset_gain: 0, com_offset_limit: 0.03}
 
+# Reactive toe-off (Hopkins IV-B.2; the step machine, control/behaviour/
+# step_state_machine.hpp, and toe_off.hpp): in double support, a trailing
+# knee or ankle pitch outside its soft range moves that sole's QP CoP box to
+# a toe strip (toe_strip m), then, pivot_delay s later, the contact pivots
+# about the toe edge; the pivot's rotation is damped to rest (hold_damping
+# 1/s) at toe_pitch_critical rad. The soft ranges are this robot's (rad):
+# the trailing knee straightens to 0.15-0.18 rad in the double supports of
+# 0.3 m strides (walk_fast, walk_fast_1s), it stands at 0.46-0.50 rad
+# (docs/balance-walking.md, "Reactive toe-off").
+toe_off: {enabled: false, knee_soft: [0.2, 2.3], ankle_soft: [-0.8, 0.5], pivot_delay: 0.05, toe_pitch_critical: 0.4, toe_strip: 0.04, hold_damping: 20}
+
 # Actuator inertia feed-forward (firmware/central/whole_body,
 # WholeBodyRobotSetup::tau_per_qdd): the ID's model has no rotor inertia; the
 # torque sent is tau_ID + c qdd_ID with c = J_r N^2 / (1 + force_loop_kp) on

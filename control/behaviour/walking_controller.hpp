@@ -36,6 +36,7 @@
 #include "control/behaviour/partial_foothold.hpp"
 #include "control/behaviour/recovery_step.hpp"
 #include "control/behaviour/terrain_footholds.hpp"
+#include "control/behaviour/toe_off.hpp"
 #include "control/dcm/dcm_tracker.hpp"
 #include "control/dcm/time_varying_dcm_planner.hpp"
 
@@ -67,6 +68,9 @@ struct WalkingConfig {
   double swing_integrator_limit_m = 0.03;
   dcm::DcmTrackerGains tracker{};
   StepMachineConfig machine{};
+  // What the machine's toe-off contact modes become in the whole-body QP
+  // (toe_off.hpp; applied by the whole-body pipeline).
+  ToeOffConfig toe_off{};
   // Unmodelled terrain: at each lift-off the footholds ahead (the swing's
   // own included) are moved onto the ground plane under the stance sole.
   TerrainFootholdConfig terrain{};

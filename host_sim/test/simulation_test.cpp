@@ -261,6 +261,32 @@ TEST(SimRun, AScenarioSetsTheTouchdownParameters) {
   }
 }
 
+TEST(SimRun, AScenarioSetsTheToeOff) {
+  // walk: toe_off, knee_soft, ankle_soft (the step machine's reactive
+  // toe-off, docs/balance-walking.md "Reactive toe-off"); absent: the
+  // robot's (controller.yaml); bad ranges refused with their line.
+  const std::string file = ::testing::TempDir() + "/toe_off_scenario.yaml";
+  std::ofstream(file) << "name: toe_off_scenario\nwalk: {type: straight, steps: 2, toe_off: true,"
+                         " knee_soft: [0.25, 2.3], ankle_soft: [-0.7, 0.5]}\n";
+  const Scenario s = LoadScenario(file);
+  EXPECT_EQ(s.toe_off, 1);
+  ASSERT_EQ(s.knee_soft_rad.size(), 2u);
+  EXPECT_DOUBLE_EQ(s.knee_soft_rad[0], 0.25);
+  EXPECT_DOUBLE_EQ(s.ankle_soft_rad[1], 0.5);
+  const Scenario d = LoadScenario(kSource + "/host_sim/scenarios/walk_fast_1s.yaml");
+  EXPECT_EQ(d.toe_off, -1);
+  EXPECT_TRUE(d.knee_soft_rad.empty());
+  for (const char* bad : {"knee_soft: [0.3, 0.2]", "knee_soft: [0.3]", "ankle_soft: 0.5", "ankle_soft: [.nan, 0.5]"}) {
+    std::ofstream(file) << "name: toe_off_scenario\nwalk:\n  type: straight\n  " << bad << "\n";
+    try {
+      (void)LoadScenario(file);
+      ADD_FAILURE() << "accepted: " << bad;
+    } catch (const std::exception& e) {
+      EXPECT_NE(std::string(e.what()).find("toe_off_scenario.yaml:4"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(SimRun, AHardShoveIsAFallAndIsReportedAsOne) {
   // The fall detector must be able to say yes: 400 N for 0.3 s (120 N s,
   // about 2 m/s of CoM velocity) is far beyond what stiff joints absorb.

@@ -245,10 +245,16 @@ TEST(SimWholeBody, BadSetupSectionsAreRefusedWithTheirKey) {
       {"stand: {com_offset_limit: .inf}\n", "stand.com_offset_limit: must be a finite number >= 0"},
       {"stand: {integrator: 1}\n", "stand.integrator: unknown key (com_offset_gain, com_offset_limit)"},
       {"stand: 0.5\n", "stand: expected a map"},
+      {"toe_off: {knee_soft: [0.3, 0.2]}\n", "toe_off.knee_soft: [min, max] finite, min < max"},
+      {"toe_off: {ankle_soft: 0.5}\n", "toe_off.ankle_soft: expected [min, max]"},
+      {"toe_off: {enabled: maybe}\n", "toe_off.enabled: expected true or false"},
+      {"toe_off: {toe_strip: -0.01}\n", "toe_off.toe_strip: must be a finite number >= 0"},
+      {"toe_off: {knee: 1}\n", "toe_off.knee: unknown key"},
+      {"toe_off: [1]\n", "toe_off: expected a map"},
   };
   for (const auto& [section, key] : cases) {
     const std::string path = ::testing::TempDir() + "/bad_setup_section.yaml";
-    std::ofstream(path) << ControllerFileWith({"actuator_feedforward:", "stand:"}, section);
+    std::ofstream(path) << ControllerFileWith({"actuator_feedforward:", "stand:", "toe_off:"}, section);
     SimulationOptions options;
     try {
       UseWholeBodyController(options, path);

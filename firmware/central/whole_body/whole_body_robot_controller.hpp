@@ -118,6 +118,10 @@ struct WholeBodyRobotStatistics {
   uint64_t walk_heel_strikes = 0;       ///< early, on time or late
   uint64_t walk_touchdowns_missed = 0;
   uint64_t walk_cop_boxes_shrunk = 0;   ///< partial footholds: CoP box edges moved in (partial_foothold.hpp)
+  uint64_t walk_toe_offs = 0;           ///< toe-offs begun (kToeShifted: the CoP box a toe strip)
+  uint64_t walk_toe_pivots = 0;         ///< of which went on to pivot about the toe edge (kToePivot)
+  uint64_t walk_toe_pitch_hold_ticks = 0;  ///< ticks the pivot's rotation was held (hold_toe_pitch)
+  double walk_toe_pitch_max_rad = 0.0;  ///< the largest toe pitch measured in a toe-off
   double walk_dcm_error_max_m = 0.0;    ///< |xi_xy - xi_ref_xy|, the estimate against the plan
   double walk_dcm_error_sq_sum = 0.0;
 };
@@ -196,6 +200,11 @@ class WholeBodyRobotController final : public RobotController {
   void SetSwingCompliance(int foot, bool touching);
   void UpdatePartialFootholds(const std::array<behaviour::FootContact, 2>& contacts);
   void ApplyContacts(const std::array<behaviour::FootContact, 2>& contacts);
+  /// The toe-off contact modes as the WBC's sole contacts (toe_off.hpp):
+  /// a toe strip CoP box, then the pivot about the toe edge.
+  void ApplyToeOff(const behaviour::WalkingReferences& r);
+  /// Back to flat soles: no pivot, the partial foothold's box or the whole one.
+  void EndToeOff(int foot);
   void Emit(std::vector<hal::JointCommand>& commands, bool safe);
 
   WholeBodyRobotSetup<Model> setup_;
@@ -231,6 +240,10 @@ class WholeBodyRobotController final : public RobotController {
   std::array<Eigen::Vector2d, 2> sole_cop_measured_S_{};  // this tick's sole F/T CoPs, sole frames (NaN: none)
   std::array<behaviour::CopBox, 2> sole_box_S_{};  // the whole soles (configuration), sole frames
   std::array<behaviour::CopBox, 2> cop_box_S_{};   // the QP's CoP boxes (CopRectangleOf: less cop_margin)
+  // Toe-off: the contact mode each sole contact was given last, and the
+  // sole's orientation when its toe-off began (the toe pitch's reference).
+  std::array<behaviour::ContactMode, 2> toe_mode_{behaviour::ContactMode::kFull, behaviour::ContactMode::kFull};
+  std::array<Eigen::Matrix3d, 2> toe_off_R_WS_start_{Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity()};
   int task_swing_[2] = {-1, -1};
   int task_pelvis_ = -1;  // the pelvis orientation, walk mode only
   int contact_[2] = {-1, -1};

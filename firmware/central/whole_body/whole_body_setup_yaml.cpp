@@ -52,11 +52,70 @@ bool ParseNumberSection(const YAML::Node& root, const std::string& section,
   return true;
 }
 
+/// `toe_off:` (optional): the step machine's reactive toe-off on the robot
+/// (StepMachineConfig, toe_off.hpp). Every key optional:
+///   toe_off: {enabled: false, knee_soft: [min, max], ankle_soft: [min, max],
+///             pivot_delay: 0.05, toe_pitch_critical: 0.4, toe_strip: 0.04, hold_damping: 20}
+/// (rad, s, m, 1/s). Errors name the key and the line.
+bool ParseToeOff(const YAML::Node& root, behaviour::WalkingConfig& walking, std::string& error) {
+  const YAML::Node node = root["toe_off"];
+  if (!node) return true;
+  auto where = [](const YAML::Node& n) { return "line " + std::to_string(n.Mark().line + 1) + ": toe_off."; };
+  if (!node.IsMap()) {
+    error = "line " + std::to_string(node.Mark().line + 1) + ": toe_off: expected a map";
+    return false;
+  }
+  behaviour::StepMachineConfig& m = walking.machine;
+  for (const auto& kv : node) {
+    const std::string key = kv.first.as<std::string>();
+    const YAML::Node v = kv.second;
+    try {
+      if (key == "enabled") {
+        m.enable_toe_off = v.as<bool>();
+      } else if (key == "knee_soft" || key == "ankle_soft") {
+        if (!v.IsSequence() || v.size() != 2) {
+          error = where(v) + key + ": expected [min, max] (rad)";
+          return false;
+        }
+        const double lo = v[0].as<double>(), hi = v[1].as<double>();
+        if (!std::isfinite(lo) || !std::isfinite(hi) || !(lo < hi)) {
+          error = where(v) + key + ": [min, max] finite, min < max (rad)";
+          return false;
+        }
+        (key == "knee_soft" ? m.knee_soft_min_rad : m.ankle_soft_min_rad) = lo;
+        (key == "knee_soft" ? m.knee_soft_max_rad : m.ankle_soft_max_rad) = hi;
+      } else {
+        double* target = key == "pivot_delay"          ? &m.toe_pivot_delay_s
+                         : key == "toe_pitch_critical" ? &m.toe_pitch_critical_rad
+                         : key == "toe_strip"          ? &walking.toe_off.toe_strip_m
+                         : key == "hold_damping"       ? &walking.toe_off.hold_damping_per_s
+                                                       : nullptr;
+        if (target == nullptr) {
+          error = where(kv.first) + key +
+                  ": unknown key (enabled, knee_soft, ankle_soft, pivot_delay, toe_pitch_critical, toe_strip, hold_damping)";
+          return false;
+        }
+        const double value = v.as<double>();
+        if (!std::isfinite(value) || value < 0.0 || value > 1e3) {
+          error = where(v) + key + ": must be a finite number >= 0";
+          return false;
+        }
+        *target = value;
+      }
+    } catch (const YAML::Exception&) {
+      error = where(v) + key + (key == "enabled" ? ": expected true or false" : ": expected a number");
+      return false;
+    }
+  }
+  return true;
+}
+
 /// The optional sections beside controller: and joint_output:
 ///   actuator_feedforward: {force_loop_kp: 8, series_elastic: 1.0, rigid: 1.0}
 ///     (WholeBodyRobotSetup::tau_per_qdd; absent: no feed-forward)
 ///   stand: {com_offset_gain: 0.5, com_offset_limit: 0.03}
 ///     (Feng V-A.3's desired-CoM offset from the measured CoP, gain 1/s, limit m; gain 0: off)
+///   toe_off: {...} (ParseToeOff)
 bool ParseSetupSections(const std::string& text, WholeBodyRobotSetup<robots::default_robot::Model>& setup,
                         std::string& error) {
   YAML::Node root;
@@ -81,7 +140,7 @@ bool ParseSetupSections(const std::string& text, WholeBodyRobotSetup<robots::def
     return false;
   }
   if (root["stand"]) stand.com_offset_integrator = stand.com_offset_gain_per_s > 0.0;  // absent: StandConfig's default
-  return true;
+  return ParseToeOff(root, setup.walking, error);
 }
 
 }  // namespace

@@ -44,7 +44,12 @@ void WholeBodyRobotController<Model>::MeasureForWalk(const RobotInput& input) {
     m.sole_force_z_N[su] = w.valid ? static_cast<double>(w.force_S_N[2]) : std::numeric_limits<double>::quiet_NaN();
     m.knee_pitch_rad[su] = knee_joint_[s] >= 0 ? q_j_(knee_joint_[s]) : 0.0;
     m.ankle_pitch_rad[su] = ankle_joint_[s] >= 0 ? q_j_(ankle_joint_[s]) : 0.0;
-    m.toe_pitch_rad[su] = 0.0;
+    // The toe pitch since the toe-off began (the machine holds it at its
+    // critical value: hold_toe_pitch); 0 for a flat foot.
+    const bool toe_off = toe_mode_[su] == behaviour::ContactMode::kToeShifted ||
+                         toe_mode_[su] == behaviour::ContactMode::kToePivot;
+    m.toe_pitch_rad[su] =
+        toe_off ? behaviour::ToePitch(toe_off_R_WS_start_[su], m.sole[su].q_W.normalized().toRotationMatrix()) : 0.0;
     const double fz = m.sole_force_z_N[su];
     sole_cop_measured_S_[su] = std::isfinite(fz) && std::abs(fz) > 1e-6
         ? Eigen::Vector2d(-static_cast<double>(w.torque_S_Nm[1]) / fz, static_cast<double>(w.torque_S_Nm[0]) / fz)
@@ -92,9 +97,8 @@ bool WholeBodyRobotController<Model>::StartWalk(const RobotInput& input) {
   behaviour::WalkingConfig config = setup_.walking;
   config.mass_kg = Model::kTotalMass;
   config.com_height_m = walk_measured_.p_WCom.z() - 0.5 * (start.sole[0].p_W.z() + start.sole[1].p_W.z());
-  // The contact modes of toe-off need toe contact points the controller's
-  // contacts do not have: the feet stay flat.
-  config.machine.enable_toe_off = false;
+  // Toe-off (config.machine.enable_toe_off): the machine's contact modes
+  // become the sole contacts' toe strip and toe-edge pivot (ApplyToeOff).
   // The recovery step's stance test: the CoP the QP can reach on each sole.
   config.recovery.stance_cop_box_S = cop_box_S_;
   // StepMachineConfig::full_ramp_force_N (a landing ramp starting at the
@@ -123,6 +127,7 @@ void WholeBodyRobotController<Model>::EndWalk() {
     wbc_->SetTaskWeight(task_split_, setup_.controller.tasks[static_cast<std::size_t>(task_split_)].weight);
   }
   time_since_heel_strike_s_ = -1.0;
+  for (int s = 0; s < 2; ++s) EndToeOff(s);
   if (task_pelvis_ >= 0) wbc_->SetTaskEnabled(task_pelvis_, false);
   setup_.support_fraction_left = 0.5;
   com_offset_.setZero();
@@ -150,6 +155,64 @@ void WholeBodyRobotController<Model>::ApplyContacts(const std::array<behaviour::
   foot_in_contact_ = behaviour::LoadedContacts(foot_in_contact_, walk_measured_.sole_force_z_N, sole_cop_measured_S_,
                                                sole_box_S_, setup_.walking.estimator_contact_force_N,
                                                setup_.walking.estimator_edge_margin_m);
+  // A sole pivoting about its toe edge turns: it is no fixed foot, while
+  // the other foot is one.
+  for (int s = 0; s < 2; ++s) {
+    const auto su = static_cast<std::size_t>(s);
+    if (contacts[su].mode == behaviour::ContactMode::kToePivot && foot_in_contact_[1 - su]) foot_in_contact_[su] = false;
+  }
+}
+
+template <class Model>
+void WholeBodyRobotController<Model>::EndToeOff(int s) {
+  const auto su = static_cast<std::size_t>(s);
+  if (contact_[s] >= 0 && toe_mode_[su] != behaviour::ContactMode::kFull && toe_mode_[su] != behaviour::ContactMode::kSwing) {
+    wbc_->ClearContactPivotLine(contact_[s]);
+    const behaviour::PartialFoothold& pf = partial_foothold_[su];
+    const behaviour::CopBox& b = pf.Box();
+    if (!pf.Shrunk() || !wbc_->SetContactCopBox(contact_[s], whole_body::SoleRectangle{b.x_min, b.x_max, b.y_min, b.y_max})) {
+      wbc_->ResetContactCopBox(contact_[s]);
+    }
+  }
+  toe_mode_[su] = behaviour::ContactMode::kFull;
+}
+
+template <class Model>
+void WholeBodyRobotController<Model>::ApplyToeOff(const behaviour::WalkingReferences& r) {
+  for (int s = 0; s < 2; ++s) {
+    const auto su = static_cast<std::size_t>(s);
+    const behaviour::ContactMode mode = r.contacts[su].mode;
+    const bool toe_off = mode == behaviour::ContactMode::kToeShifted || mode == behaviour::ContactMode::kToePivot;
+    if (contact_[s] < 0) continue;
+    if (!toe_off) {
+      EndToeOff(s);
+      toe_mode_[su] = mode;
+      continue;
+    }
+    if (toe_mode_[su] != behaviour::ContactMode::kToeShifted && toe_mode_[su] != behaviour::ContactMode::kToePivot) {
+      toe_off_R_WS_start_[su] = walk_measured_.sole[su].q_W.normalized().toRotationMatrix();
+      ++stats_.walk_toe_offs;
+    }
+    if (mode == behaviour::ContactMode::kToePivot && toe_mode_[su] != behaviour::ContactMode::kToePivot) {
+      ++stats_.walk_toe_pivots;
+    }
+    stats_.walk_toe_pitch_max_rad = std::max(stats_.walk_toe_pitch_max_rad, walk_measured_.toe_pitch_rad[su]);
+    const behaviour::PartialFoothold& pf = partial_foothold_[su];
+    const behaviour::ToeOffContact toe =
+        behaviour::ToeOffContactOf(sole_box_S_[su], cop_box_S_[su], pf.Shrunk() ? &pf.Box() : nullptr, setup_.walking.toe_off);
+    if (mode == behaviour::ContactMode::kToeShifted) {
+      wbc_->SetContactCopBox(contact_[s], whole_body::SoleRectangle{toe.box.x_min, toe.box.x_max, toe.box.y_min, toe.box.y_max});
+    } else {
+      whole_body::PivotLine line;
+      line.a_S = toe.a_S;
+      line.b_S = toe.b_S;
+      line.hold_rotation = r.hold_toe_pitch;
+      line.hold_damping_per_s = setup_.walking.toe_off.hold_damping_per_s;
+      wbc_->SetContactPivotLine(contact_[s], line);
+      if (r.hold_toe_pitch) ++stats_.walk_toe_pitch_hold_ticks;
+    }
+    toe_mode_[su] = mode;
+  }
 }
 
 template <class Model>
@@ -227,6 +290,7 @@ void WholeBodyRobotController<Model>::SetWalkReferences(const RobotInput& input)
     }
   }
   UpdatePartialFootholds(r.contacts);
+  ApplyToeOff(r);
   if (r.phase == behaviour::StepPhase::kDone) {
     ++walks_finished_;
     EndWalk();
@@ -266,6 +330,12 @@ void WholeBodyRobotController<Model>::UpdatePartialFootholds(const std::array<be
       pf.Reset(cop_box_S_[su]);
       continue;
     }
+    // In a toe-off the box is the toe's (ApplyToeOff): the heel is meant to
+    // unload, which is no partial foothold; the foothold's box is kept as it
+    // was for the toe strip to be cut to.
+    if (contacts[su].mode == behaviour::ContactMode::kToeShifted || contacts[su].mode == behaviour::ContactMode::kToePivot) {
+      continue;
+    }
     const Eigen::Vector2d cop_commanded_S = o.cop[static_cast<std::size_t>(contact_[s])];
     if (pf.Update(cop_commanded_S, sole_cop_measured_S_[su], walk_measured_.sole_force_z_N[su], setup_.controller.dt,
                   setup_.walking.partial_foothold)) {
@@ -286,6 +356,8 @@ template void WholeBodyRobotController<robots::default_robot::Model>::ApplyConta
     const std::array<behaviour::FootContact, 2>&);
 template void WholeBodyRobotController<robots::default_robot::Model>::SetWalkReferences(const RobotInput&);
 template void WholeBodyRobotController<robots::default_robot::Model>::SetSwingCompliance(int, bool);
+template void WholeBodyRobotController<robots::default_robot::Model>::ApplyToeOff(const behaviour::WalkingReferences&);
+template void WholeBodyRobotController<robots::default_robot::Model>::EndToeOff(int);
 template void WholeBodyRobotController<robots::default_robot::Model>::UpdatePartialFootholds(
     const std::array<behaviour::FootContact, 2>&);
 

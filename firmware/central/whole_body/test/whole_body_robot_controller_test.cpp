@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -391,6 +392,77 @@ TEST(WholeBodyRobotController, WalkEstimatorEdgeRuleReadsTheWholeSoleNotTheCopBo
     EXPECT_EQ(controller.EstimatorFeet()[0], inside_m > 0.01) << inside_m;
     EXPECT_TRUE(controller.EstimatorFeet()[1]) << inside_m;
   }
+}
+
+// Reactive toe-off in the pipeline: a trailing knee outside its soft range
+// (the posture's 0.5 rad under a soft minimum of 0.6) takes that foot
+// through kToeShifted and kToePivot in double support, and the WBC really
+// gets them: the QP's CoP of that sole on the toe strip, then the sole
+// pivoting about its toe edge with its CoP on it; the pivoting foot is no
+// estimator foot; back to flat soles once it swings; nothing allocated.
+TEST(WholeBodyRobotController, WalkToeOffShiftsThenPivotsTheTrailingSole) {
+  auto setup = WalkSetup();
+  setup.walking.machine.enable_toe_off = true;
+  setup.walking.machine.knee_soft_min_rad = 0.6;
+  Controller controller(setup, IdentityOrder());
+  ASSERT_TRUE(controller.ConfigOk()) << controller.ConfigError();
+  WalkCommand walk;
+  walk.steps = 2;
+  walk.distance = 0.1;
+  walk.start_after_s = 0.002;
+  walk.timing.transfer_duration_s = 0.2;
+  walk.timing.swing_duration_s = 0.2;
+  ASSERT_TRUE(controller.Walk(walk));
+  StandingInput in(setup);
+  std::vector<hal::JointCommand> commands(kNj);
+  for (int i = 0; i < 5; ++i) controller.Compute(in.input, commands);
+  ASSERT_EQ(controller.Mode(), BehaviourMode::kWalk);
+  const whole_body::SoleRectangle sole = whole_body::SoleRectangleOf(setup.controller.contacts[0]);
+  const double strip_x_min = sole.x_max - setup.walking.toe_off.toe_strip_m;
+  int shifted = 0, pivoted = 0, flat_again = 0;
+  std::array<behaviour::ContactMode, 2> previous{behaviour::ContactMode::kFull, behaviour::ContactMode::kFull};
+  std::array<bool, 2> swung_after_toe_off{false, false};
+  wbc::testing::AllocationCounter counter;
+  for (int i = 0; i < 1600 && controller.Mode() == BehaviourMode::kWalk; ++i) {
+    controller.Compute(in.input, commands);
+    const auto& o = controller.LastOutputs();
+    for (int s = 0; s < 2; ++s) {
+      const auto su = static_cast<size_t>(s);
+      // The QP of this tick ran on the contacts the machine gave last tick.
+      const bool loaded = o.active[su] && o.wrench_local[su](2) > 1.0;
+      if (previous[su] == behaviour::ContactMode::kToeShifted && loaded) {
+        ++shifted;
+        EXPECT_FALSE(o.pivoting[su]) << i;
+        EXPECT_GE(o.cop[su].x(), strip_x_min - 1e-6) << "tick " << i << " foot " << s;
+      }
+      if (previous[su] == behaviour::ContactMode::kToePivot && o.active[su]) {
+        EXPECT_TRUE(o.pivoting[su]) << i;
+        if (loaded) {
+          ++pivoted;
+          EXPECT_NEAR(o.cop[su].x(), sole.x_max, 1e-6) << "tick " << i << " foot " << s;
+        }
+      }
+      const behaviour::ContactMode mode = controller.WalkRefs().contacts[su].mode;
+      if (mode == behaviour::ContactMode::kSwing && previous[su] == behaviour::ContactMode::kToePivot) {
+        swung_after_toe_off[su] = true;
+      }
+      if (swung_after_toe_off[su] && previous[su] == behaviour::ContactMode::kFull && o.active[su]) {
+        EXPECT_FALSE(o.pivoting[su]) << i;  // landed: a flat sole again
+        ++flat_again;
+      }
+      if (mode == behaviour::ContactMode::kToePivot) {
+        EXPECT_FALSE(controller.EstimatorFeet()[su]) << i;
+      }
+      previous[su] = mode;
+    }
+  }
+  EXPECT_EQ(counter.Count(), 0u);
+  EXPECT_GT(shifted, 20);   // toe_pivot_delay_s = 50 ms of toe strip
+  EXPECT_GT(pivoted, 100);  // then the pivot, to the lift-off
+  EXPECT_GT(flat_again, 50);  // the landed foot is flat again
+  EXPECT_GE(controller.Statistics().walk_toe_offs, 2u);
+  EXPECT_GE(controller.Statistics().walk_toe_pivots, 2u);
+  EXPECT_TRUE(AllFinite(commands));
 }
 
 TEST(WholeBodyRobotController, ActuatorFeedForwardAddsRotorInertiaTimesQdd) {
