@@ -87,9 +87,11 @@ stand: {com_offset_gain: 0, com_offset_limit: 0.03}
 # about the toe edge; the pivot's rotation is damped to rest (hold_damping
 # 1/s) at toe_pitch_critical rad. The soft ranges are this robot's (rad):
 # the trailing knee straightens to 0.15-0.18 rad in the double supports of
-# 0.3 m strides (walk_fast, walk_fast_1s), it stands at 0.46-0.50 rad
-# (docs/balance-walking.md, "Reactive toe-off").
-toe_off: {enabled: false, knee_soft: [0.2, 2.3], ankle_soft: [-0.8, 0.5], pivot_delay: 0.05, toe_pitch_critical: 0.4, toe_strip: 0.04, hold_damping: 20}
+# 0.3 m strides (walk_fast, walk_fast_1s), stands at 0.46-0.50 rad, stays
+# above 0.25 in THOR's 3.5 s gaits; the trailing ankle stays in -0.38..-0.25.
+# Off: better at 0.3-0.35 m strides, worse at 0.4 m (docs/balance-walking.md,
+# "Reactive toe-off in the whole-body pipeline").
+toe_off: {enabled: false, knee_soft: [0.25, 2.3], ankle_soft: [-0.8, 0.5], pivot_delay: 0.05, toe_pitch_critical: 0.4, toe_strip: 0.04, hold_damping: 20}
 
 # Actuator inertia feed-forward (firmware/central/whole_body,
 # WholeBodyRobotSetup::tau_per_qdd): the ID's model has no rotor inertia; the
