@@ -7,6 +7,7 @@
 #include <initializer_list>
 #include <optional>
 #include <stdexcept>
+#include <utility>
 
 namespace wbc::sim {
 
@@ -273,7 +274,7 @@ Scenario LoadScenario(const std::string& path) {
                          "max_turn_step_deg", "start", "footsteps", "steps", "hold_plan_while_late",
                          "late_heel_strike_force", "terrain_footholds", "touchdown_force", "partial_footholds",
                          "touchdown_tilt_deg", "estimator_edge_margin", "heel_strike_force", "contact_ramp",
-                         "touchdown_speed", "replan_vrp_bridge", "recovery"});
+                         "touchdown_speed", "replan_vrp_bridge", "recovery", "toe_off", "knee_soft", "ankle_soft"});
       sc.walk = true;
       Read(w, "type", sc.walk_type);
       Read(w, "step_length", sc.step_length_m);
@@ -324,6 +325,17 @@ Scenario LoadScenario(const std::string& path) {
         Check(path, r, sc.recovery_reach_m,
               [](const std::vector<double>& b) { return b.size() == 4 && b[0] < b[1] && b[2] < b[3] && b[2] > 0.0; },
               "walk.recovery.reach: [x_min, x_max, y_min, y_max] m, x_min < x_max, 0 < y_min < y_max");
+      }
+      Read(w, "toe_off", sc.toe_off);
+      for (const auto& [key, out] : {std::pair<const char*, std::optional<std::vector<double>>*>{"knee_soft", &sc.knee_soft_rad},
+                                     std::pair<const char*, std::optional<std::vector<double>>*>{"ankle_soft", &sc.ankle_soft_rad}}) {
+        if (!w[key]) continue;
+        const YAML::Node n = w[key];
+        const std::vector<double> v = n.IsSequence() ? n.as<std::vector<double>>() : std::vector<double>{};
+        if (!(v.size() == 2 && std::isfinite(v[0]) && std::isfinite(v[1]) && v[0] < v[1])) {
+          throw std::runtime_error(Where(path, n) + "walk." + key + ": [min, max] rad, finite, min < max");
+        }
+        *out = v;
       }
       const auto positive = [](double v) { return v > 0.0; };
       const auto non_negative = [](double v) { return v >= 0.0; };

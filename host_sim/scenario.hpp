@@ -152,6 +152,12 @@ struct Scenario {
   std::optional<double> recovery_liftoff_replan_m;  ///< RecoveryStepConfig::liftoff_replan_distance_m (0: at recovery steps only)
   std::optional<double> recovery_mid_swing_until;   ///< RecoveryStepConfig::mid_swing_until_fraction (0: at lift-offs only)
   std::optional<double> recovery_mid_swing_persist_s;  ///< RecoveryStepConfig::mid_swing_persist_s
+  // `walk: {toe_off: true, knee_soft: [min, max], ankle_soft: [min, max]}`
+  // (rad): the step machine's reactive toe-off and its soft limits
+  // (StepMachineConfig); absent: the robot's configuration (controller.yaml toe_off:).
+  std::optional<bool> toe_off;                      ///< StepMachineConfig::enable_toe_off
+  std::optional<std::vector<double>> knee_soft_rad;   ///< [knee_soft_min_rad, knee_soft_max_rad]
+  std::optional<std::vector<double>> ankle_soft_rad;  ///< [ankle_soft_min_rad, ankle_soft_max_rad]
 };
 
 /// Reads the `rates:` and `sim:` sections (and can.board_period_us) of robot.yaml.
