@@ -157,6 +157,12 @@ void UseWholeBodyController(SimulationOptions& options, const std::string& contr
       out.push_back({std::string(side) + "_cop_x", o.cop[su].x()});
       out.push_back({std::string(side) + "_cop_y", o.cop[su].y()});
     }
+    // The recovery steps (recovery_step.hpp): how many so far, the replans
+    // they and the slid stance soles caused, the last decision's excess of
+    // the hold CoP beyond the stance box (> 0: it recovered).
+    out.push_back({"recovery_steps", static_cast<double>(wbc.Walking().RecoverySteps())});
+    out.push_back({"lift_off_replans", static_cast<double>(wbc.Walking().LiftOffReplans())});
+    out.push_back({"recovery_excess", wbc.Walking().LastRecovery().excess_m});
     out.push_back({"swing_x", w.swing.p_W.x()});
     out.push_back({"swing_y", w.swing.p_W.y()});
     out.push_back({"swing_z", w.swing.p_W.z()});
@@ -261,6 +267,7 @@ void UseWholeBodyController(SimulationOptions& options, const std::string& contr
       out.push_back({"walk_heel_strikes", static_cast<double>(s.walk_heel_strikes)});
       out.push_back({"walk_touchdowns_missed", static_cast<double>(s.walk_touchdowns_missed)});
       out.push_back({"walk_cop_boxes_shrunk", static_cast<double>(s.walk_cop_boxes_shrunk)});
+      out.push_back({"walk_recovery_steps", static_cast<double>(wbc.Walking().RecoverySteps())});
       out.push_back({"walk_dcm_error_max_m", s.walk_dcm_error_max_m});
       out.push_back({"walk_dcm_error_rms_m", std::sqrt(s.walk_dcm_error_sq_sum / static_cast<double>(s.walk_ticks))});
     }

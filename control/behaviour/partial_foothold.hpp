@@ -13,6 +13,15 @@
 // measured CoP follows the commanded one (the sole is supported wherever
 // the CoP goes), so the box stays whole.
 //
+// A measured CoP is a point where the ground held the loaded sole: the
+// box's edge never moves inside a point measured (loaded) during this
+// stance. A sole that rocks about a step's edge lags the command by more
+// than pin_error_m while it rolls from one side to the other: with the
+// 1 cm step at x = 0.35 m (seed 3) the measured CoP travelled from the
+// heel (on the floor) to the step's edge while the QP moved its command to
+// the toe (on the step), and the rule cut the toe, the supported side
+// (docs/unmodelled-terrain.md, "The edge at 0.35 m and the 1.5 cm step").
+//
 // Plain data and arithmetic: no heap, bounded loops.
 #include <Eigen/Core>
 #include <algorithm>
@@ -42,6 +51,8 @@ class PartialFoothold {
   void Reset(const CopBox& full) {
     full_ = full;
     box_ = full;
+    // Nothing measured yet: an empty extent (min > max).
+    seen_ = CopBox{full.x_max, full.x_min, full.y_max, full.y_min};
     pinned_s_.fill(0.0);
     shrunk_ = false;
   }
@@ -58,6 +69,10 @@ class PartialFoothold {
       pinned_s_.fill(0.0);
       return false;
     }
+    seen_.x_min = std::min(seen_.x_min, cop_measured_S.x());
+    seen_.x_max = std::max(seen_.x_max, cop_measured_S.x());
+    seen_.y_min = std::min(seen_.y_min, cop_measured_S.y());
+    seen_.y_max = std::max(seen_.y_max, cop_measured_S.y());
     bool changed = false;
     // Sides: 0 x_min (heel), 1 x_max (toe), 2 y_min (right), 3 y_max (left).
     for (std::size_t side = 0; side < 4; ++side) {
@@ -69,25 +84,28 @@ class PartialFoothold {
       if (pinned_s_[side] < config.pin_time_s) continue;
       pinned_s_[side] = 0.0;
       const double edge = cop_measured_S(static_cast<Eigen::Index>(axis)) - sign * config.edge_margin_m;
-      changed = MoveEdge(side, edge, config.min_box_m) || changed;
+      changed = MoveEdge(side, edge, config.edge_margin_m, config.min_box_m) || changed;
     }
     return changed;
   }
 
   const CopBox& Box() const { return box_; }
   bool Shrunk() const { return shrunk_; }
+  /// The extent of the CoPs measured on the loaded sole since Reset (empty: min > max).
+  const CopBox& Seen() const { return seen_; }
 
  private:
   // Moves one edge inwards to `edge` (never outwards, never past the whole
-  // sole, keeping min_box_m between opposite edges).
-  bool MoveEdge(std::size_t side, double edge, double min_box_m) {
+  // sole, never more than margin_m inside a CoP measured in this stance,
+  // keeping min_box_m between opposite edges).
+  bool MoveEdge(std::size_t side, double edge, double margin_m, double min_box_m) {
     double* e = side == 0 ? &box_.x_min : side == 1 ? &box_.x_max : side == 2 ? &box_.y_min : &box_.y_max;
     double target = edge;
     switch (side) {
-      case 0: target = std::min(std::max(target, full_.x_min), box_.x_max - min_box_m); break;
-      case 1: target = std::max(std::min(target, full_.x_max), box_.x_min + min_box_m); break;
-      case 2: target = std::min(std::max(target, full_.y_min), box_.y_max - min_box_m); break;
-      default: target = std::max(std::min(target, full_.y_max), box_.y_min + min_box_m); break;
+      case 0: target = std::min({std::max(target, full_.x_min), seen_.x_min + margin_m, box_.x_max - min_box_m}); break;
+      case 1: target = std::max({std::min(target, full_.x_max), seen_.x_max - margin_m, box_.x_min + min_box_m}); break;
+      case 2: target = std::min({std::max(target, full_.y_min), seen_.y_min + margin_m, box_.y_max - min_box_m}); break;
+      default: target = std::max({std::min(target, full_.y_max), seen_.y_max - margin_m, box_.y_min + min_box_m}); break;
     }
     const bool inwards = side % 2 == 0 ? target > *e : target < *e;
     if (!inwards) return false;
@@ -96,7 +114,7 @@ class PartialFoothold {
     return true;
   }
 
-  CopBox full_{}, box_{};
+  CopBox full_{}, box_{}, seen_{};
   std::array<double, 4> pinned_s_{};
   bool shrunk_ = false;
 };

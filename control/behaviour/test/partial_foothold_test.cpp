@@ -60,6 +60,54 @@ TEST(BehaviourPartialFoothold, LateralPinMovesTheInnerEdgeAndTheBoxKeepsItsMinim
   EXPECT_NEAR(pf.Box().y_max, kSole.y_min + config.min_box_m, 1e-12);
 }
 
+TEST(BehaviourPartialFoothold, ASoleRockingBackOntoItsSupportedSideKeepsIt) {
+  // walk_step_up with the 1 cm step's edge at x = 0.35 m, seed 3 (main
+  // 12ba1f6, recovery step on): the right sole (origin x = 0.379 m) across
+  // the edge, 29 mm behind its origin, toe on the step. 10 ms rows of
+  // controller.csv / log.csv: the QP's CoP on the sole, the true CoP in the
+  // sole frame, the sensor's normal force. At the end of the double support
+  // the sole was measured loaded on its toe (+94 mm at 8.80 s); in the
+  // single support a replan asks for the heel, the sole tips heel-down onto
+  // the floor (measured -0.12 m), then the command runs to the toe while
+  // the sole rolls back over the step's edge: the measured CoP lags it by
+  // more than 40 mm for 0.1 s. The rule without the measured extent cut the
+  // toe edge to -0.041 m here (in the run -0.044 m, behind the step's edge:
+  // the QP held the CoP there, the DCM ran off forward and the walk fell at
+  // 12.46 s).
+  struct Row {
+    double t, cmd_x, meas_x, meas_y, fz;
+  };
+  constexpr Row kTrace[] = {
+      {8.78, 0.0421, 0.0501, -0.0334, 565},  {8.79, 0.0424, 0.0782, -0.0494, 363},
+      {8.80, 0.0368, 0.0937, -0.0615, 235},  {8.81, 0.0291, 0.0811, -0.0613, 232},
+      {8.82, 0.0268, 0.0586, -0.0609, 276},  {9.24, -0.1059, -0.0772, 0.0199, 483},
+      {9.25, -0.1111, -0.0881, 0.0368, 648}, {9.26, -0.12, -0.0966, 0.0463, 673},
+      {9.27, -0.12, -0.1094, 0.0489, 631},   {9.28, -0.12, -0.1189, 0.049, 596},
+      {9.29, -0.12, -0.1191, 0.0522, 597},   {9.30, -0.12, -0.1193, 0.0536, 601},
+      {9.31, -0.12, -0.1195, 0.0529, 591},   {9.32, -0.117, -0.1195, 0.0486, 586},
+      {9.33, -0.1018, -0.119, 0.0409, 580},  {9.34, -0.0838, -0.1182, 0.0316, 558},
+      {9.35, -0.0666, -0.1171, 0.0197, 521}, {9.36, -0.0542, -0.1161, 0.0066, 456},
+      {9.37, -0.0419, -0.1151, -0.0101, 405}, {9.38, -0.0338, -0.1142, -0.028, 388},
+      {9.39, -0.0191, -0.1136, -0.0441, 390}, {9.40, -0.0051, -0.1134, -0.0593, 393},
+      {9.41, 0.0102, -0.0798, -0.0475, 679}, {9.42, 0.0303, -0.0519, -0.062, 687},
+      {9.43, 0.056, -0.0311, -0.0613, 651},  {9.44, 0.0839, -0.0312, -0.0614, 647},
+  };
+  PartialFoothold pf;
+  pf.Reset(kSole);
+  const PartialFootholdConfig config;
+  constexpr int kTicksPerRow = 10;  // the QP's 1 ms ticks
+  for (const Row& r : kTrace) {
+    // The lateral command is held at the measured one: only the fore-aft lag is replayed.
+    for (int i = 0; i < kTicksPerRow; ++i) pf.Update({r.cmd_x, r.meas_y}, {r.meas_x, r.meas_y}, r.fz, 0.001, config);
+  }
+  // The toe, where the sole was measured loaded, stays in the box (at most
+  // edge_margin_m inside that point); the step's edge (-0.029 m) is well inside.
+  EXPECT_GE(pf.Box().x_max, 0.0937 - config.edge_margin_m - 1e-12);
+  EXPECT_NEAR(pf.Seen().x_max, 0.0937, 1e-12);
+  EXPECT_NEAR(pf.Seen().x_min, -0.1195, 1e-12);
+  EXPECT_EQ(pf.Box().x_min, kSole.x_min);
+}
+
 TEST(BehaviourPartialFoothold, AFollowedCommandAnUnloadedSoleOrBadInputLeaveTheBoxWhole) {
   PartialFoothold pf;
   pf.Reset(kSole);

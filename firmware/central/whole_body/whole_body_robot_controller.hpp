@@ -164,6 +164,8 @@ class WholeBodyRobotController final : public RobotController {
   const behaviour::WalkingReferences& WalkRefs() const { return walk_refs_; }
   /// What the walk mode measured at the last tick (CoM, soles from the model, sole forces).
   const behaviour::WalkingMeasurement& WalkMeasured() const { return walk_measured_; }
+  /// The step behaviour itself (its recovery-step counters and decisions: traces and tests).
+  const behaviour::WalkingController& Walking() const { return *walking_; }
   /// The feet the estimator holds fixed (walk mode: the loaded soles whose
   /// measured CoP is estimator_edge_margin_m inside the whole sole).
   const std::array<bool, 2>& EstimatorFeet() const { return foot_in_contact_; }
