@@ -101,8 +101,9 @@ struct WalkingConfig {
   // DCM: a shorter swing to a foothold moved with the DCM error
   // (recovery_step.hpp). On by default since session 8: walk_step_up stands
   // on 5 of 5 seeds (3 of 5 without), the edge at 0.35 m on 2 of 3 (3 of 3
-  // without), every flat, slope and balance-board walk unchanged
-  // (docs/unmodelled-terrain.md, "A recovery step after a bad landing").
+  // without; 3 of 3 since the partial-foothold fix of session 9), every
+  // flat, slope and balance-board walk unchanged (docs/unmodelled-terrain.md,
+  // "A recovery step after a bad landing").
   RecoveryStepConfig recovery{.enabled = true};
 };
 
