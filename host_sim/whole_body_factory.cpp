@@ -170,6 +170,12 @@ void UseWholeBodyController(SimulationOptions& options, const std::string& contr
       out.push_back({std::string(side) + "_contact_mode", static_cast<double>(w.contacts[su].mode)});
       out.push_back({std::string(side) + "_pivoting", o.pivoting[su] ? 1.0 : 0.0});
     }
+    // The recovery steps (recovery_step.hpp): how many so far, the replans
+    // they and the slid stance soles caused, the last decision's excess of
+    // the hold CoP beyond the stance box (> 0: it recovered).
+    out.push_back({"recovery_steps", static_cast<double>(wbc.Walking().RecoverySteps())});
+    out.push_back({"lift_off_replans", static_cast<double>(wbc.Walking().LiftOffReplans())});
+    out.push_back({"recovery_excess", wbc.Walking().LastRecovery().excess_m});
     out.push_back({"swing_x", w.swing.p_W.x()});
     out.push_back({"swing_y", w.swing.p_W.y()});
     out.push_back({"swing_z", w.swing.p_W.z()});
@@ -281,6 +287,7 @@ void UseWholeBodyController(SimulationOptions& options, const std::string& contr
       out.push_back({"walk_toe_pivots", static_cast<double>(s.walk_toe_pivots)});
       out.push_back({"walk_toe_pitch_hold_ticks", static_cast<double>(s.walk_toe_pitch_hold_ticks)});
       out.push_back({"walk_toe_pitch_max_rad", s.walk_toe_pitch_max_rad});
+      out.push_back({"walk_recovery_steps", static_cast<double>(wbc.Walking().RecoverySteps())});
       out.push_back({"walk_dcm_error_max_m", s.walk_dcm_error_max_m});
       out.push_back({"walk_dcm_error_rms_m", std::sqrt(s.walk_dcm_error_sq_sum / static_cast<double>(s.walk_ticks))});
     }
