@@ -81,6 +81,14 @@ if(WBC_BUILD_TESTS)
              COMMAND wbc-sim --scenario walk_fast_1s --no-capture --out ${CMAKE_BINARY_DIR}/sim_cli_walk_fast_1s)
     set_tests_properties(sim_cli_walk_fast_1s PROPERTIES LABELS "unit" TIMEOUT 300
                          PASS_REGULAR_EXPRESSION "walks_finished: 1\n.*\n.*\n.*walk_heel_strikes: 6\n(.*\n)*.*stood: did not fall")
+    # A push while walking (walk_push: 195 N x 0.1 s at the torso 0.8 s into
+    # the third swing of THOR's gait): the recovery step cuts the swing short
+    # and the walk finishes; without it the robot falls at 11.65 s
+    # (docs/balance-walking.md, "Pushes while walking (session 9)").
+    add_test(NAME sim_cli_walk_push
+             COMMAND wbc-sim --scenario walk_push --no-capture --out ${CMAKE_BINARY_DIR}/sim_cli_walk_push)
+    set_tests_properties(sim_cli_walk_push PROPERTIES LABELS "unit" TIMEOUT 300
+                         PASS_REGULAR_EXPRESSION "walks_finished: 1\n(.*\n)*.*walk_heel_strikes: 4\n(.*\n)*.*walk_recovery_steps: [1-9](.*\n)*.*stood: did not fall")
     # Issue 8's 1 cm debris step, its edge under a landing sole (walk_step_up,
     # THOR's gait, 26 s simulated): stands on 5 of 5 seeds with the recovery
     # step (on by default since session 8), 3 of 5 without

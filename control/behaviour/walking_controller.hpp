@@ -101,8 +101,12 @@ struct WalkingConfig {
   // on 5 of 5 seeds (3 of 5 without), the edge at 0.35 m on 2 of 3 (3 of 3
   // without; 3 of 3 since the partial-foothold fix of session 9), every
   // flat, slope and balance-board walk unchanged (docs/unmodelled-terrain.md,
-  // "A recovery step after a bad landing").
-  RecoveryStepConfig recovery{.enabled = true};
+  // "A recovery step after a bad landing"). Its stance test keeps 30 mm off
+  // the CoP box's edges (session 9; 10 mm before): a sole held with its CoP
+  // nearer its edge than that rolls, and the 1.5 cm step's seed 3 stands
+  // with it (the whole 1-2 cm family, 32 runs, stands; flat walks and pushes
+  // while walking unchanged: docs/unmodelled-terrain.md, "The stance test's margin").
+  RecoveryStepConfig recovery{.enabled = true, .stance_margin_m = 0.03};
 };
 
 struct WalkingMeasurement {

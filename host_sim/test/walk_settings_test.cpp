@@ -40,11 +40,11 @@ TEST(SimWalkSettings, AWalkThatGivesNoSettingKeepsEveryControllerValue) {
 TEST(SimWalkSettings, ARecoveryMapWithoutEnabledKeepsTheRecoveryStepOn) {
   const behaviour::WalkingConfig defaults;
   ASSERT_TRUE(defaults.recovery.enabled) << "the default this test is about";
-  const behaviour::WalkingConfig margin = Applied("{type: straight, steps: 2, recovery: {margin: 0.03}}");
+  const behaviour::WalkingConfig margin = Applied("{type: straight, steps: 2, recovery: {margin: 0.05}}");
   EXPECT_TRUE(margin.recovery.enabled);
-  EXPECT_DOUBLE_EQ(margin.recovery.stance_margin_m, 0.03);
+  EXPECT_DOUBLE_EQ(margin.recovery.stance_margin_m, 0.05);
   behaviour::WalkingConfig expected = defaults;
-  expected.recovery.stance_margin_m = 0.03;
+  expected.recovery.stance_margin_m = 0.05;
   EXPECT_EQ(central::config_image::FirstDifference(margin, expected), "");
   EXPECT_FALSE(Applied("{type: straight, steps: 2, recovery: {enabled: false}}").recovery.enabled);
 }
