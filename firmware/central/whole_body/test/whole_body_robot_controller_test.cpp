@@ -241,6 +241,17 @@ TEST(WholeBodyRobotController, NonFiniteInputNeverReachesACommand) {
   EXPECT_GE(controller.Statistics().estimator_rejections, 1u);
 }
 
+// Two 0.1 m steps starting two ticks after the command: the short walks these tests tick through.
+WalkCommand TwoShortSteps(double transfer_s, double swing_s) {
+  WalkCommand walk;
+  walk.steps = 2;
+  walk.distance = 0.1;
+  walk.start_after_s = 0.002;
+  walk.timing.transfer_duration_s = transfer_s;
+  walk.timing.swing_duration_s = swing_s;
+  return walk;
+}
+
 // The stand setup with the tasks the walk mode drives: momentum rates and the swing soles.
 WholeBodyRobotSetup<Model> WalkSetup() {
   auto setup = StandSetup();
@@ -296,12 +307,7 @@ TEST(WholeBodyRobotController, WalkTickDoesNotAllocate) {
   // loaded all along) the heel strike and the replan of the next step.
   const auto setup = WalkSetup();
   Controller controller(setup, IdentityOrder());
-  WalkCommand walk;
-  walk.steps = 2;
-  walk.distance = 0.1;
-  walk.start_after_s = 0.002;
-  walk.timing.transfer_duration_s = 0.1;
-  walk.timing.swing_duration_s = 0.2;
+  const WalkCommand walk = TwoShortSteps(0.1, 0.2);
   ASSERT_TRUE(controller.Walk(walk));
   StandingInput in(setup);
   std::vector<hal::JointCommand> commands(kNj);
@@ -328,12 +334,7 @@ TEST(WholeBodyRobotController, WalkDrivesTheContactRampsFromTheStepMachine) {
   // model update), so the QP uses the machine's ramp of the previous tick.
   const auto setup = WalkSetup();
   Controller controller(setup, IdentityOrder());
-  WalkCommand walk;
-  walk.steps = 2;
-  walk.distance = 0.1;
-  walk.start_after_s = 0.002;
-  walk.timing.transfer_duration_s = 0.2;
-  walk.timing.swing_duration_s = 0.2;
+  const WalkCommand walk = TwoShortSteps(0.2, 0.2);
   ASSERT_TRUE(controller.Walk(walk));
   StandingInput in(setup);
   std::vector<hal::JointCommand> commands(kNj);
@@ -406,12 +407,7 @@ TEST(WholeBodyRobotController, WalkToeOffShiftsThenPivotsTheTrailingSole) {
   setup.walking.machine.knee_soft_min_rad = 0.6;
   Controller controller(setup, IdentityOrder());
   ASSERT_TRUE(controller.ConfigOk()) << controller.ConfigError();
-  WalkCommand walk;
-  walk.steps = 2;
-  walk.distance = 0.1;
-  walk.start_after_s = 0.002;
-  walk.timing.transfer_duration_s = 0.2;
-  walk.timing.swing_duration_s = 0.2;
+  const WalkCommand walk = TwoShortSteps(0.2, 0.2);
   ASSERT_TRUE(controller.Walk(walk));
   StandingInput in(setup);
   std::vector<hal::JointCommand> commands(kNj);
