@@ -127,10 +127,10 @@ inline void LocalWrenchMap(const ContactConfig& c, LocalWrenchMatrix& L) {
 /// conservative bound on the real contact. Without it a surface contact's
 /// torsional moment was free, and the QP could put an internal yaw couple of
 /// ±95 Nm on two soles that can take about 7 (docs/whole-body-controller.md,
-/// "Torsional moment of the soles (session 8)"). Returns the rows written (8).
+/// "Torsional moment of the soles (session 8)").
 using WrenchRow = Eigen::Matrix<double, 1, 6>;  ///< coefficients of [fx, fy, fz, mx, my, mz]
 
-/// Row k (0..7) of the rows above: each >= 0.
+/// Row k (0..7) of the 8 rows above, each a · [f; m] >= 0.
 inline WrenchRow YawMomentRow(const SoleRectangle& box, double mu, int k) {
   const double cx = 0.5 * (box.x_min + box.x_max), cy = 0.5 * (box.y_min + box.y_max);
   const double hx = 0.5 * (box.x_max - box.x_min), hy = 0.5 * (box.y_max - box.y_min);
@@ -151,19 +151,6 @@ inline WrenchRow YawMomentRow(const SoleRectangle& box, double mu, int k) {
   return mu * (hx + hy) * fz - s1 * (hy * fx + mu * tx) - s2 * (hx * fy + mu * ty) - tz;
 }
 
-template <class MatC, class VecL, class VecU>
-int WriteYawMomentRows(const SoleRectangle& box, double mu, Eigen::Index col, Eigen::Index row, MatC& C,
-                       VecL& c_lower, VecU& c_upper) {
-  constexpr double kInf = std::numeric_limits<double>::infinity();
-  for (int r = 0; r < 8; ++r) {
-    const WrenchRow a = YawMomentRow(box, mu, r);
-    for (Eigen::Index k = 0; k < 6; ++k) C(row + r, col + k) = a(k);
-    c_lower(row + r) = 0.0;
-    c_upper(row + r) = kInf;
-  }
-  return 8;
-}
-
 /// Writes the contact's inequality rows into C (rows row.., columns col..)
 /// with their sides, and its variable bounds into x_lower/x_upper (from
 /// col), for a normal force in [fz_min, fz_max]. Returns the rows written
@@ -172,7 +159,7 @@ int WriteYawMomentRows(const SoleRectangle& box, double mu, Eigen::Index col, Ei
 ///             resultant), x_min <= -my/fz <= x_max, y_min <= mx/fz <= y_max
 ///             (CoP in the sole, Feng III-B), fz in [fz_min, fz_max] (bound),
 ///             and the yaw moment inside the surface contact wrench cone of
-///             the CoP box (WriteYawMomentRows);
+///             the CoP box (YawMomentRow);
 ///   kPoints:  per corner |fx_i|, |fy_i| <= μ fz_i, fz_i >= 0 (bounds), Σ fz_i
 ///             in [fz_min, fz_max];
 ///   kPyramid: ρ >= 0 (bounds; Hopkins (16)), Σ normal in [fz_min, fz_max].

@@ -93,7 +93,7 @@ TEST(wbc_controller, CopMarginKeepsTheSolvedCopInsideTheSole) {
 // The surface contact's yaw moment: the whole robot asked to spin up about
 // z at 400 N m (far more than two soles can give) gets each sole's torsional
 // moment only up to its wrench cone's bound (contact_model.hpp
-// WriteYawMomentRows), checked here from the solved wrench independently of
+// YawMomentRow), checked here from the solved wrench independently of
 // the QP's rows; without those rows the soles were given all of it.
 TEST(wbc_controller, SurfaceContactsYawMomentStaysInsideTheSolesWrenchCone) {
   const auto q = StandingQ();

@@ -137,7 +137,7 @@ TEST(wbc_joint_limits, KneeIntoItsLimitWithBothSolesHeldIsSolvedWithSoftBoundsAn
       const double qdd_knee = o.qdd(kNv - kNj + kLKnee);
       const double bound = (0.0 - kKneeQ - 0.05 * kKneeV) / (0.05 * 0.05);
       // Until the surface contact's yaw moment was bounded (contact_model.hpp
-      // WriteYawMomentRows) it even reversed the knee (+15.8 rad/s²), on
+      // YawMomentRow) it even reversed the knee (+15.8 rad/s²), on
       // ±89 N m of torsional moment, one of them on the unloaded left sole;
       // within the soles' wrench cones it slows the knee from about -300 to
       // about -22 rad/s².
