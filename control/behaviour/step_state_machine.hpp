@@ -46,6 +46,9 @@ enum class ContactMode : std::uint8_t {
   kSwing,       // no contact
 };
 
+/// In a toe-off: the heel unloading (kToeShifted) or lifted (kToePivot).
+constexpr bool IsToeOff(ContactMode mode) { return mode == ContactMode::kToeShifted || mode == ContactMode::kToePivot; }
+
 struct FootContact {
   ContactMode mode = ContactMode::kFull;
   double ramp = 1.0;  // scales the contact's admissible normal force, in [0, 1]

@@ -46,10 +46,9 @@ void WholeBodyRobotController<Model>::MeasureForWalk(const RobotInput& input) {
     m.ankle_pitch_rad[su] = ankle_joint_[s] >= 0 ? q_j_(ankle_joint_[s]) : 0.0;
     // The toe pitch since the toe-off began (the machine holds it at its
     // critical value: hold_toe_pitch); 0 for a flat foot.
-    const bool toe_off = toe_mode_[su] == behaviour::ContactMode::kToeShifted ||
-                         toe_mode_[su] == behaviour::ContactMode::kToePivot;
-    m.toe_pitch_rad[su] =
-        toe_off ? behaviour::ToePitch(toe_off_R_WS_start_[su], m.sole[su].q_W.normalized().toRotationMatrix()) : 0.0;
+    m.toe_pitch_rad[su] = behaviour::IsToeOff(toe_mode_[su])
+        ? behaviour::ToePitch(toe_off_R_WS_start_[su], m.sole[su].q_W.normalized().toRotationMatrix())
+        : 0.0;
     const double fz = m.sole_force_z_N[su];
     sole_cop_measured_S_[su] = std::isfinite(fz) && std::abs(fz) > 1e-6
         ? Eigen::Vector2d(-static_cast<double>(w.torque_S_Nm[1]) / fz, static_cast<double>(w.torque_S_Nm[0]) / fz)
@@ -162,7 +161,7 @@ void WholeBodyRobotController<Model>::ApplyContacts(const std::array<behaviour::
 template <class Model>
 void WholeBodyRobotController<Model>::EndToeOff(int s) {
   const auto su = static_cast<std::size_t>(s);
-  if (contact_[s] >= 0 && toe_mode_[su] != behaviour::ContactMode::kFull && toe_mode_[su] != behaviour::ContactMode::kSwing) {
+  if (contact_[s] >= 0 && behaviour::IsToeOff(toe_mode_[su])) {
     wbc_->ClearContactPivotLine(contact_[s]);
     const behaviour::PartialFoothold& pf = partial_foothold_[su];
     const behaviour::CopBox& b = pf.Box();
@@ -178,14 +177,13 @@ void WholeBodyRobotController<Model>::ApplyToeOff(const behaviour::WalkingRefere
   for (int s = 0; s < 2; ++s) {
     const auto su = static_cast<std::size_t>(s);
     const behaviour::ContactMode mode = r.contacts[su].mode;
-    const bool toe_off = mode == behaviour::ContactMode::kToeShifted || mode == behaviour::ContactMode::kToePivot;
     if (contact_[s] < 0) continue;
-    if (!toe_off) {
+    if (!behaviour::IsToeOff(mode)) {
       EndToeOff(s);
       toe_mode_[su] = mode;
       continue;
     }
-    if (toe_mode_[su] != behaviour::ContactMode::kToeShifted && toe_mode_[su] != behaviour::ContactMode::kToePivot) {
+    if (!behaviour::IsToeOff(toe_mode_[su])) {
       toe_off_R_WS_start_[su] = walk_measured_.sole[su].q_W.normalized().toRotationMatrix();
       ++stats_.walk_toe_offs;
     }
@@ -314,9 +312,7 @@ void WholeBodyRobotController<Model>::UpdatePartialFootholds(const std::array<be
     // In a toe-off the box is the toe's (ApplyToeOff): the heel is meant to
     // unload, which is no partial foothold; the foothold's box is kept as it
     // was for the toe strip to be cut to.
-    if (contacts[su].mode == behaviour::ContactMode::kToeShifted || contacts[su].mode == behaviour::ContactMode::kToePivot) {
-      continue;
-    }
+    if (behaviour::IsToeOff(contacts[su].mode)) continue;
     const Eigen::Vector2d cop_commanded_S = o.cop[static_cast<std::size_t>(contact_[s])];
     if (pf.Update(cop_commanded_S, sole_cop_measured_S_[su], walk_measured_.sole_force_z_N[su], setup_.controller.dt,
                   setup_.walking.partial_foothold)) {
