@@ -15,9 +15,11 @@ namespace {
 
 /// An optional section of named finite numbers >= 0, `section: {key: value, ...}`:
 /// a key given overwrites its target, an absent key (or section) keeps it.
-/// Errors name the section and key.
+/// Errors name the section and key. `other_keys` are the section's keys that
+/// are not numbers: accepted here, read by the caller.
 bool ParseNumberSection(const YAML::Node& root, const std::string& section,
-                        std::initializer_list<std::pair<const char*, double*>> keys, std::string& error) {
+                        std::initializer_list<std::pair<const char*, double*>> keys, std::string& error,
+                        std::initializer_list<const char*> other_keys = {}) {
   const YAML::Node node = root[section];
   if (!node) return true;
   if (!node.IsMap()) {
@@ -27,11 +29,17 @@ bool ParseNumberSection(const YAML::Node& root, const std::string& section,
   for (const auto& kv : node) {
     const std::string key = kv.first.as<std::string>();
     double* target = nullptr;
+    bool other = false;
     std::string known;
+    for (const char* name : other_keys) {
+      other = other || key == name;
+      known += (known.empty() ? "" : ", ") + std::string(name);
+    }
     for (const auto& [name, t] : keys) {
       if (key == name) target = t;
       known += (known.empty() ? "" : ", ") + std::string(name);
     }
+    if (other) continue;
     if (target == nullptr) {
       error = section + "." + key + ": unknown key (" + known + ")";
       return false;
@@ -58,54 +66,48 @@ bool ParseNumberSection(const YAML::Node& root, const std::string& section,
 ///             pivot_delay: 0.05, toe_pitch_critical: 0.4, toe_strip: 0.04, hold_damping: 20}
 /// (rad, s, m, 1/s). Errors name the key and the line.
 bool ParseToeOff(const YAML::Node& root, behaviour::WalkingConfig& walking, std::string& error) {
+  behaviour::StepMachineConfig& m = walking.machine;
+  if (!ParseNumberSection(root, "toe_off",
+                          {{"pivot_delay", &m.toe_pivot_delay_s},
+                           {"toe_pitch_critical", &m.toe_pitch_critical_rad},
+                           {"toe_strip", &walking.toe_off.toe_strip_m},
+                           {"hold_damping", &walking.toe_off.hold_damping_per_s}},
+                          error, {"enabled", "knee_soft", "ankle_soft"})) {
+    return false;
+  }
   const YAML::Node node = root["toe_off"];
   if (!node) return true;
   auto where = [](const YAML::Node& n) { return "line " + std::to_string(n.Mark().line + 1) + ": toe_off."; };
-  if (!node.IsMap()) {
-    error = "line " + std::to_string(node.Mark().line + 1) + ": toe_off: expected a map";
-    return false;
-  }
-  behaviour::StepMachineConfig& m = walking.machine;
-  for (const auto& kv : node) {
-    const std::string key = kv.first.as<std::string>();
-    const YAML::Node v = kv.second;
+  if (const YAML::Node v = node["enabled"]) {
     try {
-      if (key == "enabled") {
-        m.enable_toe_off = v.as<bool>();
-      } else if (key == "knee_soft" || key == "ankle_soft") {
-        if (!v.IsSequence() || v.size() != 2) {
-          error = where(v) + key + ": expected [min, max] (rad)";
-          return false;
-        }
-        const double lo = v[0].as<double>(), hi = v[1].as<double>();
-        if (!std::isfinite(lo) || !std::isfinite(hi) || !(lo < hi)) {
-          error = where(v) + key + ": [min, max] finite, min < max (rad)";
-          return false;
-        }
-        (key == "knee_soft" ? m.knee_soft_min_rad : m.ankle_soft_min_rad) = lo;
-        (key == "knee_soft" ? m.knee_soft_max_rad : m.ankle_soft_max_rad) = hi;
-      } else {
-        double* target = key == "pivot_delay"          ? &m.toe_pivot_delay_s
-                         : key == "toe_pitch_critical" ? &m.toe_pitch_critical_rad
-                         : key == "toe_strip"          ? &walking.toe_off.toe_strip_m
-                         : key == "hold_damping"       ? &walking.toe_off.hold_damping_per_s
-                                                       : nullptr;
-        if (target == nullptr) {
-          error = where(kv.first) + key +
-                  ": unknown key (enabled, knee_soft, ankle_soft, pivot_delay, toe_pitch_critical, toe_strip, hold_damping)";
-          return false;
-        }
-        const double value = v.as<double>();
-        if (!std::isfinite(value) || value < 0.0 || value > 1e3) {
-          error = where(v) + key + ": must be a finite number >= 0";
-          return false;
-        }
-        *target = value;
-      }
+      m.enable_toe_off = v.as<bool>();
     } catch (const YAML::Exception&) {
-      error = where(v) + key + (key == "enabled" ? ": expected true or false" : ": expected a number");
+      error = where(v) + "enabled: expected true or false";
       return false;
     }
+  }
+  for (const bool knee : {true, false}) {
+    const char* key = knee ? "knee_soft" : "ankle_soft";
+    const YAML::Node v = node[key];
+    if (!v) continue;
+    if (!v.IsSequence() || v.size() != 2) {
+      error = where(v) + key + ": expected [min, max] (rad)";
+      return false;
+    }
+    double lo = 0.0, hi = 0.0;
+    try {
+      lo = v[0].as<double>();
+      hi = v[1].as<double>();
+    } catch (const YAML::Exception&) {
+      error = where(v) + key + ": expected a number";
+      return false;
+    }
+    if (!std::isfinite(lo) || !std::isfinite(hi) || !(lo < hi)) {
+      error = where(v) + key + ": [min, max] finite, min < max (rad)";
+      return false;
+    }
+    (knee ? m.knee_soft_min_rad : m.ankle_soft_min_rad) = lo;
+    (knee ? m.knee_soft_max_rad : m.ankle_soft_max_rad) = hi;
   }
   return true;
 }
