@@ -27,6 +27,9 @@ void Read(const YAML::Node& node, const char* key, std::optional<T>& out) {
   if (node && node[key]) out = node[key].as<T>();
 }
 
+bool Positive(double v) { return v > 0.0; }
+bool NonNegative(double v) { return v >= 0.0; }
+
 /// A given setting outside its range is refused with the section's line.
 template <typename T, typename Valid>
 void Check(const std::string& file, const YAML::Node& section, const std::optional<T>& value, Valid valid,
@@ -312,16 +315,14 @@ Scenario LoadScenario(const std::string& path) {
         Read(r, "liftoff_replan_distance", sc.recovery_liftoff_replan_m);
         Read(r, "mid_swing_until", sc.recovery_mid_swing_until);
         Read(r, "mid_swing_persist", sc.recovery_mid_swing_persist_s);
-        const auto at_least = [](double lo) { return [lo](double v) { return v >= lo; }; };
-        const auto above = [](double lo) { return [lo](double v) { return v > lo; }; };
-        Check(path, r, sc.recovery_mid_swing_persist_s, at_least(0.0), "walk.recovery.mid_swing_persist: a duration >= 0 s");
-        Check(path, r, sc.recovery_liftoff_replan_m, at_least(0.0),
+        Check(path, r, sc.recovery_mid_swing_persist_s, NonNegative, "walk.recovery.mid_swing_persist: a duration >= 0 s");
+        Check(path, r, sc.recovery_liftoff_replan_m, NonNegative,
               "walk.recovery.liftoff_replan_distance: a distance >= 0 m (0: off)");
         Check(path, r, sc.recovery_mid_swing_until, [](double v) { return v >= 0.0 && v <= 1.0; },
               "walk.recovery.mid_swing_until: a share of the swing in [0, 1] (0: off)");
-        Check(path, r, sc.recovery_min_swing_s, above(0.0), "walk.recovery.min_swing: a duration above 0 s");
-        Check(path, r, sc.recovery_foothold_gain, at_least(0.0), "walk.recovery.foothold_gain: a gain >= 0");
-        Check(path, r, sc.recovery_margin_m, at_least(0.0), "walk.recovery.margin: a distance >= 0 m");
+        Check(path, r, sc.recovery_min_swing_s, Positive, "walk.recovery.min_swing: a duration above 0 s");
+        Check(path, r, sc.recovery_foothold_gain, NonNegative, "walk.recovery.foothold_gain: a gain >= 0");
+        Check(path, r, sc.recovery_margin_m, NonNegative, "walk.recovery.margin: a distance >= 0 m");
         Check(path, r, sc.recovery_reach_m,
               [](const std::vector<double>& b) { return b.size() == 4 && b[0] < b[1] && b[2] < b[3] && b[2] > 0.0; },
               "walk.recovery.reach: [x_min, x_max, y_min, y_max] m, x_min < x_max, 0 < y_min < y_max");
@@ -337,16 +338,14 @@ Scenario LoadScenario(const std::string& path) {
         }
         *out = v;
       }
-      const auto positive = [](double v) { return v > 0.0; };
-      const auto non_negative = [](double v) { return v >= 0.0; };
-      Check(path, w, sc.replan_vrp_bridge_s, non_negative, "walk.replan_vrp_bridge: a duration >= 0 s (0: off)");
-      Check(path, w, sc.heel_strike_force_N, positive, "walk.heel_strike_force: a force above 0 N");
-      Check(path, w, sc.contact_ramp_s, positive, "walk.contact_ramp: a duration above 0 s");
-      Check(path, w, sc.touchdown_speed_mps, positive, "walk.touchdown_speed: a speed above 0 m/s");
-      Check(path, w, sc.touchdown_force_N, non_negative, "walk.touchdown_force: a force >= 0 N");
-      Check(path, w, sc.late_heel_strike_force_N, positive, "walk.late_heel_strike_force: a force above 0 N");
-      Check(path, w, sc.touchdown_tilt_rad, non_negative, "walk.touchdown_tilt_deg: an angle >= 0 deg");
-      Check(path, w, sc.estimator_edge_margin_m, non_negative, "walk.estimator_edge_margin: a distance >= 0 m");
+      Check(path, w, sc.replan_vrp_bridge_s, NonNegative, "walk.replan_vrp_bridge: a duration >= 0 s (0: off)");
+      Check(path, w, sc.heel_strike_force_N, Positive, "walk.heel_strike_force: a force above 0 N");
+      Check(path, w, sc.contact_ramp_s, Positive, "walk.contact_ramp: a duration above 0 s");
+      Check(path, w, sc.touchdown_speed_mps, Positive, "walk.touchdown_speed: a speed above 0 m/s");
+      Check(path, w, sc.touchdown_force_N, NonNegative, "walk.touchdown_force: a force >= 0 N");
+      Check(path, w, sc.late_heel_strike_force_N, Positive, "walk.late_heel_strike_force: a force above 0 N");
+      Check(path, w, sc.touchdown_tilt_rad, NonNegative, "walk.touchdown_tilt_deg: an angle >= 0 deg");
+      Check(path, w, sc.estimator_edge_margin_m, NonNegative, "walk.estimator_edge_margin: a distance >= 0 m");
       if (sc.walk_type != "straight" && sc.walk_type != "sideways" && sc.walk_type != "turn" && sc.walk_type != "plan") {
         throw std::runtime_error(Where(path, w) + "walk.type: straight, sideways, turn or plan, not '" + sc.walk_type + "'");
       }
