@@ -89,6 +89,15 @@ if(WBC_BUILD_TESTS)
              COMMAND wbc-sim --scenario walk_push --no-capture --out ${CMAKE_BINARY_DIR}/sim_cli_walk_push)
     set_tests_properties(sim_cli_walk_push PROPERTIES LABELS "unit" TIMEOUT 300
                          PASS_REGULAR_EXPRESSION "walks_finished: 1\n(.*\n)*.*walk_heel_strikes: 4\n(.*\n)*.*walk_recovery_steps: [1-9](.*\n)*.*stood: did not fall")
+    # THOR's gait with the landing soles' edge contacts (walk_edge_landing,
+    # 4 steps, 20 s simulated): the landings on the toe edge become line
+    # contacts and the commanded CoP is tracked within 60 mm at every tick
+    # (42.8 mm measured; the same walk without them 70.4 mm, with the default
+    # touchdown 88.6 mm: docs/balance-walking.md, "Landing on an edge").
+    add_test(NAME sim_cli_walk_edge_landing
+             COMMAND wbc-sim --scenario walk_edge_landing --no-capture --out ${CMAKE_BINARY_DIR}/sim_cli_walk_edge_landing)
+    set_tests_properties(sim_cli_walk_edge_landing PROPERTIES LABELS "unit" TIMEOUT 300
+                         PASS_REGULAR_EXPRESSION "walks_finished: 1\n(.*\n)*.*walk_heel_strikes: 4\n(.*\n)*.*walk_edge_pivots: [1-9](.*\n)*.*stood: did not fall(.*\n)*.*CoP tracking \\(commanded vs measured\\): max 0\\.0[0-5][0-9]* m")
     # Issue 8's 1 cm debris step, its edge under a landing sole (walk_step_up,
     # THOR's gait, 26 s simulated): stands on 5 of 5 seeds with the recovery
     # step (on by default since session 8), 3 of 5 without

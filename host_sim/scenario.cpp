@@ -277,7 +277,8 @@ Scenario LoadScenario(const std::string& path) {
                          "max_turn_step_deg", "start", "footsteps", "steps", "hold_plan_while_late",
                          "late_heel_strike_force", "terrain_footholds", "touchdown_force", "partial_footholds",
                          "touchdown_tilt_deg", "estimator_edge_margin", "heel_strike_force", "contact_ramp",
-                         "touchdown_speed", "replan_vrp_bridge", "recovery", "toe_off", "knee_soft", "ankle_soft"});
+                         "touchdown_speed", "replan_vrp_bridge", "recovery", "toe_off", "knee_soft", "ankle_soft",
+                         "edge_contact"});
       sc.walk = true;
       Read(w, "type", sc.walk_type);
       Read(w, "step_length", sc.step_length_m);
@@ -328,6 +329,7 @@ Scenario LoadScenario(const std::string& path) {
               "walk.recovery.reach: [x_min, x_max, y_min, y_max] m, x_min < x_max, 0 < y_min < y_max");
       }
       Read(w, "toe_off", sc.toe_off);
+      Read(w, "edge_contact", sc.edge_contact);
       for (const auto& [key, out] : {std::pair<const char*, std::optional<std::vector<double>>*>{"knee_soft", &sc.knee_soft_rad},
                                      std::pair<const char*, std::optional<std::vector<double>>*>{"ankle_soft", &sc.ankle_soft_rad}}) {
         if (!w[key]) continue;

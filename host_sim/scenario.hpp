@@ -156,6 +156,10 @@ struct Scenario {
   // (rad): the step machine's reactive toe-off and its soft limits
   // (StepMachineConfig); absent: the robot's configuration (controller.yaml toe_off:).
   std::optional<bool> toe_off;                      ///< StepMachineConfig::enable_toe_off
+  // `walk: {edge_contact: true}`: a landing sole on its toe or heel edge is
+  // a line contact there until it is flat (WalkingConfig::edge_contact,
+  // edge_contact.hpp); absent: controller.yaml edge_contact:.
+  std::optional<bool> edge_contact;                 ///< EdgeContactConfig::enabled
   std::optional<std::vector<double>> knee_soft_rad;   ///< [knee_soft_min_rad, knee_soft_max_rad]
   std::optional<std::vector<double>> ankle_soft_rad;  ///< [ankle_soft_min_rad, ankle_soft_max_rad]
 };

@@ -29,6 +29,7 @@ void Simulation::Observe() {
   Eigen::Vector3d feet[2];
   double yaw_feet[2] = {0.0, 0.0};
   double sole_roll[2] = {0.0, 0.0};  // each sole frame's roll in the world, for the log
+  double sole_pitch[2] = {0.0, 0.0};  // and its pitch (a toe-first or heel-first touchdown)
   Eigen::Vector2d foot_cop[2];
   std::vector<Eigen::Vector2d> support;  // contact points of the loaded feet, world xy
   for (int s = 0; s < 2; ++s) {
@@ -46,6 +47,7 @@ void Simulation::Observe() {
     yaw_feet[s] = std::atan2(Rf(1, 0), Rf(0, 0));
     const Eigen::Matrix3d R_WS = Rf * f.X_BF.R;
     sole_roll[s] = std::atan2(R_WS(2, 1), R_WS(2, 2));
+    sole_pitch[s] = -std::asin(std::clamp(R_WS(2, 0), -1.0, 1.0));
     // Each sole's own CoP (world xy on the sole's horizontal plane; NaN
     // unloaded), for the log: it splits the CoP tracking error into the
     // force distribution between the feet and each foot's CoP.
@@ -159,11 +161,15 @@ void Simulation::Observe() {
     Eigen::Matrix3d R_Wb = Eigen::Matrix3d::Identity();
     Eigen::Vector3d w_Wb = Eigen::Vector3d::Zero();
     world_->BoardState(board_angle, board_rate, R_Wb, w_Wb);
-    std::fprintf(csv_, ",%d,%d,%.6f,%.6f,%.6f,%.3f,%.6f,%.3f,%.6f,%.6f,%.6f,%.6f,%.6f\n",
+    std::fprintf(csv_, ",%d,%d,%.6f,%.6f,%.6f,%.3f,%.6f,%.3f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f",
                  l.contacts, r.contacts,
                  sole_roll[0], sole_roll[1], q_[lr], actuators_[lr].JointTorqueNm(), q_[rr],
                  actuators_[rr].JointTorqueNm(), board_angle, board_rate, std::atan2(R_Wb(2, 1), R_Wb(2, 2)),
-                 -std::asin(std::clamp(R_Wb(2, 0), -1.0, 1.0)), w_Wb.x());
+                 -std::asin(std::clamp(R_Wb(2, 0), -1.0, 1.0)), w_Wb.x(), sole_pitch[0], sole_pitch[1]);
+    const auto lh = static_cast<size_t>(joint("l_hip_pitch"));
+    std::fprintf(csv_, ",%.3f,%.3f,%.3f,%.3f,%.6f\n", actuators_[lh].JointTorqueNm(),
+                 boards_[FlatIndex("l_hip_pitch")].board.DesiredTorqueNm(), boards_[FlatIndex("l_knee_pitch")].board.DesiredTorqueNm(),
+                 boards_[FlatIndex("l_ankle_pitch")].board.DesiredTorqueNm(), q_[la]);
   }
 }
 

@@ -67,6 +67,7 @@ void ApplyScenarioWalkSettings(const Scenario& sc, behaviour::WalkingConfig& wal
   set(sc.recovery_mid_swing_until, r.mid_swing_until_fraction);
   set(sc.recovery_mid_swing_persist_s, r.mid_swing_persist_s);
   set(sc.toe_off, walking.machine.enable_toe_off);
+  set(sc.edge_contact, walking.edge_contact.enabled);
   if (sc.knee_soft_rad && sc.knee_soft_rad->size() == 2) {
     walking.machine.knee_soft_min_rad = (*sc.knee_soft_rad)[0];
     walking.machine.knee_soft_max_rad = (*sc.knee_soft_rad)[1];
@@ -122,12 +123,16 @@ void UseWholeBodyController(SimulationOptions& options, const std::string& contr
   };
   // The ankle rolls' joint indices, looked up once (the trace runs every 10 ms).
   std::array<int, 2> ankle_roll{-1, -1};
+  std::array<int, 3> left_pitch{-1, -1, -1};
   for (int k = 0; k < DefaultModel::kNumJoints; ++k) {
     const std::string_view name = DefaultModel::kJoints[static_cast<std::size_t>(k)].name;
     if (name == "l_ankle_roll") ankle_roll[0] = k;
     if (name == "r_ankle_roll") ankle_roll[1] = k;
+    if (name == "l_hip_pitch") left_pitch[0] = k;
+    if (name == "l_knee_pitch") left_pitch[1] = k;
+    if (name == "l_ankle_pitch") left_pitch[2] = k;
   }
-  options.controller_trace = [ankle_roll](central::RobotController& c,
+  options.controller_trace = [ankle_roll, left_pitch](central::RobotController& c,
                                           std::vector<std::pair<std::string, double>>& out) {
     const auto& wbc = static_cast<Controller&>(c);
     const bool walking = wbc.Mode() == central::BehaviourMode::kWalk;
@@ -217,6 +222,10 @@ void UseWholeBodyController(SimulationOptions& options, const std::string& contr
     // The QP's ankle roll torques (what the joint boards are asked for).
     if (ankle_roll[0] >= 0) out.push_back({"l_ankle_roll_tau_cmd", o.tau(ankle_roll[0])});
     if (ankle_roll[1] >= 0) out.push_back({"r_ankle_roll_tau_cmd", o.tau(ankle_roll[1])});
+    const char* pitch_names[3] = {"l_hip_pitch_tau_id", "l_knee_tau_id", "l_ankle_pitch_tau_id"};
+    for (int i = 0; i < 3; ++i) {
+      if (left_pitch[static_cast<std::size_t>(i)] >= 0) out.push_back({pitch_names[i], o.tau(left_pitch[static_cast<std::size_t>(i)])});
+    }
     // Task-space tracking in the controller's own frame (its estimate): the
     // pelvis and torso tilt, and for the swinging sole the acceleration the
     // QP's q̈ gives (J q̈ + J̇v) beside the task's PD + feed-forward demand.
@@ -252,7 +261,13 @@ void UseWholeBodyController(SimulationOptions& options, const std::string& contr
       out.push_back({std::string(side) + "_sole_ax_qp", a(0)});
       out.push_back({std::string(side) + "_sole_vz", f->velocity(2)});
       out.push_back({std::string(side) + "_sole_vx", f->velocity(0)});
+      tilt(f->R_WF, roll, pitch);
+      out.push_back({std::string(side) + "_sole_pitch_est", pitch});
+      out.push_back({std::string(side) + "_sole_wy", f->velocity(4)});
+      out.push_back({std::string(side) + "_sole_wy_dot_qp", a(4)});
     }
+    tilt(w.swing.R_W, roll, pitch);
+    out.push_back({"swing_pitch", pitch});
     out.push_back({"swing_vz", w.swing.v_W.z()});
     out.push_back({"swing_az", w.swing.a_W.z()});
     out.push_back({"swing_vx", w.swing.v_W.x()});
@@ -285,6 +300,7 @@ void UseWholeBodyController(SimulationOptions& options, const std::string& contr
       out.push_back({"walk_cop_boxes_shrunk", static_cast<double>(s.walk_cop_boxes_shrunk)});
       out.push_back({"walk_toe_offs", static_cast<double>(s.walk_toe_offs)});
       out.push_back({"walk_toe_pivots", static_cast<double>(s.walk_toe_pivots)});
+      out.push_back({"walk_edge_pivots", static_cast<double>(s.walk_edge_pivots)});
       out.push_back({"walk_toe_pitch_hold_ticks", static_cast<double>(s.walk_toe_pitch_hold_ticks)});
       out.push_back({"walk_toe_pitch_max_rad", s.walk_toe_pitch_max_rad});
       out.push_back({"walk_recovery_steps", static_cast<double>(wbc.Walking().RecoverySteps())});

@@ -93,6 +93,18 @@ stand: {com_offset_gain: 0, com_offset_limit: 0.03}
 # "Reactive toe-off in the whole-body pipeline").
 toe_off: {enabled: false, knee_soft: [0.25, 2.3], ankle_soft: [-0.8, 0.5], pivot_delay: 0.05, toe_pitch_critical: 0.4, toe_strip: 0.04, hold_damping: 20}
 
+# A landing sole on its toe or heel edge (control/behaviour/edge_contact.hpp):
+# within window s of its swing's end, a sole whose measured CoP is within
+# edge_band m of its toe (heel) edge while it is pitched more than tilt rad
+# toe (heel) down against its swing's landing orientation is a line contact
+# at that edge until the other edge is down: the CoP on the edge, the
+# rotation driven flat by a spring (stiffness 1/s^2, damping 1/s, at rest
+# overshoot rad past flat). Off: with it and heel_strike_force 40 N THOR's
+# gait tracks the CoP to 47 mm max instead of 95 (rms 6.6 / 8.3 mm), but the
+# 1.0 s steps lose 19.2 -> 22.7 mm rms and the unmodelled slope down 24 -> 64
+# mm DCM with the VRP bridge (docs/balance-walking.md, "Landing on an edge").
+edge_contact: {enabled: false, edge_band: 0.01, min_force: 20, tilt: 0.002, stiffness: 400, damping: 40, overshoot: 0.002, window: 0.15}
+
 # Actuator inertia feed-forward (firmware/central/whole_body,
 # WholeBodyRobotSetup::tau_per_qdd): the ID's model has no rotor inertia; the
 # torque sent is tau_ID + c qdd_ID with c = J_r N^2 / (1 + force_loop_kp) on

@@ -32,6 +32,7 @@
 #include "control/behaviour/min_jerk.hpp"
 #include "control/behaviour/step_state_machine.hpp"
 #include "control/behaviour/swing_trajectory.hpp"
+#include "control/behaviour/edge_contact.hpp"
 #include "control/behaviour/partial_foothold.hpp"
 #include "control/behaviour/recovery_step.hpp"
 #include "control/behaviour/terrain_footholds.hpp"
@@ -95,6 +96,10 @@ struct WalkingConfig {
   // A landed sole on an edge: its CoP box shrinks to the supported part
   // (partial_foothold.hpp; the whole-body pipeline applies it).
   PartialFootholdConfig partial_foothold{};
+  // A sole loaded on its toe or heel edge while tilted against its ground:
+  // its QP contact becomes that edge, the rotation driven flat
+  // (edge_contact.hpp; the whole-body pipeline applies it).
+  EdgeContactConfig edge_contact{};
   // A recovery step at a lift-off whose stance sole cannot hold the measured
   // DCM: a shorter swing to a foothold moved with the DCM error
   // (recovery_step.hpp). On by default since session 8: walk_step_up stands

@@ -33,6 +33,9 @@ struct PivotLine {
   /// The rotation about the line damped to rest instead of free.
   bool hold_rotation = false;
   double hold_damping_per_s = 20.0;
+  /// With hold_rotation: an angular acceleration about the line added to the
+  /// damping (rad/s^2), e.g. a landing sole's spring towards flat.
+  double hold_acceleration_rad_per_s2 = 0.0;
 };
 
 /// The line frame L in the sole frame S.
@@ -46,7 +49,7 @@ struct PivotFrame {
 /// or a hold damping not finite or < 0.
 inline bool MakePivotFrame(const PivotLine& line, PivotFrame& out) {
   if (!line.a_S.allFinite() || !line.b_S.allFinite() || !std::isfinite(line.hold_damping_per_s) ||
-      line.hold_damping_per_s < 0.0) {
+      line.hold_damping_per_s < 0.0 || !std::isfinite(line.hold_acceleration_rad_per_s2)) {
     return false;
   }
   const Eigen::Vector2d d = line.b_S - line.a_S;
@@ -106,7 +109,7 @@ int WritePivotAccelerationRows(const Eigen::Matrix3d& R_WS, const Jac& J, const 
   if (line.hold_rotation) {
     const Eigen::Vector3d e = R_WL.col(1);
     A.block(row + r, 0, 1, nv) = e.transpose() * J.template bottomRows<3>();
-    b(row + r) = -e.dot(alpha_bias) - line.hold_damping_per_s * e.dot(w);
+    b(row + r) = -e.dot(alpha_bias) - line.hold_damping_per_s * e.dot(w) + line.hold_acceleration_rad_per_s2;
     ++r;
   }
   return r;

@@ -28,6 +28,12 @@ namespace wbc::whole_body {
 template <class Model, int kMaxContactsT>
 bool WholeBodyController<Model, kMaxContactsT>::SolveProblem() {
   joint_limit_relaxation_ = 0;
+  // The lines the contact rows of this solve use: set or cleared since the
+  // tick's layout (between PrepareTick and here, with the references).
+  for (int c = 0; c < kMaxContacts; ++c) {
+    const auto cu = static_cast<std::size_t>(c);
+    outputs_.pivoting[cu] = ctx_.active[cu] && pivot_set_[cu];
+  }
   if (SolveOnce()) return true;
   const bool bounded = config_.relax_joint_limits && (config_.position_limits || config_.velocity_limits);
   bool ok = false;

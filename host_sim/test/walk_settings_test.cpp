@@ -56,7 +56,7 @@ TEST(SimWalkSettings, EverySettingGivenReachesItsMember) {
       " partial_footholds: false, estimator_edge_margin: 0.02, touchdown_speed: 0.04, replan_vrp_bridge: 0.1,"
       " recovery: {enabled: false, min_swing: 0.6, foothold_gain: 0.8, margin: 0.02, reach: [-0.2, 0.4, 0.1, 0.4],"
       " liftoff_replan_distance: 0.03, mid_swing_until: 0.4, mid_swing_persist: 0.02},"
-      " toe_off: true, knee_soft: [0.3, 2.2], ankle_soft: [-0.7, 0.4]}");
+      " toe_off: true, knee_soft: [0.3, 2.2], ankle_soft: [-0.7, 0.4], edge_contact: true}");
   EXPECT_TRUE(w.hold_plan_while_late);
   EXPECT_DOUBLE_EQ(w.machine.late_heel_strike_force_N, 55.0);
   EXPECT_DOUBLE_EQ(w.machine.heel_strike_force_N, 140.0);
@@ -84,6 +84,7 @@ TEST(SimWalkSettings, EverySettingGivenReachesItsMember) {
   EXPECT_DOUBLE_EQ(w.machine.knee_soft_max_rad, 2.2);
   EXPECT_DOUBLE_EQ(w.machine.ankle_soft_min_rad, -0.7);
   EXPECT_DOUBLE_EQ(w.machine.ankle_soft_max_rad, 0.4);
+  EXPECT_TRUE(w.edge_contact.enabled);
 }
 
 TEST(SimWalkSettings, ASettingOutOfItsRangeIsRefused) {

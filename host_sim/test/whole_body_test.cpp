@@ -17,6 +17,7 @@
 #include <sstream>
 #include <vector>
 
+#include "firmware/central/whole_body/whole_body_setup_yaml.hpp"
 #include "host_sim/test/default_robot_inputs.hpp"
 #include "host_sim/whole_body_factory.hpp"
 #include "tests/harness/test_scale.hpp"
@@ -251,10 +252,13 @@ TEST(SimWholeBody, BadSetupSectionsAreRefusedWithTheirKey) {
       {"toe_off: {toe_strip: -0.01}\n", "toe_off.toe_strip: must be a finite number >= 0"},
       {"toe_off: {knee: 1}\n", "toe_off.knee: unknown key"},
       {"toe_off: [1]\n", "toe_off: expected a map"},
+      {"edge_contact: {enabled: maybe}\n", "edge_contact.enabled: expected true or false"},
+      {"edge_contact: {tilt: -0.002}\n", "edge_contact.tilt: must be a finite number >= 0"},
+      {"edge_contact: {spring: 400}\n", "edge_contact.spring: unknown key"},
   };
   for (const auto& [section, key] : cases) {
     const std::string path = ::testing::TempDir() + "/bad_setup_section.yaml";
-    std::ofstream(path) << ControllerFileWith({"actuator_feedforward:", "stand:", "toe_off:"}, section);
+    std::ofstream(path) << ControllerFileWith({"actuator_feedforward:", "stand:", "toe_off:", "edge_contact:"}, section);
     SimulationOptions options;
     try {
       UseWholeBodyController(options, path);
@@ -264,6 +268,30 @@ TEST(SimWholeBody, BadSetupSectionsAreRefusedWithTheirKey) {
       EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
     }
   }
+}
+
+// controller.yaml edge_contact: every key reaches its member of
+// WalkingConfig::edge_contact (the default file has the section off).
+TEST(SimWholeBody, TheEdgeContactSectionReachesTheWalkingConfig) {
+  const std::string path = ::testing::TempDir() + "/edge_contact_section.yaml";
+  std::ofstream(path) << ControllerFileWith({"edge_contact:"},
+                                            "edge_contact: {enabled: true, edge_band: 0.02, min_force: 30, tilt: 0.004,"
+                                            " stiffness: 100, damping: 20, overshoot: 0.001, window: 0.1}\n");
+  central::WholeBodyRobotSetup<robots::default_robot::Model> setup;
+  std::string error;
+  ASSERT_TRUE(central::LoadWholeBodySetup(path, setup, error)) << error;
+  const behaviour::EdgeContactConfig& c = setup.walking.edge_contact;
+  EXPECT_TRUE(c.enabled);
+  EXPECT_DOUBLE_EQ(c.edge_band_m, 0.02);
+  EXPECT_DOUBLE_EQ(c.min_force_N, 30.0);
+  EXPECT_DOUBLE_EQ(c.tilt_rad, 0.004);
+  EXPECT_DOUBLE_EQ(c.stiffness_per_s2, 100.0);
+  EXPECT_DOUBLE_EQ(c.damping_per_s, 20.0);
+  EXPECT_DOUBLE_EQ(c.overshoot_rad, 0.001);
+  EXPECT_DOUBLE_EQ(c.landing_window_s, 0.1);
+  central::WholeBodyRobotSetup<robots::default_robot::Model> defaults;
+  ASSERT_TRUE(central::LoadWholeBodySetup(kRobotDir + "controller.yaml", defaults, error)) << error;
+  EXPECT_FALSE(defaults.walking.edge_contact.enabled);
 }
 
 // Feng V-A.3: the desired-CoM offset integrated from the measured CoP puts

@@ -120,6 +120,18 @@ TEST(wbc_pivot_line, AccelerationRowsMatchFiniteDifferences) {
   EXPECT_NEAR(predicted(4), R_WL.col(2).dot(alpha), 1e-5 * std::max(1.0, alpha.norm()));
   // The hold row: α·y_L + d ω·y_L.
   EXPECT_NEAR(predicted(5), R_WL.col(1).dot(alpha) + 7.0 * R_WL.col(1).dot(m0.w), 1e-5 * std::max(1.0, alpha.norm()));
+  // A hold acceleration (a landing sole's spring to flat, edge_contact.hpp)
+  // is the hold row's target: α·y_L + d ω·y_L = a, only that row changes.
+  PivotLine sprung = line;
+  sprung.hold_acceleration_rad_per_s2 = -3.5;
+  Eigen::Matrix<double, 6, Model::kNv> As = Eigen::Matrix<double, 6, Model::kNv>::Zero();
+  Eigen::Matrix<double, 6, 1> bs = Eigen::Matrix<double, 6, 1>::Zero();
+  ASSERT_EQ(WritePivotAccelerationRows(f.R_WF, f.J, f.velocity, f.bias, p, sprung, 0, As, bs), 6);
+  EXPECT_TRUE(As.isApprox(A));
+  EXPECT_TRUE(bs.head<5>().isApprox(b.head<5>()));
+  EXPECT_NEAR(bs(5), b(5) - 3.5, 1e-12);
+  sprung.hold_acceleration_rad_per_s2 = std::nan("");
+  EXPECT_FALSE(MakePivotFrame(sprung, p));
   // Free rotation: 5 rows, the same first five.
   line.hold_rotation = false;
   Eigen::Matrix<double, 6, Model::kNv> A5 = Eigen::Matrix<double, 6, Model::kNv>::Zero();

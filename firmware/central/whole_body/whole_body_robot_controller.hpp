@@ -120,6 +120,7 @@ struct WholeBodyRobotStatistics {
   uint64_t walk_cop_boxes_shrunk = 0;   ///< partial footholds: CoP box edges moved in (partial_foothold.hpp)
   uint64_t walk_toe_offs = 0;           ///< toe-offs begun (kToeShifted: the CoP box a toe strip)
   uint64_t walk_toe_pivots = 0;         ///< of which went on to pivot about the toe edge (kToePivot)
+  uint64_t walk_edge_pivots = 0;        ///< soles found on an edge, their contact made that edge (edge_contact.hpp)
   uint64_t walk_toe_pitch_hold_ticks = 0;  ///< ticks the pivot's rotation was held (hold_toe_pitch)
   double walk_toe_pitch_max_rad = 0.0;  ///< the largest toe pitch measured in a toe-off
   double walk_dcm_error_max_m = 0.0;    ///< |xi_xy - xi_ref_xy|, the estimate against the plan
@@ -207,6 +208,7 @@ class WholeBodyRobotController final : public RobotController {
   void ApplyToeOff(const behaviour::WalkingReferences& r);
   /// Back to flat soles: no pivot, the partial foothold's box or the whole one.
   void EndToeOff(int foot);
+  void ApplyEdgeContacts(const behaviour::WalkingReferences& r);
   void Emit(std::vector<hal::JointCommand>& commands, bool safe);
 
   WholeBodyRobotSetup<Model> setup_;
@@ -245,6 +247,8 @@ class WholeBodyRobotController final : public RobotController {
   // sole's orientation when its toe-off began (the toe pitch's reference).
   std::array<behaviour::ContactMode, 2> toe_mode_{behaviour::ContactMode::kFull, behaviour::ContactMode::kFull};
   std::array<Eigen::Matrix3d, 2> toe_off_R_WS_start_{Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity()};
+  std::array<behaviour::SoleEdgeContact, 2> edge_contact_{};  // soles on an edge (edge_contact.hpp)
+  std::array<bool, 2> edge_pivot_set_{false, false};          // ... whose contact is that edge now
   int task_swing_[2] = {-1, -1};
   int task_pelvis_ = -1;  // the pelvis orientation, walk mode only
   int contact_[2] = {-1, -1};

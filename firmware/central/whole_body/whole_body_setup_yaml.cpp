@@ -60,6 +60,19 @@ bool ParseNumberSection(const YAML::Node& root, const std::string& section,
   return true;
 }
 
+/// An optional `section.key: true|false`; absent keeps the target.
+bool ReadOptionalBool(const YAML::Node& node, const char* section, const char* key, bool& target, std::string& error) {
+  const YAML::Node v = node[key];
+  if (!v) return true;
+  try {
+    target = v.as<bool>();
+  } catch (const YAML::Exception&) {
+    error = "line " + std::to_string(v.Mark().line + 1) + ": " + section + "." + key + ": expected true or false";
+    return false;
+  }
+  return true;
+}
+
 /// `toe_off:` (optional): the step machine's reactive toe-off on the robot
 /// (StepMachineConfig, toe_off.hpp). Every key optional:
 ///   toe_off: {enabled: false, knee_soft: [min, max], ankle_soft: [min, max],
@@ -78,14 +91,7 @@ bool ParseToeOff(const YAML::Node& root, behaviour::WalkingConfig& walking, std:
   const YAML::Node node = root["toe_off"];
   if (!node) return true;
   auto where = [](const YAML::Node& n) { return "line " + std::to_string(n.Mark().line + 1) + ": toe_off."; };
-  if (const YAML::Node v = node["enabled"]) {
-    try {
-      m.enable_toe_off = v.as<bool>();
-    } catch (const YAML::Exception&) {
-      error = where(v) + "enabled: expected true or false";
-      return false;
-    }
-  }
+  if (!ReadOptionalBool(node, "toe_off", "enabled", m.enable_toe_off, error)) return false;
   for (const bool knee : {true, false}) {
     const char* key = knee ? "knee_soft" : "ankle_soft";
     const YAML::Node v = node[key];
@@ -112,12 +118,34 @@ bool ParseToeOff(const YAML::Node& root, behaviour::WalkingConfig& walking, std:
   return true;
 }
 
+/// `edge_contact:` (optional): a landing sole on its toe or heel edge
+/// (WalkingConfig::edge_contact, edge_contact.hpp). Every key optional:
+///   edge_contact: {enabled: false, edge_band: 0.01, min_force: 20, tilt: 0.002, stiffness: 400,
+///                  damping: 40, overshoot: 0.002, window: 0.15}
+/// (m, N, rad, 1/s², 1/s, rad, s).
+bool ParseEdgeContact(const YAML::Node& root, behaviour::EdgeContactConfig& c, std::string& error) {
+  if (!ParseNumberSection(root, "edge_contact",
+                          {{"edge_band", &c.edge_band_m},
+                           {"min_force", &c.min_force_N},
+                           {"tilt", &c.tilt_rad},
+                           {"stiffness", &c.stiffness_per_s2},
+                           {"damping", &c.damping_per_s},
+                           {"overshoot", &c.overshoot_rad},
+                           {"window", &c.landing_window_s}},
+                          error, {"enabled"})) {
+    return false;
+  }
+  const YAML::Node node = root["edge_contact"];
+  return !node || ReadOptionalBool(node, "edge_contact", "enabled", c.enabled, error);
+}
+
 /// The optional sections beside controller: and joint_output:
 ///   actuator_feedforward: {force_loop_kp: 8, series_elastic: 1.0, rigid: 1.0}
 ///     (WholeBodyRobotSetup::tau_per_qdd; absent: no feed-forward)
 ///   stand: {com_offset_gain: 0.5, com_offset_limit: 0.03}
 ///     (Feng V-A.3's desired-CoM offset from the measured CoP, gain 1/s, limit m; gain 0: off)
 ///   toe_off: {...} (ParseToeOff)
+///   edge_contact: {...} (ParseEdgeContact)
 bool ParseSetupSections(const std::string& text, WholeBodyRobotSetup<robots::default_robot::Model>& setup,
                         std::string& error) {
   YAML::Node root;
@@ -142,7 +170,7 @@ bool ParseSetupSections(const std::string& text, WholeBodyRobotSetup<robots::def
     return false;
   }
   if (root["stand"]) stand.com_offset_integrator = stand.com_offset_gain_per_s > 0.0;  // absent: StandConfig's default
-  return ParseToeOff(root, setup.walking, error);
+  return ParseToeOff(root, setup.walking, error) && ParseEdgeContact(root, setup.walking.edge_contact, error);
 }
 
 }  // namespace

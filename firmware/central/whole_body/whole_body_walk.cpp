@@ -122,7 +122,12 @@ void WholeBodyRobotController<Model>::EndWalk() {
     wbc_->SetTaskEnabled(task_split_, true);
     wbc_->SetTaskWeight(task_split_, setup_.controller.tasks[static_cast<std::size_t>(task_split_)].weight);
   }
-  for (int s = 0; s < 2; ++s) EndToeOff(s);
+  for (int s = 0; s < 2; ++s) {
+    EndToeOff(s);
+    if (edge_pivot_set_[static_cast<std::size_t>(s)] && contact_[s] >= 0) wbc_->ClearContactPivotLine(contact_[s]);
+    edge_pivot_set_[static_cast<std::size_t>(s)] = false;
+    edge_contact_[static_cast<std::size_t>(s)].Yield();
+  }
   if (task_pelvis_ >= 0) wbc_->SetTaskEnabled(task_pelvis_, false);
   setup_.support_fraction_left = 0.5;
   com_offset_.setZero();
@@ -270,6 +275,7 @@ void WholeBodyRobotController<Model>::SetWalkReferences(const RobotInput& input)
   ApplyContacts(r.contacts);
   UpdatePartialFootholds(r.contacts);
   ApplyToeOff(r);
+  ApplyEdgeContacts(r);
   if (r.phase == behaviour::StepPhase::kDone) {
     ++walks_finished_;
     EndWalk();
@@ -324,6 +330,47 @@ void WholeBodyRobotController<Model>::UpdatePartialFootholds(const std::array<be
   }
 }
 
+template <class Model>
+void WholeBodyRobotController<Model>::ApplyEdgeContacts(const behaviour::WalkingReferences& r) {
+  // A sole that landed on its toe or heel edge (edge_contact.hpp): until its
+  // other edge is down, its contact is that edge, the rotation driven flat.
+  const behaviour::EdgeContactConfig& config = setup_.walking.edge_contact;
+  for (int s = 0; s < 2; ++s) {
+    const auto su = static_cast<std::size_t>(s);
+    if (contact_[s] < 0) continue;
+    behaviour::SoleEdgeContact& edge = edge_contact_[su];
+    const behaviour::ContactMode mode = r.contacts[su].mode;
+    behaviour::EdgeContactOutput out;
+    if (mode == behaviour::ContactMode::kSwing) {
+      if (r.swing_active && behaviour::Index(r.swing_foot) == s) edge.Swing(r.swing.R_W);
+    } else if (behaviour::IsToeOff(mode)) {
+      edge.Yield();
+      edge_pivot_set_[su] = false;  // the toe-off owns the contact's line now (ApplyToeOff)
+      continue;
+    } else {
+      out = edge.Update(sole_cop_measured_S_[su], walk_measured_.sole_force_z_N[su],
+                        walk_measured_.sole[su].q_W.normalized().toRotationMatrix(), sole_box_S_[su], config,
+                        setup_.controller.dt);
+    }
+    if (!out.pivot) {
+      if (edge_pivot_set_[su]) wbc_->ClearContactPivotLine(contact_[s]);
+      edge_pivot_set_[su] = false;
+      continue;
+    }
+    const behaviour::CopBox& box = sole_box_S_[su];
+    whole_body::PivotLine line;
+    line.a_S = Eigen::Vector2d(out.edge_x_S, box.y_min);
+    line.b_S = Eigen::Vector2d(out.edge_x_S, box.y_max);
+    line.hold_rotation = true;
+    line.hold_damping_per_s = config.damping_per_s;
+    line.hold_acceleration_rad_per_s2 = out.rotation_acceleration;
+    if (wbc_->SetContactPivotLine(contact_[s], line)) {
+      if (!edge_pivot_set_[su]) ++stats_.walk_edge_pivots;
+      edge_pivot_set_[su] = true;
+    }
+  }
+}
+
 // (Clang's -Wpedantic refuses a typedef as the qualifier of an explicit instantiation.)
 template bool WholeBodyRobotController<robots::default_robot::Model>::Walk(const WalkCommand&);
 template void WholeBodyRobotController<robots::default_robot::Model>::MeasureForWalk(const RobotInput&);
@@ -335,6 +382,7 @@ template void WholeBodyRobotController<robots::default_robot::Model>::SetWalkRef
 template void WholeBodyRobotController<robots::default_robot::Model>::SetSwingCompliance(int, bool);
 template void WholeBodyRobotController<robots::default_robot::Model>::ApplyToeOff(const behaviour::WalkingReferences&);
 template void WholeBodyRobotController<robots::default_robot::Model>::EndToeOff(int);
+template void WholeBodyRobotController<robots::default_robot::Model>::ApplyEdgeContacts(const behaviour::WalkingReferences&);
 template void WholeBodyRobotController<robots::default_robot::Model>::UpdatePartialFootholds(
     const std::array<behaviour::FootContact, 2>&);
 

@@ -424,21 +424,22 @@ TEST(WholeBodyRobotController, WalkToeOffShiftsThenPivotsTheTrailingSole) {
     const auto& o = controller.LastOutputs();
     for (int s = 0; s < 2; ++s) {
       const auto su = static_cast<size_t>(s);
-      // The QP of this tick ran on the contacts the machine gave last tick.
+      // The QP of this tick ran on the contact lines and boxes the machine
+      // gave this tick (Outputs::pivoting: the rows this solve used).
+      const behaviour::ContactMode mode = controller.WalkRefs().contacts[su].mode;
       const bool loaded = o.active[su] && o.wrench_local[su](2) > 1.0;
-      if (previous[su] == behaviour::ContactMode::kToeShifted && loaded) {
+      if (mode == behaviour::ContactMode::kToeShifted && loaded) {
         ++shifted;
         EXPECT_FALSE(o.pivoting[su]) << i;
         EXPECT_GE(o.cop[su].x(), strip_x_min - 1e-6) << "tick " << i << " foot " << s;
       }
-      if (previous[su] == behaviour::ContactMode::kToePivot && o.active[su]) {
+      if (mode == behaviour::ContactMode::kToePivot && o.active[su]) {
         EXPECT_TRUE(o.pivoting[su]) << i;
         if (loaded) {
           ++pivoted;
           EXPECT_NEAR(o.cop[su].x(), sole.x_max, 1e-6) << "tick " << i << " foot " << s;
         }
       }
-      const behaviour::ContactMode mode = controller.WalkRefs().contacts[su].mode;
       if (mode == behaviour::ContactMode::kSwing && previous[su] == behaviour::ContactMode::kToePivot) {
         swung_after_toe_off[su] = true;
       }
@@ -458,6 +459,60 @@ TEST(WholeBodyRobotController, WalkToeOffShiftsThenPivotsTheTrailingSole) {
   EXPECT_GT(flat_again, 50);  // the landed foot is flat again
   EXPECT_GE(controller.Statistics().walk_toe_offs, 2u);
   EXPECT_GE(controller.Statistics().walk_toe_pivots, 2u);
+  EXPECT_TRUE(AllFinite(commands));
+}
+
+// A landing sole the F/T sensor reads on its toe edge (edge_contact.hpp;
+// tilt -1: the level test input counts as pitched) is a line contact at
+// the toe for the landing window: the QP's CoP of that sole on the edge,
+// then a flat sole again; the feet that did not swing never pivot; nothing
+// allocated.
+TEST(WholeBodyRobotController, WalkLandingOnTheToeEdgeIsALineContactForTheLandingWindow) {
+  auto setup = WalkSetup();
+  setup.walking.edge_contact.enabled = true;
+  setup.walking.edge_contact.tilt_rad = -1.0;
+  setup.walking.edge_contact.landing_window_s = 0.05;
+  Controller controller(setup, IdentityOrder());
+  ASSERT_TRUE(controller.ConfigOk()) << controller.ConfigError();
+  const WalkCommand walk = TwoShortSteps(0.2, 0.2);
+  ASSERT_TRUE(controller.Walk(walk));
+  StandingInput in(setup);
+  const whole_body::SoleRectangle sole = whole_body::SoleRectangleOf(setup.controller.contacts[0]);
+  for (auto& w : in.input.sole_wrench) w.torque_S_Nm[1] = static_cast<float>(-(sole.x_max - 0.002) * w.force_S_N[2]);
+  std::vector<hal::JointCommand> commands(kNj);
+  for (int i = 0; i < 5; ++i) controller.Compute(in.input, commands);
+  ASSERT_EQ(controller.Mode(), BehaviourMode::kWalk);
+  std::array<bool, 2> swung{false, false};
+  std::array<int, 2> pivot_ticks{0, 0};
+  int pivots_before_a_swing = 0, flat_after_landing = 0;
+  wbc::testing::AllocationCounter counter;
+  for (int i = 0; i < 1600 && controller.Mode() == BehaviourMode::kWalk; ++i) {
+    controller.Compute(in.input, commands);
+    const auto& o = controller.LastOutputs();
+    for (int s = 0; s < 2; ++s) {
+      const auto su = static_cast<size_t>(s);
+      if (controller.WalkRefs().contacts[su].mode == behaviour::ContactMode::kSwing) swung[su] = true;
+      if (!o.active[su]) continue;
+      if (o.pivoting[su]) {
+        if (!swung[su]) ++pivots_before_a_swing;
+        ++pivot_ticks[su];
+        if (o.wrench_local[su](2) > 1.0) {
+          EXPECT_NEAR(o.cop[su].x(), sole.x_max, 1e-6) << "tick " << i << " foot " << s << " status " << static_cast<int>(o.status) << " fz " << o.wrench_local[su](2) << " phase " << static_cast<int>(controller.WalkRefs().phase) << " mode " << static_cast<int>(controller.WalkRefs().contacts[su].mode) << " ticks " << pivot_ticks[su];
+        }
+      } else if (swung[su] && pivot_ticks[su] > 0) {
+        ++flat_after_landing;
+      }
+    }
+  }
+  EXPECT_EQ(counter.Count(), 0u);
+  EXPECT_EQ(pivots_before_a_swing, 0);
+  for (int s = 0; s < 2; ++s) {
+    // One landing each, 50 ms of 1 ms ticks (the QP sees the line from the tick after it is set).
+    EXPECT_GE(pivot_ticks[static_cast<size_t>(s)], 45) << s;
+    EXPECT_LE(pivot_ticks[static_cast<size_t>(s)], 51) << s;
+  }
+  EXPECT_GT(flat_after_landing, 50);
+  EXPECT_EQ(controller.Statistics().walk_edge_pivots, 2u);
   EXPECT_TRUE(AllFinite(commands));
 }
 
