@@ -252,6 +252,14 @@ WalkCommand TwoShortSteps(double transfer_s, double swing_s) {
   return walk;
 }
 
+// Two 0.1 m steps (0.2 s transfers, 0.2 s swings) asked for and five ticks run: in walk mode.
+void StartTwoShortSteps(Controller& controller, const RobotInput& input, std::vector<hal::JointCommand>& commands) {
+  ASSERT_TRUE(controller.ConfigOk()) << controller.ConfigError();
+  ASSERT_TRUE(controller.Walk(TwoShortSteps(0.2, 0.2)));
+  for (int i = 0; i < 5; ++i) controller.Compute(input, commands);
+  ASSERT_EQ(controller.Mode(), BehaviourMode::kWalk);
+}
+
 // The stand setup with the tasks the walk mode drives: momentum rates and the swing soles.
 WholeBodyRobotSetup<Model> WalkSetup() {
   auto setup = StandSetup();
@@ -406,13 +414,9 @@ TEST(WholeBodyRobotController, WalkToeOffShiftsThenPivotsTheTrailingSole) {
   setup.walking.machine.enable_toe_off = true;
   setup.walking.machine.knee_soft_min_rad = 0.6;
   Controller controller(setup, IdentityOrder());
-  ASSERT_TRUE(controller.ConfigOk()) << controller.ConfigError();
-  const WalkCommand walk = TwoShortSteps(0.2, 0.2);
-  ASSERT_TRUE(controller.Walk(walk));
   StandingInput in(setup);
   std::vector<hal::JointCommand> commands(kNj);
-  for (int i = 0; i < 5; ++i) controller.Compute(in.input, commands);
-  ASSERT_EQ(controller.Mode(), BehaviourMode::kWalk);
+  ASSERT_NO_FATAL_FAILURE(StartTwoShortSteps(controller, in.input, commands));
   const whole_body::SoleRectangle sole = whole_body::SoleRectangleOf(setup.controller.contacts[0]);
   const double strip_x_min = sole.x_max - setup.walking.toe_off.toe_strip_m;
   int shifted = 0, pivoted = 0, flat_again = 0;
@@ -473,15 +477,11 @@ TEST(WholeBodyRobotController, WalkLandingOnTheToeEdgeIsALineContactForTheLandin
   setup.walking.edge_contact.tilt_rad = -1.0;
   setup.walking.edge_contact.landing_window_s = 0.05;
   Controller controller(setup, IdentityOrder());
-  ASSERT_TRUE(controller.ConfigOk()) << controller.ConfigError();
-  const WalkCommand walk = TwoShortSteps(0.2, 0.2);
-  ASSERT_TRUE(controller.Walk(walk));
   StandingInput in(setup);
   const whole_body::SoleRectangle sole = whole_body::SoleRectangleOf(setup.controller.contacts[0]);
   for (auto& w : in.input.sole_wrench) w.torque_S_Nm[1] = static_cast<float>(-(sole.x_max - 0.002) * w.force_S_N[2]);
   std::vector<hal::JointCommand> commands(kNj);
-  for (int i = 0; i < 5; ++i) controller.Compute(in.input, commands);
-  ASSERT_EQ(controller.Mode(), BehaviourMode::kWalk);
+  ASSERT_NO_FATAL_FAILURE(StartTwoShortSteps(controller, in.input, commands));
   std::array<bool, 2> swung{false, false};
   std::array<int, 2> pivot_ticks{0, 0};
   int pivots_before_a_swing = 0, flat_after_landing = 0;
