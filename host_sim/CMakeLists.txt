@@ -92,7 +92,7 @@ if(WBC_BUILD_TESTS)
     # THOR's gait with the landing soles' edge contacts (walk_edge_landing,
     # 4 steps, 20 s simulated): the landings on the toe edge become line
     # contacts and the commanded CoP is tracked within 60 mm at every tick
-    # (42.8 mm measured; the same walk without them 70.4 mm, with the default
+    # (50.0 mm measured; the same walk without them 70.4 mm, with the default
     # touchdown 88.6 mm: docs/balance-walking.md, "Landing on an edge").
     add_test(NAME sim_cli_walk_edge_landing
              COMMAND wbc-sim --scenario walk_edge_landing --no-capture --out ${CMAKE_BINARY_DIR}/sim_cli_walk_edge_landing)

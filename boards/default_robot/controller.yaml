@@ -99,11 +99,12 @@ toe_off: {enabled: false, knee_soft: [0.25, 2.3], ankle_soft: [-0.8, 0.5], pivot
 # toe (heel) down against its swing's landing orientation is a line contact
 # at that edge until the other edge is down: the CoP on the edge, the
 # rotation driven flat by a spring (stiffness 1/s^2, damping 1/s, at rest
-# overshoot rad past flat). Off: with it and heel_strike_force 40 N THOR's
-# gait tracks the CoP to 47 mm max instead of 95 (rms 6.6 / 8.3 mm), but the
-# 1.0 s steps lose 19.2 -> 22.7 mm rms and the unmodelled slope down 24 -> 64
-# mm DCM with the VRP bridge (docs/balance-walking.md, "Landing on an edge").
-edge_contact: {enabled: false, edge_band: 0.01, min_force: 20, tilt: 0.002, stiffness: 400, damping: 40, overshoot: 0.002, window: 0.15}
+# overshoot rad past flat); meanwhile the other sole's CoP keeps
+# other_margin m off its toe and heel. Off: with it, heel_strike_force 40 N
+# and the VRP bridge, THOR's gait tracks the CoP to 50 mm max instead of 95
+# (rms 6.3 / 8.3 mm) and 1.5 s steps to 153 instead of 211 mm, but the 1.0 s
+# steps lose 19.3 -> 23.7 mm rms (docs/balance-walking.md, "Landing on an edge").
+edge_contact: {enabled: false, edge_band: 0.01, min_force: 20, tilt: 0.002, stiffness: 400, damping: 40, overshoot: 0.002, window: 0.15, other_margin: 0.04}
 
 # Actuator inertia feed-forward (firmware/central/whole_body,
 # WholeBodyRobotSetup::tau_per_qdd): the ID's model has no rotor inertia; the

@@ -34,6 +34,9 @@ struct EdgeContactConfig {
   double damping_per_s = 40.0;       // d (k = d^2 / 4: critically damped)
   double overshoot_rad = 0.002;      // θ*: the spring's rest this far past flat
   double landing_window_s = 0.15;    // a pivot lasts at most this long after the swing's end
+  // Meanwhile the other sole, flat, keeps its CoP this far off its toe and
+  // heel edges (the whole-body pipeline narrows its CoP box); 0: off.
+  double other_sole_margin_m = 0.04;
 };
 
 /// What a landing sole's contact is this tick.

@@ -5,7 +5,8 @@
 # slapping down 30-60 ms later), the landing sole is a line contact at its
 # toe until the heel is down, and the replan at the heel strike bridges the
 # VRP (0.1 s) instead of stepping it. CoP tracking (Feng Fig. 4) max / rms:
-# 10 steps 47.2 / 6.6 mm against the default's 94.6 / 8.3 mm
+# these 4 steps 50.0 / 5.9 mm, `walk`'s 10 steps 49.9 / 6.3 mm against the
+# default's 94.6 / 8.3 mm
 # (docs/balance-walking.md, "Landing on an edge (session 10)").
 name: walk_edge_landing
 description: "walk 4 steps of 0.175 m at 3.5 s per step, landing soles on their toe edge as line contacts"

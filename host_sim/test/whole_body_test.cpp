@@ -276,7 +276,7 @@ TEST(SimWholeBody, TheEdgeContactSectionReachesTheWalkingConfig) {
   const std::string path = ::testing::TempDir() + "/edge_contact_section.yaml";
   std::ofstream(path) << ControllerFileWith({"edge_contact:"},
                                             "edge_contact: {enabled: true, edge_band: 0.02, min_force: 30, tilt: 0.004,"
-                                            " stiffness: 100, damping: 20, overshoot: 0.001, window: 0.1}\n");
+                                            " stiffness: 100, damping: 20, overshoot: 0.001, window: 0.1, other_margin: 0.03}\n");
   central::WholeBodyRobotSetup<robots::default_robot::Model> setup;
   std::string error;
   ASSERT_TRUE(central::LoadWholeBodySetup(path, setup, error)) << error;
@@ -289,6 +289,7 @@ TEST(SimWholeBody, TheEdgeContactSectionReachesTheWalkingConfig) {
   EXPECT_DOUBLE_EQ(c.damping_per_s, 20.0);
   EXPECT_DOUBLE_EQ(c.overshoot_rad, 0.001);
   EXPECT_DOUBLE_EQ(c.landing_window_s, 0.1);
+  EXPECT_DOUBLE_EQ(c.other_sole_margin_m, 0.03);
   central::WholeBodyRobotSetup<robots::default_robot::Model> defaults;
   ASSERT_TRUE(central::LoadWholeBodySetup(kRobotDir + "controller.yaml", defaults, error)) << error;
   EXPECT_FALSE(defaults.walking.edge_contact.enabled);

@@ -249,6 +249,7 @@ class WholeBodyRobotController final : public RobotController {
   std::array<Eigen::Matrix3d, 2> toe_off_R_WS_start_{Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity()};
   std::array<behaviour::SoleEdgeContact, 2> edge_contact_{};  // soles on an edge (edge_contact.hpp)
   std::array<bool, 2> edge_pivot_set_{false, false};          // ... whose contact is that edge now
+  std::array<bool, 2> other_sole_narrowed_{false, false};     // ... the CoP box of the sole beside one
   int task_swing_[2] = {-1, -1};
   int task_pelvis_ = -1;  // the pelvis orientation, walk mode only
   int contact_[2] = {-1, -1};

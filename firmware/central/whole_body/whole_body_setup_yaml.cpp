@@ -121,8 +121,8 @@ bool ParseToeOff(const YAML::Node& root, behaviour::WalkingConfig& walking, std:
 /// `edge_contact:` (optional): a landing sole on its toe or heel edge
 /// (WalkingConfig::edge_contact, edge_contact.hpp). Every key optional:
 ///   edge_contact: {enabled: false, edge_band: 0.01, min_force: 20, tilt: 0.002, stiffness: 400,
-///                  damping: 40, overshoot: 0.002, window: 0.15}
-/// (m, N, rad, 1/s², 1/s, rad, s).
+///                  damping: 40, overshoot: 0.002, window: 0.15, other_margin: 0.04}
+/// (m, N, rad, 1/s², 1/s, rad, s, m).
 bool ParseEdgeContact(const YAML::Node& root, behaviour::EdgeContactConfig& c, std::string& error) {
   if (!ParseNumberSection(root, "edge_contact",
                           {{"edge_band", &c.edge_band_m},
@@ -131,7 +131,8 @@ bool ParseEdgeContact(const YAML::Node& root, behaviour::EdgeContactConfig& c, s
                            {"stiffness", &c.stiffness_per_s2},
                            {"damping", &c.damping_per_s},
                            {"overshoot", &c.overshoot_rad},
-                           {"window", &c.landing_window_s}},
+                           {"window", &c.landing_window_s},
+                           {"other_margin", &c.other_sole_margin_m}},
                           error, {"enabled"})) {
     return false;
   }

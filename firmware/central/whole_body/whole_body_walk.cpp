@@ -127,6 +127,8 @@ void WholeBodyRobotController<Model>::EndWalk() {
     if (edge_pivot_set_[static_cast<std::size_t>(s)] && contact_[s] >= 0) wbc_->ClearContactPivotLine(contact_[s]);
     edge_pivot_set_[static_cast<std::size_t>(s)] = false;
     edge_contact_[static_cast<std::size_t>(s)].Yield();
+    if (other_sole_narrowed_[static_cast<std::size_t>(s)] && contact_[s] >= 0) wbc_->ResetContactCopBox(contact_[s]);
+    other_sole_narrowed_[static_cast<std::size_t>(s)] = false;
   }
   if (task_pelvis_ >= 0) wbc_->SetTaskEnabled(task_pelvis_, false);
   setup_.support_fraction_left = 0.5;
@@ -367,6 +369,31 @@ void WholeBodyRobotController<Model>::ApplyEdgeContacts(const behaviour::Walking
     if (wbc_->SetContactPivotLine(contact_[s], line)) {
       if (!edge_pivot_set_[su]) ++stats_.walk_edge_pivots;
       edge_pivot_set_[su] = true;
+    }
+  }
+  // The other sole, loaded flat, keeps its CoP other_sole_margin_m off its
+  // toe and heel edges meanwhile: with the landing sole held to its edge the
+  // QP put the net CoP the plan asks for onto the other sole's far edge, and
+  // that sole tipped onto it (the slope down: DCM error 24 -> 64 mm).
+  for (int s = 0; s < 2; ++s) {
+    const auto su = static_cast<std::size_t>(s);
+    if (contact_[s] < 0) continue;
+    const behaviour::PartialFoothold& pf = partial_foothold_[su];
+    const bool narrow = edge_pivot_set_[1 - su] && !edge_pivot_set_[su] && config.other_sole_margin_m > 0.0 &&
+                        r.contacts[su].mode == behaviour::ContactMode::kFull;
+    if (narrow) {
+      behaviour::CopBox b = pf.Shrunk() ? pf.Box() : cop_box_S_[su];
+      const double mid = 0.5 * (b.x_min + b.x_max);
+      b.x_min = std::min(b.x_min + config.other_sole_margin_m, mid);
+      b.x_max = std::max(b.x_max - config.other_sole_margin_m, mid);
+      other_sole_narrowed_[su] =
+          wbc_->SetContactCopBox(contact_[s], whole_body::SoleRectangle{b.x_min, b.x_max, b.y_min, b.y_max});
+    } else if (other_sole_narrowed_[su]) {
+      other_sole_narrowed_[su] = false;
+      const behaviour::CopBox& b = pf.Box();
+      if (!pf.Shrunk() || !wbc_->SetContactCopBox(contact_[s], whole_body::SoleRectangle{b.x_min, b.x_max, b.y_min, b.y_max})) {
+        wbc_->ResetContactCopBox(contact_[s]);
+      }
     }
   }
 }

@@ -469,6 +469,7 @@ TEST(WholeBodyRobotController, WalkToeOffShiftsThenPivotsTheTrailingSole) {
 // A landing sole the F/T sensor reads on its toe edge (edge_contact.hpp;
 // tilt -1: the level test input counts as pitched) is a line contact at
 // the toe for the landing window: the QP's CoP of that sole on the edge,
+// the other sole's CoP kept other_sole_margin_m off its edges meanwhile,
 // then a flat sole again; the feet that did not swing never pivot; nothing
 // allocated.
 TEST(WholeBodyRobotController, WalkLandingOnTheToeEdgeIsALineContactForTheLandingWindow) {
@@ -476,6 +477,8 @@ TEST(WholeBodyRobotController, WalkLandingOnTheToeEdgeIsALineContactForTheLandin
   setup.walking.edge_contact.enabled = true;
   setup.walking.edge_contact.tilt_rad = -1.0;
   setup.walking.edge_contact.landing_window_s = 0.05;
+  // The input's CoP stays on the toes: no partial foothold may cut the boxes this test reads.
+  setup.walking.partial_foothold.enabled = false;
   Controller controller(setup, IdentityOrder());
   StandingInput in(setup);
   const whole_body::SoleRectangle sole = whole_body::SoleRectangleOf(setup.controller.contacts[0]);
@@ -484,7 +487,10 @@ TEST(WholeBodyRobotController, WalkLandingOnTheToeEdgeIsALineContactForTheLandin
   ASSERT_NO_FATAL_FAILURE(StartTwoShortSteps(controller, in.input, commands));
   std::array<bool, 2> swung{false, false};
   std::array<int, 2> pivot_ticks{0, 0};
-  int pivots_before_a_swing = 0, flat_after_landing = 0;
+  int pivots_before_a_swing = 0, flat_after_landing = 0, narrowed_ticks = 0;
+  const whole_body::SoleRectangle cop_box = whole_body::CopRectangleOf(setup.controller.contacts[0]);
+  const double margin = setup.walking.edge_contact.other_sole_margin_m;
+  ASSERT_GT(margin, 0.0);
   wbc::testing::AllocationCounter counter;
   for (int i = 0; i < 1600 && controller.Mode() == BehaviourMode::kWalk; ++i) {
     controller.Compute(in.input, commands);
@@ -493,6 +499,13 @@ TEST(WholeBodyRobotController, WalkLandingOnTheToeEdgeIsALineContactForTheLandin
       const auto su = static_cast<size_t>(s);
       if (controller.WalkRefs().contacts[su].mode == behaviour::ContactMode::kSwing) swung[su] = true;
       if (!o.active[su]) continue;
+      // The sole beside a landing one keeps its CoP other_sole_margin_m off its edges.
+      const auto ou = static_cast<size_t>(1 - s);
+      if (o.pivoting[ou] && !o.pivoting[su] && o.wrench_local[su](2) > 1.0) {
+        ++narrowed_ticks;
+        EXPECT_LE(o.cop[su].x(), cop_box.x_max - margin + 1e-6) << "tick " << i << " foot " << s;
+        EXPECT_GE(o.cop[su].x(), cop_box.x_min + margin - 1e-6) << "tick " << i << " foot " << s;
+      }
       if (o.pivoting[su]) {
         if (!swung[su]) ++pivots_before_a_swing;
         ++pivot_ticks[su];
@@ -512,6 +525,7 @@ TEST(WholeBodyRobotController, WalkLandingOnTheToeEdgeIsALineContactForTheLandin
     EXPECT_LE(pivot_ticks[static_cast<size_t>(s)], 51) << s;
   }
   EXPECT_GT(flat_after_landing, 50);
+  EXPECT_GT(narrowed_ticks, 80);
   EXPECT_EQ(controller.Statistics().walk_edge_pivots, 2u);
   EXPECT_TRUE(AllFinite(commands));
 }
