@@ -209,6 +209,7 @@ class WholeBodyRobotController final : public RobotController {
   /// Back to flat soles: no pivot, the partial foothold's box or the whole one.
   void EndToeOff(int foot);
   void ApplyEdgeContacts(const behaviour::WalkingReferences& r);
+  void RestoreFootholdCopBox(int foot);
   void Emit(std::vector<hal::JointCommand>& commands, bool safe);
 
   WholeBodyRobotSetup<Model> setup_;

@@ -166,15 +166,21 @@ void WholeBodyRobotController<Model>::ApplyContacts(const std::array<behaviour::
 }
 
 template <class Model>
+void WholeBodyRobotController<Model>::RestoreFootholdCopBox(int s) {
+  // The sole's CoP box as its partial foothold has it (the whole box if none).
+  const behaviour::PartialFoothold& pf = partial_foothold_[static_cast<std::size_t>(s)];
+  const behaviour::CopBox& b = pf.Box();
+  if (!pf.Shrunk() || !wbc_->SetContactCopBox(contact_[s], whole_body::SoleRectangle{b.x_min, b.x_max, b.y_min, b.y_max})) {
+    wbc_->ResetContactCopBox(contact_[s]);
+  }
+}
+
+template <class Model>
 void WholeBodyRobotController<Model>::EndToeOff(int s) {
   const auto su = static_cast<std::size_t>(s);
   if (contact_[s] >= 0 && behaviour::IsToeOff(toe_mode_[su])) {
     wbc_->ClearContactPivotLine(contact_[s]);
-    const behaviour::PartialFoothold& pf = partial_foothold_[su];
-    const behaviour::CopBox& b = pf.Box();
-    if (!pf.Shrunk() || !wbc_->SetContactCopBox(contact_[s], whole_body::SoleRectangle{b.x_min, b.x_max, b.y_min, b.y_max})) {
-      wbc_->ResetContactCopBox(contact_[s]);
-    }
+    RestoreFootholdCopBox(s);
   }
   toe_mode_[su] = behaviour::ContactMode::kFull;
 }
@@ -390,10 +396,7 @@ void WholeBodyRobotController<Model>::ApplyEdgeContacts(const behaviour::Walking
           wbc_->SetContactCopBox(contact_[s], whole_body::SoleRectangle{b.x_min, b.x_max, b.y_min, b.y_max});
     } else if (other_sole_narrowed_[su]) {
       other_sole_narrowed_[su] = false;
-      const behaviour::CopBox& b = pf.Box();
-      if (!pf.Shrunk() || !wbc_->SetContactCopBox(contact_[s], whole_body::SoleRectangle{b.x_min, b.x_max, b.y_min, b.y_max})) {
-        wbc_->ResetContactCopBox(contact_[s]);
-      }
+      RestoreFootholdCopBox(s);
     }
   }
 }
@@ -409,6 +412,7 @@ template void WholeBodyRobotController<robots::default_robot::Model>::SetWalkRef
 template void WholeBodyRobotController<robots::default_robot::Model>::SetSwingCompliance(int, bool);
 template void WholeBodyRobotController<robots::default_robot::Model>::ApplyToeOff(const behaviour::WalkingReferences&);
 template void WholeBodyRobotController<robots::default_robot::Model>::EndToeOff(int);
+template void WholeBodyRobotController<robots::default_robot::Model>::RestoreFootholdCopBox(int);
 template void WholeBodyRobotController<robots::default_robot::Model>::ApplyEdgeContacts(const behaviour::WalkingReferences&);
 template void WholeBodyRobotController<robots::default_robot::Model>::UpdatePartialFootholds(
     const std::array<behaviour::FootContact, 2>&);
