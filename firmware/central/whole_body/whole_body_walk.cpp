@@ -282,8 +282,10 @@ void WholeBodyRobotController<Model>::SetWalkReferences(const RobotInput& input)
   }
   ApplyContacts(r.contacts);
   UpdatePartialFootholds(r.contacts);
-  ApplyToeOff(r);
+  // The toe-off last: a sole in toe-off has the contact line and box the
+  // toe-off gives it, whatever the edge contacts did to it before.
   ApplyEdgeContacts(r);
+  ApplyToeOff(r);
   if (r.phase == behaviour::StepPhase::kDone) {
     ++walks_finished_;
     EndWalk();
@@ -396,6 +398,7 @@ void WholeBodyRobotController<Model>::ApplyEdgeContacts(const behaviour::Walking
           wbc_->SetContactCopBox(contact_[s], whole_body::SoleRectangle{b.x_min, b.x_max, b.y_min, b.y_max});
     } else if (other_sole_narrowed_[su]) {
       other_sole_narrowed_[su] = false;
+      // A toe-off that began meanwhile has set its own box (ApplyToeOff).
       RestoreFootholdCopBox(s);
     }
   }

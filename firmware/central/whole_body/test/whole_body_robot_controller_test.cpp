@@ -409,10 +409,7 @@ TEST(WholeBodyRobotController, WalkEstimatorEdgeRuleReadsTheWholeSoleNotTheCopBo
 // gets them: the QP's CoP of that sole on the toe strip, then the sole
 // pivoting about its toe edge with its CoP on it; the pivoting foot is no
 // estimator foot; back to flat soles once it swings; nothing allocated.
-TEST(WholeBodyRobotController, WalkToeOffShiftsThenPivotsTheTrailingSole) {
-  auto setup = WalkSetup();
-  setup.walking.machine.enable_toe_off = true;
-  setup.walking.machine.knee_soft_min_rad = 0.6;
+void WalkThroughToeOffs(const WholeBodyRobotSetup<Model>& setup) {
   Controller controller(setup, IdentityOrder());
   StandingInput in(setup);
   std::vector<hal::JointCommand> commands(kNj);
@@ -466,6 +463,35 @@ TEST(WholeBodyRobotController, WalkToeOffShiftsThenPivotsTheTrailingSole) {
   EXPECT_TRUE(AllFinite(commands));
 }
 
+WholeBodyRobotSetup<Model> ToeOffSetup() {
+  auto setup = WalkSetup();
+  setup.walking.machine.enable_toe_off = true;
+  setup.walking.machine.knee_soft_min_rad = 0.6;
+  return setup;
+}
+
+TEST(WholeBodyRobotController, WalkToeOffShiftsThenPivotsTheTrailingSole) { WalkThroughToeOffs(ToeOffSetup()); }
+
+// The landing soles' edge contacts on, any pitch counting (tilt -1: the
+// level test input), for `window_s` after each swing; no partial foothold
+// (the test inputs keep the CoP on the toes, which would cut the boxes).
+WholeBodyRobotSetup<Model> WithLandingEdgeContacts(WholeBodyRobotSetup<Model> setup, double window_s) {
+  setup.walking.edge_contact.enabled = true;
+  setup.walking.edge_contact.tilt_rad = -1.0;
+  setup.walking.edge_contact.landing_window_s = window_s;
+  setup.walking.partial_foothold.enabled = false;
+  return setup;
+}
+
+// The same with the landing soles' edge contacts on, their landing window
+// reaching into the trailing sole's toe-off (tilt -1: the level input counts
+// as pitched): the toe-off keeps its toe strip and pivot line (the pipeline
+// applies it after the edge contacts, so a box narrowed beside a landing
+// pivot cannot replace them).
+TEST(WholeBodyRobotController, WalkToeOffKeepsItsToeStripBesideALandingPivot) {
+  WalkThroughToeOffs(WithLandingEdgeContacts(ToeOffSetup(), 0.2));
+}
+
 // A landing sole the F/T sensor reads on its toe edge (edge_contact.hpp;
 // tilt -1: the level test input counts as pitched) is a line contact at
 // the toe for the landing window: the QP's CoP of that sole on the edge,
@@ -473,12 +499,7 @@ TEST(WholeBodyRobotController, WalkToeOffShiftsThenPivotsTheTrailingSole) {
 // then a flat sole again; the feet that did not swing never pivot; nothing
 // allocated.
 TEST(WholeBodyRobotController, WalkLandingOnTheToeEdgeIsALineContactForTheLandingWindow) {
-  auto setup = WalkSetup();
-  setup.walking.edge_contact.enabled = true;
-  setup.walking.edge_contact.tilt_rad = -1.0;
-  setup.walking.edge_contact.landing_window_s = 0.05;
-  // The input's CoP stays on the toes: no partial foothold may cut the boxes this test reads.
-  setup.walking.partial_foothold.enabled = false;
+  const auto setup = WithLandingEdgeContacts(WalkSetup(), 0.05);
   Controller controller(setup, IdentityOrder());
   StandingInput in(setup);
   const whole_body::SoleRectangle sole = whole_body::SoleRectangleOf(setup.controller.contacts[0]);
