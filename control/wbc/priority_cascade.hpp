@@ -28,8 +28,8 @@ namespace wbc::whole_body {
 template <class Model, int kMaxContactsT>
 bool WholeBodyController<Model, kMaxContactsT>::SolveProblem() {
   joint_limit_relaxation_ = 0;
-  // The lines the contact rows of this solve use: set or cleared since the
-  // tick's layout (between PrepareTick and here, with the references).
+  // The lines the contact rows of this solve use, set here and not at the
+  // tick's layout: the references between the two may set or clear a line.
   for (int c = 0; c < kMaxContacts; ++c) {
     const auto cu = static_cast<std::size_t>(c);
     outputs_.pivoting[cu] = ctx_.active[cu] && pivot_set_[cu];

@@ -125,7 +125,6 @@ void WholeBodyController<Model, kMaxContactsT>::LayoutVariables() {
     const bool active = c < config_.num_contacts && (contact_target_[cu] || ramp_[cu] > 0.0);
     ctx_.active[cu] = active;
     outputs_.active[cu] = active;
-    outputs_.pivoting[cu] = active && pivot_set_[cu];
     ctx_.num_vars[cu] = active ? ContactNumVars(config_.contacts[cu]) : 0;
     ctx_.rho_column[cu] = kNv + kNj + rho;
     rho += ctx_.num_vars[cu];
