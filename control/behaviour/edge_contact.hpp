@@ -22,6 +22,7 @@
 #include <cmath>
 
 #include "control/behaviour/partial_foothold.hpp"
+#include "control/behaviour/toe_off.hpp"
 
 namespace wbc::behaviour {
 
@@ -46,12 +47,6 @@ struct EdgeContactOutput {
   double pitch_rad = 0.0;              // θ (toe down > 0)
   double rotation_acceleration = 0.0;  // the spring's -k (θ - θ*), rad/s² about the line (its damping is the line's own)
 };
-
-/// The sole's pitch about its own y axis against R_W_ground (toe down > 0).
-inline double SolePitchAgainst(const Eigen::Matrix3d& R_W_ground, const Eigen::Matrix3d& R_WS) {
-  const Eigen::Matrix3d R = R_W_ground.transpose() * R_WS;
-  return std::atan2(R(0, 2), R(0, 0));
-}
 
 class SoleEdgeContact {
  public:
@@ -83,7 +78,8 @@ class SoleEdgeContact {
     const bool loaded = std::isfinite(force_N) && force_N > c.min_force_N && cop_S.allFinite();
     const bool on_toe = loaded && cop_S.x() >= sole_S.x_max - c.edge_band_m;
     const bool on_heel = loaded && cop_S.x() <= sole_S.x_min + c.edge_band_m;
-    const double theta = SolePitchAgainst(R_W_landing_, R_WS);
+    // The toe-off's pitch: the rotation about the sole's y axis, toe down (heel up) > 0.
+    const double theta = ToePitch(R_W_landing_, R_WS);
     if (since_landing_s_ > c.landing_window_s) {  // the landing is over, pivot or not
       Yield();
       return out;

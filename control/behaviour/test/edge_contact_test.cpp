@@ -22,12 +22,12 @@ EdgeContactConfig Enabled() {
   return c;
 }
 
-TEST(BehaviourEdgeContact, PitchIsTheSoleAgainstItsLandingOrientationToeDownPositive) {
+TEST(BehaviourEdgeContact, PitchAgainstTheLandingOrientationIsTheToePitchToeDownPositive) {
   const Eigen::Matrix3d yawed = Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  EXPECT_NEAR(SolePitchAgainst(yawed, yawed * Pitched(0.02)), 0.02, 1e-12);
-  EXPECT_NEAR(SolePitchAgainst(yawed, yawed * Pitched(-0.03)), -0.03, 1e-12);
+  EXPECT_NEAR(ToePitch(yawed, yawed * Pitched(0.02)), 0.02, 1e-12);
+  EXPECT_NEAR(ToePitch(yawed, yawed * Pitched(-0.03)), -0.03, 1e-12);
   // On a slope the landing orientation is the slope's: flat on it is 0.
-  EXPECT_NEAR(SolePitchAgainst(Pitched(0.087), Pitched(0.087)), 0.0, 1e-12);
+  EXPECT_NEAR(ToePitch(Pitched(0.087), Pitched(0.087)), 0.0, 1e-12);
 }
 
 TEST(BehaviourEdgeContact, AToeFirstLandingPivotsOnTheToeEdgeWithTheSpringToFlat) {
