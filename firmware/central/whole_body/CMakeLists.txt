@@ -17,5 +17,5 @@ if(WBC_HOST_TOOLS)
     PUBLIC wbc::central_whole_body PRIVATE wbc::control_wbc_yaml wbc::control_output_yaml yaml-cpp wbc::warnings)
 endif()
 
-wbc_add_gtest(central_whole_body_test SOURCES test/whole_body_robot_controller_test.cpp
+wbc_add_gtest(central_whole_body_test SOURCES test/whole_body_robot_controller_test.cpp test/whole_body_walk_test.cpp
               LIBS wbc::central_whole_body wbc::allocation_counter)
