@@ -3,7 +3,7 @@
 # the QP's commanded contact wrenches, relative to the controller's mid-soles,
 # against the measured total CoP relative to the true mid-soles) down by
 # phase (single / double support, the first 50 ms after a heel strike, the
-# last 50 ms before one), by axis, into the force distribution between the
+# last 50 ms before one, 100 ms either side of a lift-off, the walk's start), by axis, into the force distribution between the
 # feet and each sole's own CoP, and by time lag (measured CoP shifted by
 # 0..80 ms). Host-only tool, docs/balance-walking.md ("CoP tracking").
 # usage: host_sim/cop_breakdown.py DIR   (DIR: a wbc-sim --out with log.csv
@@ -49,7 +49,15 @@ stats(ss, 'single support'); stats(ds, 'double support')
 stats([r for r in ds if after(r, 0, 0.05)], 'DS first 50 ms after HS')
 stats([r for r in ds if not after(r, 0, 0.05)], 'DS after 50 ms')
 stats([r for r in ss if r['t'] > 0 and any(-0.05 <= r['t'] - h < 0 for h in hs)], 'SS last 50 ms before HS')
-print('heel strikes', len(hs))
+# Lift-offs (double -> single support) and the walk's start: the transfers'
+# own error, the trailing sole's unloading (docs/balance-walking.md, "The
+# transfer's weight split (session 11)").
+lo = [f(C[i], 't_s') for i in range(1, n) if f(C[i], 'phase') == 2 and f(C[i - 1], 'phase') == 1]
+near = lambda r, times, a, b: any(a <= r['t'] - t < b for t in times)
+stats([r for r in ds if near(r, lo, -0.1, 0)], 'DS last 100 ms before LO')
+stats([r for r in ss if near(r, lo, 0, 0.1)], 'SS first 100 ms after LO')
+if walk: stats([r for r in walk if r['t'] - walk[0]['t'] < 0.15], 'walk start, first 150 ms')
+print('heel strikes', len(hs), 'lift-offs', len(lo))
 # force distribution vs per-foot CoP: measured total CoP = sum w_s p_s.
 # With commanded per-foot CoP (l_cop_x,.. world) and forces, decompose:
 # error = [sum w_m,s p_m,s - sum w_c,s p_c,s]; distribution part: sum (w_m - w_c) p_c ; own-CoP part: sum w_m (p_m - p_c)

@@ -14,7 +14,7 @@ target_link_libraries(wbc_control_behaviour PUBLIC wbc::eigen wbc::control_math 
 
 wbc_add_gtest(behaviour_trajectories_test SOURCES test/trajectories_test.cpp LIBS wbc::control_behaviour)
 wbc_add_gtest(behaviour_step_machine_test SOURCES test/step_machine_test.cpp test/terrain_footholds_test.cpp
-              test/partial_foothold_test.cpp test/recovery_step_test.cpp test/toe_off_test.cpp test/edge_contact_test.cpp
+              test/partial_foothold_test.cpp test/recovery_step_test.cpp test/toe_off_test.cpp test/edge_contact_test.cpp test/transfer_split_test.cpp
               LIBS wbc::control_behaviour)
 wbc_add_gtest(behaviour_stand_test SOURCES test/stand_test.cpp test/support_share_test.cpp test/measured_cop_test.cpp LIBS wbc::control_behaviour wbc::allocation_counter)
 wbc_add_gtest(behaviour_walk_lipm_test SOURCES test/walk_lipm_test.cpp

@@ -125,14 +125,18 @@ WalkingStatus WalkingController::Replan(const WalkingMeasurement& measured, int 
   // The CoP point the initial-condition shift moves: the first segment's
   // start, or with a VRP bridge the end of the bridge (the bridge itself
   // starts at the running VRP, so the commanded CoP does not jump).
-  bool bridged = replans_ > 0 && config_.replan_vrp_bridge_s > 0.0 && req.num_segments < dcm::kMaxDcmSegments;
+  bool bridged = config_.replan_vrp_bridge_s > 0.0 && req.num_segments < dcm::kMaxDcmSegments;
   if (bridged) {
     for (int i = req.num_segments; i > 0; --i) req.segments[static_cast<std::size_t>(i)] = req.segments[static_cast<std::size_t>(i - 1)];
     ++req.num_segments;
     dcm::VrpSegment& next = req.segments[1];
     const double tb = std::min(config_.replan_vrp_bridge_s, 0.5 * next.duration_s);
     Eigen::Vector3d start = next.p_WCopStart;
-    start.head<2>() = last_dcm_.p_WVrp.head<2>();  // the VRP's horizontal part is the CoP's
+    // The VRP's horizontal part is the CoP's. Before the first plan the
+    // robot stands still, its VRP under the CoM; without the bridge the
+    // first plan's initial-condition shift stepped the commanded CoP by
+    // 40-45 mm sideways in the walk's first tick.
+    start.head<2>() = replans_ == 0 ? Eigen::Vector2d(measured.p_WCom.head<2>()) : Eigen::Vector2d(last_dcm_.p_WVrp.head<2>());
     // The height goes on along the first segment's way (a share of it).
     const double z0 = req.p_WComStart.z();
     req.segments[0] = Segment(tb, start, next.p_WCopStart, z0 + (next.com_z_end_W - z0) * tb / next.duration_s);

@@ -57,7 +57,9 @@ struct WalkingConfig {
   // DCM) over this long a bridge segment, instead of jumping to it: the
   // jump was the commanded CoP's own 15-60 mm step at every heel strike
   // (docs/balance-walking.md, "CoP tracking through touchdowns (session 7)").
-  // 0: off (the plan starts at its first CoP point).
+  // The walk's first plan starts at the standing VRP, under the CoM (its
+  // jump was 40-43 mm, session 11). 0: off (the plan starts at its first
+  // CoP point).
   double replan_vrp_bridge_s = 0.0;
   double min_first_transfer_s = 1.0;     // the first double support from standing lasts at least this
   bool hold_plan_while_late = false;     // the DCM plan's clock stops while a swing is past its nominal end
@@ -100,6 +102,14 @@ struct WalkingConfig {
   // its QP contact becomes that edge, the rotation driven flat
   // (edge_contact.hpp; the whole-body pipeline applies it).
   EdgeContactConfig edge_contact{};
+  // The double support's weight split from the DCM law's CMP
+  // (transfer_split.hpp; the whole-body pipeline applies it): the weight of
+  // the pipeline's weight-distribution task meanwhile; 0: off, the QP
+  // shares the load between the soles as its regularisation likes. Off:
+  // with it and the VRP bridge THOR's lift-offs are tracked to 6.6 mm
+  // instead of 42.8, but the 1.0 s steps' DCM error grows 28.9 -> 36.9 mm
+  // (docs/balance-walking.md, "The transfer's weight split").
+  double transfer_split_weight = 0.0;
   // A recovery step at a lift-off whose stance sole cannot hold the measured
   // DCM: a shorter swing to a foothold moved with the DCM error
   // (recovery_step.hpp). On by default since session 8: walk_step_up stands

@@ -55,7 +55,16 @@ enum class TaskType : std::uint8_t {
   kRegularizeTorque,     ///< τ -> 0 (Feng III-A.4, LQP 3.1)
   kRegularizeForce,      ///< ρ -> 0 (Feng III-A.4, Hopkins (12))
   kTorqueChange,         ///< τ -> τ of the previous tick (Feng III-A.5)
+  /// Every active contact's wrench (sole frame; moments over kWrenchChangeMomentArmM)
+  /// -> its wrench of the previous tick: how fast the commanded CoP and the
+  /// force split may move, which the joint boards' force loops follow with a lag.
+  kWrenchChange,
 };
+
+/// The moment rows of kWrenchChange are divided by this arm (m), so that a
+/// CoP moving by that much under a given normal force costs as much as the
+/// force changing by itself: a sole's half-length.
+inline constexpr double kWrenchChangeMomentArmM = 0.1;
 
 /// 1.0 per joint (the per-joint task defaults). A constant, not a
 /// constructor: the config structs stay aggregates, which the configuration
@@ -74,7 +83,7 @@ struct TaskConfig {
   bool enabled = true;
   double weight = 1.0;
   /// Strict priorities: 0 is the most important level. Regularisation tasks
-  /// (kRegularize*, kTorqueChange) enter every level's cost whatever their level,
+  /// (kRegularize*, kTorqueChange, kWrenchChange) enter every level's cost whatever their level,
   /// so that each QP of the cascade is strictly convex.
   int level = 0;
   int frame = -1;       ///< frame tasks: Model::kFrame_<name>

@@ -31,7 +31,8 @@
 //         type: frame_pose | frame_position | frame_orientation | com | linear_momentum_rate |
 //               angular_momentum_rate | posture | cop | weight_distribution |
 //               contact_no_acceleration | regularize_acceleration | regularize_torque |
-//               regularize_force | torque_change
+//               regularize_force | torque_change |
+//               wrench_change
 //         weight: 1.0
 //         level: 0
 //         enabled: true

@@ -176,7 +176,7 @@ void WholeBodyController<Model, kMaxContactsT>::BuildCost(int level) {
       const bool reg = IsRegularization(t.type);
       if (level >= 0 && !reg && t.level != level) continue;
       if (merge_tau && is_tau(t.type)) continue;
-      const bool diagonal = reg || t.type == TaskType::kPosture;
+      const bool diagonal = (reg && t.type != TaskType::kWrenchChange) || t.type == TaskType::kPosture;
       if ((pass == 0) != diagonal) continue;
       const int r = TaskRowsX(i);
       if (r > 0) {

@@ -42,6 +42,9 @@ struct TaskContext {
   const model::ConfigVector<Model, double>* q = nullptr;
   const model::TangentVector<Model, double>* v = nullptr;
   const Eigen::Matrix<double, kNj, 1>* tau_previous = nullptr;
+  /// The previous tick's contact wrenches in their sole frames (zero for a
+  /// contact that was off).
+  const std::array<model::Vector6<double>, kMaxContacts>* wrench_previous = nullptr;
   std::array<bool, kMaxContacts> active{};
   std::array<int, kMaxContacts> rho_column{};  ///< first column of the contact's ρ in Z
   std::array<int, kMaxContacts> num_vars{};
@@ -240,6 +243,19 @@ int BuildTaskRows(const TaskConfig& task, const TaskReference<Model>& ref,
       }
       touches_tau = true;
       return kNj;
+    case TaskType::kWrenchChange:
+      for (int c = 0; c < kMaxContacts; ++c) {
+        const auto cu = static_cast<std::size_t>(c);
+        if (!ctx.active[cu]) continue;
+        const int n = ctx.num_vars[cu];
+        rows.block(r, 0, 6, nz).setZero();
+        rows.block(r, ctx.rho_column[cu], 6, n) = ctx.L[cu].leftCols(n);
+        b.segment(r, 6) = (*ctx.wrench_previous)[cu];
+        rows.block(r + 3, ctx.rho_column[cu], 3, n) /= kWrenchChangeMomentArmM;
+        b.segment(r + 3, 3) /= kWrenchChangeMomentArmM;
+        r += 6;
+      }
+      return r;
     case TaskType::kRegularizeForce:
       if (ctx.num_rho == 0) return 0;
       zero_rows(ctx.num_rho);
@@ -252,7 +268,7 @@ int BuildTaskRows(const TaskConfig& task, const TaskReference<Model>& ref,
 
 constexpr bool IsRegularization(TaskType t) {
   return t == TaskType::kRegularizeAcceleration || t == TaskType::kRegularizeTorque ||
-         t == TaskType::kRegularizeForce || t == TaskType::kTorqueChange;
+         t == TaskType::kRegularizeForce || t == TaskType::kTorqueChange || t == TaskType::kWrenchChange;
 }
 
 constexpr bool IsFrameTask(TaskType t) {

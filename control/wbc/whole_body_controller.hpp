@@ -471,6 +471,7 @@ class WholeBodyController {
   TangentVector qdd_work_ = TangentVector::Zero();
   Eigen::Matrix<double, kMaxRho, 1> rho_work_ = Eigen::Matrix<double, kMaxRho, 1>::Zero();
   JointVector tau_previous_ = JointVector::Zero();
+  std::array<Vector6, kMaxContacts> wrench_local_previous_{};  // kWrenchChange's targets
   JointVector last_good_tau_ = JointVector::Zero();
   std::array<Vector6, kMaxContacts> last_good_wrench_W_{}, last_good_wrench_local_{};
   std::array<Eigen::Vector2d, kMaxContacts> last_good_cop_{};

@@ -148,6 +148,7 @@ void WholeBodyController<Model, kMaxContactsT>::LayoutVariables() {
   ctx_.q = &q_;
   ctx_.v = &v_;
   ctx_.tau_previous = &tau_previous_;
+  ctx_.wrench_previous = &wrench_local_previous_;
   nx_ = Reduced() ? kNv + ctx_.num_rho : ctx_.Nz();
   // The solver's warm-start memory refers to constraint positions: a new
   // layout (contact set, formulation) starts cold.
@@ -264,6 +265,7 @@ void WholeBodyController<Model, kMaxContactsT>::Finish(bool ok) {
   last_good_tau_ = tau_work_;
   last_good_scale_ = 1.0;
   tau_previous_ = tau_work_;
+  wrench_local_previous_ = local;
 }
 
 }  // namespace wbc::whole_body

@@ -255,7 +255,7 @@ TEST(SimRun, AScenarioSetsTheTouchdownParameters) {
   EXPECT_FALSE(d.heel_strike_force_N.has_value());
   EXPECT_FALSE(d.replan_vrp_bridge_s.has_value());
   for (const char* bad : {"heel_strike_force: 0", "contact_ramp: 0", "touchdown_speed: -0.1",
-                          "replan_vrp_bridge: -0.1"}) {
+                          "replan_vrp_bridge: -0.1", "transfer_split: -1"}) {
     std::ofstream(file) << "name: touchdown_scenario\nwalk: {type: straight, steps: 2, " << bad << "}\n";
     EXPECT_THROW((void)LoadScenario(file), std::runtime_error) << bad;
   }

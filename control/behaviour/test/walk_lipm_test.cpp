@@ -43,6 +43,7 @@ struct WalkResult {
   std::uint32_t replans = 0;
   std::uint32_t recovery_steps = 0;
   double max_vrp_jump_at_step_start_m = 0.0;  // horizontal VRP reference change in a step-onset tick
+  double first_vrp_offset_m = 0.0;  // the walk's first reference VRP from the standing CoM (horizontal)
 };
 
 StanceFeet Standing(double width = 0.2) {
@@ -112,6 +113,9 @@ WalkResult Walk(const FootstepPlan& plan, const StanceFeet& start, const char* n
       ADD_FAILURE() << name << ": tick " << k << " invalid";
       break;
     }
+    // Standing still, the VRP is under the CoM: where the walk's first
+    // commanded CoP should start.
+    if (k == 0) r.first_vrp_offset_m = (ref.dcm.p_WVrp.head<2>() - m.p_WCom.head<2>()).norm();
     if ((ref.events & kStepStart) != 0u && k > 0) {
       r.max_vrp_jump_at_step_start_m = std::max(r.max_vrp_jump_at_step_start_m, (ref.dcm.p_WVrp.head<2>() - last_vrp).norm());
     }
@@ -379,6 +383,28 @@ TEST(BehaviourWalkLipm, AVrpBridgeKeepsTheReferenceVrpContinuousAtEarlyHeelStrik
   EXPECT_LT(on.dcm_error_max_m, 0.02);
   EXPECT_LT(on.final_dcm_error_m, 0.01);
   EXPECT_EQ(on.allocations, 0u);  // the bridge's extra plans allocate nothing either
+}
+
+TEST(BehaviourWalkLipm, AVrpBridgeStartsTheWalkAtTheStandingVrp) {
+  // The first plan meets the standing robot's DCM by shifting its first CoP
+  // point away from the first stance foot: without the bridge the reference
+  // VRP jumps there in the walk's first tick (the default robot's measured
+  // CoP then trailed the commanded one by 42 mm); with it the VRP starts
+  // under the CoM and reaches the shifted point over the bridge.
+  GaitTiming timing = ThorTiming();
+  timing.swing_apex_m = 0.09;
+  FootstepPlan plan;
+  ASSERT_TRUE(WalkStraight(Standing(), 4, 0.175, timing, plan));
+  Disturbance bridged;
+  bridged.vrp_bridge_s = 0.1;
+  const WalkResult off = Walk(plan, Standing(), "THOR, no VRP bridge", false);
+  const WalkResult on = Walk(plan, Standing(), "THOR, VRP bridge 0.1 s", true, 1e9, 0.0, bridged);
+  std::printf("    first reference VRP from the standing CoM: %.1f mm without the bridge, %.2f mm with it\n",
+              1e3 * off.first_vrp_offset_m, 1e3 * on.first_vrp_offset_m);
+  EXPECT_GT(off.first_vrp_offset_m, 0.02);
+  EXPECT_LT(on.first_vrp_offset_m, 1e-3);  // one tick of the bridge's own motion
+  ExpectWalked(on, 4, 0.002);
+  EXPECT_EQ(on.allocations, 0u);
 }
 
 TEST(BehaviourWalkLipm, TerrainFootholdsPutTheStepsAfterTheFirstOnTheSlab) {

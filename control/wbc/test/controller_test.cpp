@@ -217,6 +217,39 @@ TEST(wbc_controller, SingleSupportCarriesTheRobotOnOneFoot) {
   }
 }
 
+TEST(wbc_controller, WrenchChangeHoldsEachContactsWrenchNearItsLast) {
+  // A weight shift asked for in one tick: without the wrench change the
+  // split is there at once; with it the feet's wrenches move a share of the
+  // way per tick, and at rest (wrenches equal to the last) it costs nothing.
+  for (Formulation f : {Formulation::kFull, Formulation::kReduced}) {
+    std::array<double, 2> first_share{};
+    for (int with = 0; with < 2; ++with) {
+      ControllerConfig cfg = DefaultConfig(ContactModel::kSurface, f);
+      if (with == 1) cfg.tasks[static_cast<size_t>(cfg.num_tasks++)] = testing::MakeTask("dw", TaskType::kWrenchChange, 1.0);
+      auto ctrl = std::make_unique<Controller>(cfg);
+      const auto ids = testing::FindStandingTasks(*ctrl);
+      ctrl->SetTaskWeight(ids.split, 1.0);
+      const auto q = StandingQ();
+      for (int i = 0; i < 200; ++i) {
+        ctrl->SetState(q, model::TangentVector<Model, double>::Zero());
+        ctrl->SetWeightDistribution(ids.split, 0.5);
+        ASSERT_EQ(ctrl->Solve().status, SolveStatus::kOk);
+      }
+      const double settled = ctrl->outputs().wrench_local[0](2);
+      ctrl->SetState(q, model::TangentVector<Model, double>::Zero());
+      ctrl->SetWeightDistribution(ids.split, 0.9);
+      const auto& o = ctrl->Solve();
+      ASSERT_EQ(o.status, SolveStatus::kOk);
+      first_share[static_cast<size_t>(with)] = o.wrench_local[0](2) / (o.wrench_local[0](2) + o.wrench_local[1](2));
+      EXPECT_GT(o.wrench_local[0](2), settled);
+      EXPECT_LT(Verify(*ctrl, q, model::TangentVector<Model, double>::Zero()).eom_residual, 1e-8);
+    }
+    EXPECT_NEAR(first_share[0], 0.9, 1e-3);
+    EXPECT_LT(first_share[1], 0.85);  // held back by the last wrench
+    EXPECT_GT(first_share[1], 0.5);
+  }
+}
+
 TEST(wbc_controller, WeightShiftFollowsTheAskedDistribution) {
   auto ctrl = std::make_unique<Controller>(DefaultConfig(ContactModel::kPoints, Formulation::kReduced));
   const auto ids = testing::FindStandingTasks(*ctrl);

@@ -32,6 +32,7 @@
 #include "control/behaviour/footstep_plan.hpp"
 #include "control/behaviour/measured_cop.hpp"
 #include "control/behaviour/stand_behaviour.hpp"
+#include "control/behaviour/transfer_split.hpp"
 #include "control/behaviour/walking_controller.hpp"
 #include "control/estimation/floating_base_estimator.hpp"
 #include "control/output/joint_setpoints.hpp"
@@ -209,6 +210,9 @@ class WholeBodyRobotController final : public RobotController {
   /// Back to flat soles: no pivot, the partial foothold's box or the whole one.
   void EndToeOff(int foot);
   void ApplyEdgeContacts(const behaviour::WalkingReferences& r);
+  /// The weight-distribution task in the transfers, from the CMP
+  /// (transfer_split.hpp; WalkingConfig::transfer_split_weight > 0).
+  void ApplyTransferSplit(const behaviour::WalkingReferences& r);
   void RestoreFootholdCopBox(int foot);
   void Emit(std::vector<hal::JointCommand>& commands, bool safe);
 
@@ -249,6 +253,7 @@ class WholeBodyRobotController final : public RobotController {
   std::array<behaviour::ContactMode, 2> toe_mode_{behaviour::ContactMode::kFull, behaviour::ContactMode::kFull};
   std::array<Eigen::Matrix3d, 2> toe_off_R_WS_start_{Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity()};
   std::array<behaviour::SoleEdgeContact, 2> edge_contact_{};  // soles on an edge (edge_contact.hpp)
+  behaviour::TransferSplit transfer_split_{};                  // the transfers' weight split (transfer_split.hpp)
   std::array<bool, 2> edge_pivot_set_{false, false};          // ... whose contact is that edge now
   std::array<bool, 2> other_sole_narrowed_{false, false};     // ... the CoP box of the sole beside one
   int task_swing_[2] = {-1, -1};

@@ -105,7 +105,10 @@ bool WholeBodyRobotController<Model>::StartWalk(const RobotInput& input) {
     return false;
   }
   mode_ = BehaviourMode::kWalk;
-  if (task_split_ >= 0) wbc_->SetTaskEnabled(task_split_, false);  // the step plan moves the weight
+  // The step plan moves the weight (and with transfer_split_weight the
+  // transfers' split follows it: ApplyTransferSplit).
+  if (task_split_ >= 0) wbc_->SetTaskEnabled(task_split_, false);
+  transfer_split_.Reset();
   if (task_pelvis_ >= 0) wbc_->SetTaskEnabled(task_pelvis_, true);
   return true;
 }
@@ -163,6 +166,19 @@ void WholeBodyRobotController<Model>::ApplyContacts(const std::array<behaviour::
     const auto su = static_cast<std::size_t>(s);
     if (contacts[su].mode == behaviour::ContactMode::kToePivot && foot_in_contact_[1 - su]) foot_in_contact_[su] = false;
   }
+}
+
+template <class Model>
+void WholeBodyRobotController<Model>::ApplyTransferSplit(const behaviour::WalkingReferences& r) {
+  const double weight = setup_.walking.transfer_split_weight;
+  if (task_split_ < 0 || !(weight > 0.0)) return;
+  const behaviour::TransferSplitOutput split =
+      transfer_split_.Update(r.phase, r.events, r.contacts, r.momentum.p_WCmp.template head<2>(),
+                             walk_measured_.sole[0].p_W.template head<2>(), walk_measured_.sole[1].p_W.template head<2>());
+  wbc_->SetTaskEnabled(task_split_, split.enabled);
+  if (!split.enabled) return;
+  wbc_->SetTaskWeight(task_split_, weight);
+  wbc_->SetWeightDistribution(task_split_, split.share_left);
 }
 
 template <class Model>
@@ -281,6 +297,7 @@ void WholeBodyRobotController<Model>::SetWalkReferences(const RobotInput& input)
     SetSwingCompliance(s, swinging && r.swing_touching);
   }
   ApplyContacts(r.contacts);
+  ApplyTransferSplit(r);
   UpdatePartialFootholds(r.contacts);
   // The toe-off last: a sole in toe-off has the contact line and box the
   // toe-off gives it, whatever the edge contacts did to it before.
@@ -416,6 +433,7 @@ template void WholeBodyRobotController<robots::default_robot::Model>::SetSwingCo
 template void WholeBodyRobotController<robots::default_robot::Model>::ApplyToeOff(const behaviour::WalkingReferences&);
 template void WholeBodyRobotController<robots::default_robot::Model>::EndToeOff(int);
 template void WholeBodyRobotController<robots::default_robot::Model>::RestoreFootholdCopBox(int);
+template void WholeBodyRobotController<robots::default_robot::Model>::ApplyTransferSplit(const behaviour::WalkingReferences&);
 template void WholeBodyRobotController<robots::default_robot::Model>::ApplyEdgeContacts(const behaviour::WalkingReferences&);
 template void WholeBodyRobotController<robots::default_robot::Model>::UpdatePartialFootholds(
     const std::array<behaviour::FootContact, 2>&);

@@ -287,5 +287,60 @@ TEST(WholeBodyRobotController, WalkLandingOnTheToeEdgeIsALineContactForTheLandin
   EXPECT_TRUE(AllFinite(commands));
 }
 
+// WalkingConfig::transfer_split_weight (transfer_split.hpp): in the
+// transfers, once both soles' ramps are full, the weight-distribution task
+// asks for the CMP's share; the QP's commanded split follows it. Off in
+// single support and while a landing sole's ramp fills.
+TEST(WholeBodyRobotController, WalkTransferSplitFollowsTheCmpOnceBothSolesAreFull) {
+  auto run = [](double weight, double& share_error_max, int& split_ticks, int& loading_ticks_with_split) {
+    auto setup = WalkSetup();
+    setup.walking.transfer_split_weight = weight;
+    Controller controller(setup, IdentityOrder());
+    StandingInput in(setup);
+    std::vector<hal::JointCommand> commands(kNj);
+    ASSERT_NO_FATAL_FAILURE(StartTwoShortSteps(controller, in.input, commands));
+    const int split = controller.WholeBody().FindTask("split");
+    ASSERT_GE(split, 0);
+    share_error_max = 0.0;
+    split_ticks = loading_ticks_with_split = 0;
+    bool landed = false;
+    wbc::testing::AllocationCounter counter;
+    for (int i = 0; i < 1600 && controller.Mode() == BehaviourMode::kWalk; ++i) {
+      controller.Compute(in.input, commands);
+      const behaviour::WalkingReferences& r = controller.WalkRefs();
+      const bool enabled = controller.WholeBody().config().tasks[static_cast<size_t>(split)].enabled;
+      if (r.events & (behaviour::kHeelStrikeEarly | behaviour::kHeelStrikeOnTime | behaviour::kHeelStrikeLate)) landed = true;
+      const bool full = r.contacts[0].ramp >= 0.999 && r.contacts[1].ramp >= 0.999;
+      if (r.phase == behaviour::StepPhase::kSingleSupport) {
+        EXPECT_FALSE(enabled) << "tick " << i;
+      }
+      if (landed && r.phase == behaviour::StepPhase::kDoubleSupport && !full && enabled) ++loading_ticks_with_split;
+      if (landed && full) landed = false;
+      // The QP of this tick ran on the split set by the previous one: look
+      // at the commanded split only well inside the transfers.
+      if (r.phase != behaviour::StepPhase::kDoubleSupport || !full) continue;
+      const auto& o = controller.LastOutputs();
+      const double fl = o.wrench_local[0](2), fr = o.wrench_local[1](2);
+      const double asked = behaviour::LeftShareAt(r.momentum.p_WCmp.head<2>(), controller.WalkMeasured().sole[0].p_W.head<2>(),
+                                                  controller.WalkMeasured().sole[1].p_W.head<2>());
+      share_error_max = std::max(share_error_max, std::abs(fl / (fl + fr) - asked));
+      if (enabled) ++split_ticks;
+    }
+    EXPECT_EQ(counter.Count(), 0u);
+    EXPECT_TRUE(AllFinite(commands));
+  };
+  double with_error = 0.0, without_error = 0.0;
+  int with_ticks = 0, without_ticks = 0, with_loading = 0, without_loading = 0;
+  ASSERT_NO_FATAL_FAILURE(run(1.0, with_error, with_ticks, with_loading));
+  ASSERT_NO_FATAL_FAILURE(run(0.0, without_error, without_ticks, without_loading));
+  std::printf("    commanded left share against the CMP's: max error %.3f with the split, %.3f without\n", with_error,
+              without_error);
+  EXPECT_GT(with_ticks, 200);  // the first transfer (1 s, stretched from standing) and the later ones
+  EXPECT_EQ(with_loading, 0);
+  EXPECT_EQ(without_ticks, 0);  // off by default: the walk mode leaves the split task off
+  EXPECT_LT(with_error, 0.02);
+  EXPECT_GT(without_error, 0.1);
+}
+
 }  // namespace
 }  // namespace wbc::central
