@@ -20,7 +20,6 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <array>
-#include <cmath>
 
 #include "control/behaviour/step_state_machine.hpp"
 

@@ -362,6 +362,9 @@ void WholeBodyRobotController<Model>::ApplyEdgeContacts(const behaviour::Walking
   // A sole that landed on its toe or heel edge (edge_contact.hpp): until its
   // other edge is down, its contact is that edge, the rotation driven flat.
   const behaviour::EdgeContactConfig& config = setup_.walking.edge_contact;
+  // Off (the default), nothing below is ever set: no sole's orientation to
+  // build, no box to narrow, every tick.
+  if (!config.enabled) return;
   for (int s = 0; s < 2; ++s) {
     const auto su = static_cast<std::size_t>(s);
     if (contact_[s] < 0) continue;
