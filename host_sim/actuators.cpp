@@ -19,37 +19,54 @@ SeriesElasticParameters<double> PlantParameters(const ActuatorParameters& a) {
   p.spring_stiffness_Nm_per_rad = a.spring_stiffness_Nm_per_rad;
   p.spring_damping_Nms_per_rad = a.spring_damping_Nms_per_rad;
   p.motor_torque_limit_Nm = a.torque_limit_Nm;
-  p.output_locked = true;  // the joint side is ODE's
+  p.output_driven = a.joint_moves_on;  // the joint side is ODE's
+  p.output_locked = !a.joint_moves_on;
   return p;
 }
 
 }  // namespace
 
 JointActuator::JointActuator(const ActuatorParameters& parameters, double q0)
-    : p_(parameters), plant_(PlantParameters(parameters)) {
+    : p_(parameters), plant_(PlantParameters(parameters)), q_(q0) {
   SeriesElasticState<double> x;
   x.motor_angle_rad = q0;
   x.joint_angle_rad = q0;
   plant_.SetState(x);
 }
 
-void JointActuator::Step(double dt_s, double motor_torque_Nm, bool enabled, double q, double qd) {
+void JointActuator::SetJointState(double q, double qd) {
+  q_ = q;
+  qd_ = qd;
+  // Held, the plant takes the joint state at its next Step, as the model
+  // before session 12 did (its spring was read against the last step's
+  // angle until then): the figures measured on it stay reproducible.
+  if (p_.joint_moves_on) PlantToJoint();
+}
+
+void JointActuator::PlantToJoint() {
+  SeriesElasticState<double> x = plant_.State();
+  x.joint_angle_rad = q_;
+  x.joint_velocity_rad_per_s = qd_;
+  plant_.SetState(x);
+}
+
+void JointActuator::Step(double dt_s, double motor_torque_Nm, bool enabled) {
   const double limit = p_.torque_limit_Nm;
   double tau = enabled ? motor_torque_Nm : 0.0;
   tau = tau > limit ? limit : (tau < -limit ? -limit : tau);
   if (!p_.series_elastic) {
     joint_torque_Nm_ = tau;
+    if (p_.joint_moves_on) q_ += qd_ * dt_s;
     return;
   }
-  SeriesElasticState<double> x = plant_.State();
-  x.joint_angle_rad = q;
-  x.joint_velocity_rad_per_s = qd;
-  plant_.SetState(x);
-  plant_.Step(dt_s, tau, 0.0, 1);
+  if (!p_.joint_moves_on) PlantToJoint();
+  plant_.Step(dt_s, tau, 0.0, 1);  // a driven output moves q on at qd, a locked one holds it
+  q_ = plant_.State().joint_angle_rad;
   joint_torque_Nm_ = plant_.TransmittedTorqueNm();
 }
 
-hal::JointSensorSample JointActuator::Sample(double q, double qd, GaussianNoise& noise) {
+hal::JointSensorSample JointActuator::Sample(GaussianNoise& noise) {
+  const double q = q_, qd = qd_;
   hal::JointSensorSample s;
   // Noise first, then the encoder's quantisation: the noise (about one LSB
   // of the 19-bit encoder) dithers the reading, so a healthy encoder never

@@ -4,8 +4,9 @@
 //  - series-elastic joints (legs: spring_stiffness > 0 in robot.yaml): the
 //    motor and gearbox with the reflected rotor inertia J_r N^2 and the spring
 //    of the SeriesElasticPlant (host_sim/plant, the plant the joint-firmware
-//    tests use), its output locked to the joint angle ODE reports, so the plant
-//    integrates the motor side and the spring torque drives the ODE hinge;
+//    tests use), its output driven by the joint state ODE reports, so the
+//    plant integrates the motor side and the spring torque drives the ODE
+//    hinge;
 //  - rigid ("stiff") joints (arms, waist, neck): the board's motor torque at
 //    the gearbox output is the joint torque (ODE carries the reflected rotor
 //    inertia lumped into the child body, ode_world.hpp), and a joint torque
@@ -13,6 +14,14 @@
 //    kRigidSensorStiffness;
 //  - torque saturation at the actuator's limit, encoder quantisation, seeded
 //    Gaussian sensor noise, and the sensor faults a scenario injects.
+// The boards run faster than ODE (10 kHz against the default robot's 1 kHz):
+// between two physics steps the joint moves on at the velocity ODE last
+// reported (joint_moves_on), so the boards see a joint in continuous motion,
+// as a real one is. Held still instead, each spring winds up and jumps back
+// once per physics step; the force loop's derivative turns that into a motor
+// torque chattering between its +-limits on every moving leg joint, and the
+// torque delivered falls short by about half the reflected inertia times the
+// joint's acceleration (docs/simulator.md, "Joints between physics steps").
 #include <cstdint>
 
 #include "hal/joint_io.hpp"
@@ -38,6 +47,10 @@ struct ActuatorParameters {
   double position_noise_rad = 2e-5;       ///< standard deviations
   double velocity_noise_rad_per_s = 2e-3;
   double deflection_noise_rad = 2e-6;
+  /// Between two physics steps the joint moves on at its last velocity
+  /// (true), or is held where the step left it (false: the model before
+  /// session 12, on which the controller's gains were tuned; see above).
+  bool joint_moves_on = true;
   double ReflectedInertia() const { return rotor_inertia_kgm2 * gear_ratio * gear_ratio; }
 };
 
@@ -48,22 +61,30 @@ class JointActuator {
   JointActuator() = default;
   JointActuator(const ActuatorParameters& parameters, double q0);
 
+  /// The joint's state from a physics step; until the next one the joint
+  /// moves on at qd.
+  void SetJointState(double q, double qd);
   /// One board period: the motor side under the board's (saturated) torque,
-  /// the joint side held at what ODE reports.
-  void Step(double dt_s, double motor_torque_Nm, bool enabled, double q, double qd);
+  /// the joint side moving at the last physics step's velocity.
+  void Step(double dt_s, double motor_torque_Nm, bool enabled);
   /// Torque on the ODE joint now.
   double JointTorqueNm() const { return joint_torque_Nm_; }
+  /// Where the joint is now (the last physics step's angle moved on at its velocity).
+  double JointAngleRad() const { return q_; }
   /// What the board's sensors read (noise, quantisation, faults applied).
-  hal::JointSensorSample Sample(double q, double qd, GaussianNoise& noise);
+  hal::JointSensorSample Sample(GaussianNoise& noise);
   void InjectFault(SensorFault fault) { fault_ = fault; }
   SensorFault Fault() const { return fault_; }
   const ActuatorParameters& Parameters() const { return p_; }
   const SeriesElasticPlant<double>& Plant() const { return plant_; }
 
  private:
+  void PlantToJoint();
+
   ActuatorParameters p_;
   SeriesElasticPlant<double> plant_;
   double joint_torque_Nm_ = 0.0;
+  double q_ = 0.0, qd_ = 0.0;
   SensorFault fault_ = SensorFault::kNone;
   bool stuck_captured_ = false;
   hal::JointSensorSample stuck_{};

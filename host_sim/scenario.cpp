@@ -69,6 +69,14 @@ bool ParseExactSolver(const std::string& file, const YAML::Node& node) {
   return name == "exact";
 }
 
+bool ParseJointsMoveOn(const std::string& file, const YAML::Node& node) {
+  const std::string name = node.as<std::string>();
+  if (name != "move_on" && name != "hold") {
+    throw std::runtime_error(Where(file, node) + "unknown joint_motion '" + name + "' (move_on, hold)");
+  }
+  return name == "move_on";
+}
+
 }  // namespace
 
 const char* FaultTypeName(FaultType type) {
@@ -113,6 +121,7 @@ SimSettings LoadSimSettings(const std::string& path) {
       Read(sim, "quickstep_iterations", s.quickstep_iterations);
       Read(sim, "motor_friction", s.motor_friction_Nms);
       Read(sim, "spring_damping", s.spring_damping_Nms_per_rad);
+      if (sim["joint_motion"]) s.joints_move_on = ParseJointsMoveOn(path, sim["joint_motion"]);
       Read(sim, "joint_encoder_bits", s.joint_encoder_bits);
       const YAML::Node f = sim["sea_force_loop"];
       Read(f, "kp", s.sea_force_kp);
@@ -203,14 +212,21 @@ Scenario LoadScenario(const std::string& path) {
       if (t["pivot_axis"]) sc.terrain.board_pivot_about_x = t["pivot_axis"].as<std::string>() == "x";
     }
     if (const YAML::Node sim = root["sim"]) {
-      // A scenario overrides the solver only; the rest of the physics is the
-      // robot's (robot.yaml), so any other key here would be silently lost.
+      // A scenario overrides the solver and the joint motion between physics
+      // steps only; the rest of the physics is the robot's (robot.yaml), so
+      // any other key here would be silently lost.
       for (const auto& kv : sim) {
         const std::string key = kv.first.as<std::string>();
-        if (key != "solver") throw std::runtime_error(Where(path, kv.first) + "sim: unknown key '" + key + "' (solver; the rest is robot.yaml's)");
+        if (key != "solver" && key != "joint_motion") {
+          throw std::runtime_error(Where(path, kv.first) + "sim: unknown key '" + key +
+                                   "' (solver, joint_motion; the rest is robot.yaml's)");
+        }
       }
       if (const YAML::Node solver = sim["solver"]) {
         sc.solver = ParseExactSolver(path, solver) ? "exact" : "quick";
+      }
+      if (const YAML::Node motion = sim["joint_motion"]) {
+        sc.joint_motion = ParseJointsMoveOn(path, motion) ? "move_on" : "hold";
       }
     }
     if (const YAML::Node pushes = root["pushes"]) {

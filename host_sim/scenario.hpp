@@ -35,6 +35,9 @@ struct SimSettings {
   int quickstep_iterations = 40;
   double motor_friction_Nms = 2.0;
   double spring_damping_Nms_per_rad = 2.0;
+  /// sim.joint_motion: between two physics steps the joints move on at the
+  /// velocity ODE reported (move_on, true) or are held (hold; actuators.hpp).
+  bool joints_move_on = true;
   double sea_force_kp = 3.0;              ///< joint boards' SEA force loop (firmware default 3)
   double sea_force_ki = 30.0;
   double sea_force_damping_ratio = 0.8;   ///< sets the loop's kd per actuator
@@ -106,6 +109,7 @@ struct Scenario {
   /// converge on the chain world-hinge-plank-contacts-robot, and the robot's
   /// joints chatter with the error.
   std::string solver;
+  std::string joint_motion;  ///< sim.joint_motion override ("move_on" | "hold"); empty: the robot's
   std::vector<Push> pushes;
   std::vector<PostureKeyframe> keyframes;
   std::vector<FaultSpec> faults;

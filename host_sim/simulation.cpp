@@ -150,11 +150,13 @@ Simulation::Simulation(const codegen::RobotModel& model, const protocol::CanConf
     p.spring_stiffness_Nm_per_rad = a.spring_stiffness;
     p.spring_damping_Nms_per_rad = p.series_elastic ? settings.spring_damping_Nms_per_rad : 0.0;
     p.motor_friction_Nms = settings.motor_friction_Nms;
+    p.joint_moves_on = scenario.joint_motion.empty() ? settings.joints_move_on : scenario.joint_motion == "move_on";
     p.torque_limit_Nm = a.torque_limit;
     p.joint_encoder_bits = settings.joint_encoder_bits;
     p.position_noise_rad = settings.position_noise_rad;
     p.velocity_noise_rad_per_s = settings.velocity_noise_rad_per_s;
     actuators_.emplace_back(p, q0[k]);
+    actuators_.back().SetJointState(q_[static_cast<size_t>(k)], 0.0);  // where ODE put the joint
   }
 
   // Buses, boards (the real joint firmware), captures.
@@ -479,16 +481,16 @@ void Simulation::BoardsTick() {
       hal::CanFrame drop;
       while (b.node->Receive(drop)) {
       }
-      act.Step(board_period_s_, 0.0, false, q_[k], qd_[k]);
+      act.Step(board_period_s_, 0.0, false);
     } else {
       hal::CanFrame frame;
       while (b.node->Receive(frame)) b.board.OnCommandFrame(frame);
-      const hal::JointSensorSample sample = act.Sample(q_[k], qd_[k], noise_);
+      const hal::JointSensorSample sample = act.Sample(noise_);
       hal::CanFrame state;
       bool due = false;
       const hal::ActuatorCommand out = b.board.Tick(sample, state, due);
       if (due) (void)b.node->Send(state);
-      act.Step(board_period_s_, out.motor_torque_Nm, out.enabled, q_[k], qd_[k]);
+      act.Step(board_period_s_, out.motor_torque_Nm, out.enabled);
     }
     torque_sum_[k] += act.JointTorqueNm();
   }
@@ -514,6 +516,7 @@ void Simulation::PhysicsStep() {
   for (size_t k = 0; k < q_.size(); ++k) {
     q_[k] = world_->JointPosition(static_cast<int>(k));
     qd_[k] = world_->JointVelocity(static_cast<int>(k));
+    actuators_[k].SetJointState(q_[k], qd_[k]);
   }
   // IMU acceleration by differencing the IMU point's velocity over the step.
   const codegen::Frame& fi = model_.frames[static_cast<size_t>(imu_frame_)];

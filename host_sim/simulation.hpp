@@ -159,6 +159,8 @@ class Simulation {
 
   double TimeS() const { return static_cast<double>(tick_) * board_period_s_; }
   OdeWorld& World() { return *world_; }
+  /// The virtual actuator of model joint k (their parameters as the settings made them).
+  const JointActuator& Actuator(size_t k) const { return actuators_.at(k); }
   central::CentralCycle& Cycle() { return *cycle_; }
   firmware::JointBoard& JointBoardAt(size_t flat) { return boards_[flat].board; }
   size_t FlatIndex(const std::string& joint) const;

@@ -216,6 +216,17 @@ sim:
   quickstep_iterations: 20  # used only with solver: quick
   motor_friction: 2.0       # N m s/rad viscous, at the gearbox output
   spring_damping: 2.0       # N m s/rad in parallel with each series-elastic spring
+  # Between two physics steps (1 kHz) the joint boards (10 kHz) see the joints
+  # move on at the velocity ODE last reported (move_on, what a real joint
+  # does), or held where the step left them (hold). Held, every moving
+  # series-elastic joint's spring winds up and jumps back each physics step,
+  # its force loop chatters at the drive's limits, and the torque delivered
+  # falls short by about half the reflected inertia times the joint's
+  # acceleration (a swinging ankle: +0.35 N m for -0.4 asked; the swing
+  # foot lands 0.02 rad toe-down). The controller's walking gains were tuned
+  # on hold, and under move_on the walks fall: hold stays the default until
+  # they are re-tuned (docs/simulator.md, "Joints between physics steps").
+  joint_motion: hold
   # The joint boards' SEA force loop for these actuators (reflected inertia
   # 1.2 to 5.1 kg m^2, 17x the firmware default's test actuator): kp 8, kd
   # from a 0.8 damping ratio with the output held, and NO disturbance

@@ -10,10 +10,11 @@
 //
 // theta: motor angle at the gearbox output; q: joint angle; the spring
 // torque tau_s is what the joint receives (b_s, the spring's own damping, is
-// zero unless configured). The simulator (host_sim/) locks the output and
-// sets q, qdot from the rigid-body simulation before each step, so the plant
-// integrates the motor side only and TransmittedTorqueNm() drives the joint. With the output locked
-// (torque-bandwidth tests, as on a test stand) q stays where it is.
+// zero unless configured). With the output locked (torque-bandwidth tests,
+// as on a test stand) q stays where it is. The simulator (host_sim/) drives
+// the output instead: it sets q, qdot from the rigid-body simulation, and
+// between two of its steps q moves on at that qdot while the plant integrates
+// the motor side, whose TransmittedTorqueNm() drives the joint.
 // Integrated with classical RK4 on a sub-step, in the Scalar the caller picks.
 namespace wbc::sim {
 
@@ -26,6 +27,12 @@ struct SeriesElasticParameters {
   Scalar load_friction_Nms = Scalar(0.5);
   Scalar motor_torque_limit_Nm = Scalar(200.0);  ///< the drive saturates here
   bool output_locked = false;
+  /// The joint side is driven from outside (SetState): over a step q moves at
+  /// the qdot last set, which stays. A spring whose far end is held still
+  /// between the rigid-body simulation's steps would wind up by k qdot h each
+  /// step and then jump back: a sawtooth of 0.7 N m at 0.45 rad/s with 2 kHz
+  /// physics, which the joint board's force loop differentiates.
+  bool output_driven = false;
   Scalar spring_damping_Nms_per_rad = Scalar(0);  ///< b_s: damping in parallel with the spring
 };
 
@@ -79,7 +86,9 @@ class SeriesElasticPlant {
     Derivative out;
     out.d[0] = x.motor_velocity_rad_per_s;
     out.d[1] = (tau_m - p_.motor_friction_Nms * x.motor_velocity_rad_per_s - spring) / p_.motor_inertia_kgm2;
-    if (!p_.output_locked) {
+    if (p_.output_driven) {
+      out.d[2] = x.joint_velocity_rad_per_s;
+    } else if (!p_.output_locked) {
       out.d[2] = x.joint_velocity_rad_per_s;
       out.d[3] = (spring - p_.load_friction_Nms * x.joint_velocity_rad_per_s + tau_ext) / p_.load_inertia_kgm2;
     }

@@ -238,6 +238,37 @@ TEST(SimRun, AScenarioCanChooseTheSolver) {
   }
 }
 
+TEST(SimRun, AScenarioCanChooseTheJointMotionBetweenPhysicsSteps) {
+  // sim: {joint_motion: move_on | hold} overrides robot.yaml's (hold, the
+  // model the walking gains were tuned on: host_sim/actuators.hpp).
+  const Inputs& in = Shared();
+  EXPECT_FALSE(in.settings.joints_move_on);
+  const std::string file = ::testing::TempDir() + "/joint_motion_scenario.yaml";
+  std::ofstream(file) << "name: joint_motion_scenario\nsim: {joint_motion: move_on}\n";
+  EXPECT_EQ(LoadScenario(file).joint_motion, "move_on");
+  EXPECT_EQ(LoadScenario(kSource + "/host_sim/scenarios/walk.yaml").joint_motion, "");
+  for (const bool robot_moves_on : {false, true}) {
+    for (const char* motion : {"move_on", "hold", ""}) {
+      SimSettings settings = in.settings;
+      settings.joints_move_on = robot_moves_on;
+      Scenario st = Stand(0.1);
+      st.joint_motion = motion;
+      Simulation sim(in.model, in.can, settings, st, SimulationOptions{});
+      const bool expected = std::string(motion).empty() ? robot_moves_on : std::string(motion) == "move_on";
+      for (size_t k = 0; k < static_cast<size_t>(in.model.num_joints()); ++k) {
+        EXPECT_EQ(sim.Actuator(k).Parameters().joint_moves_on, expected) << motion << " joint " << k;
+      }
+    }
+  }
+  std::ofstream(file) << "name: joint_motion_scenario\nsim:\n  joint_motion: interpolate\n";
+  try {
+    (void)LoadScenario(file);
+    ADD_FAILURE() << "an unknown joint_motion was accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("joint_motion_scenario.yaml:3"), std::string::npos) << e.what();
+  }
+}
+
 TEST(SimRun, AScenarioSetsTheTouchdownParameters) {
   // walk: heel_strike_force, contact_ramp, touchdown_speed,
   // replan_vrp_bridge (docs/balance-walking.md, "CoP tracking through
