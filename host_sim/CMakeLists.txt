@@ -55,19 +55,20 @@ if(WBC_BUILD_TESTS)
     set_tests_properties(sim_cli_push_whole_body PROPERTIES LABELS "unit" TIMEOUT 300
                          PASS_REGULAR_EXPRESSION "stood: did not fall.*\n.*CoM error")
     # Push recovery in double support with the DCM balance (issue 8): the
-    # largest 0.1 s shove at the torso survived is 200.3 N since the soles'
-    # yaw-moment rows (d062765; 170.0 N before, when the survived forces were
-    # not an interval: docs/simulator.md; now 150-195 N all stand, without a
-    # failed QP tick); 180 N keeps a margin below it, with the 7 s the
-    # bisection runs (falls near the limit come 1-3 s after the shove).
+    # largest 0.1 s shove at the torso survived is 195.7 N since session 12's
+    # actuators and gains (200.3 N on the held joints, 170.0 N before the
+    # soles' yaw-moment rows: docs/balance-walking.md); 180 N keeps a margin
+    # below it, with the 7 s the bisection runs (falls near the limit come
+    # 1-3 s after the shove).
     add_test(NAME sim_cli_push_recovery_whole_body
              COMMAND wbc-sim --scenario push --push-force 180 --duration 7 --no-capture
                      --out ${CMAKE_BINARY_DIR}/sim_cli_push_recovery)
     set_tests_properties(sim_cli_push_recovery_whole_body PROPERTIES LABELS "unit" TIMEOUT 300
                          PASS_REGULAR_EXPRESSION "stood: did not fall")
     # The same shove in single support (stand_single: on the left foot from
-    # 3.7 s): the largest survived is 203.1 N (exact solver; bisection, docs/simulator.md);
-    # this keeps a margin below it.
+    # 3.7 s): the largest survived is 193.8 N since session 12 (203.1 N on the
+    # held joints; bisection, docs/balance-walking.md); this keeps a margin
+    # below it.
     add_test(NAME sim_cli_push_recovery_single_support
              COMMAND wbc-sim --scenario stand_single --push-force 170 --push-direction 1,0,0 --push-body torso
                      --push-time 4.5 --push-duration 0.1 --duration 7 --no-capture
@@ -76,7 +77,8 @@ if(WBC_BUILD_TESTS)
                          PASS_REGULAR_EXPRESSION "stood: did not fall")
     # Issue 8's pace with the default configuration: 6 x 0.3 m at 1.0 s/step
     # (walk_fast_1s, 10 s simulated); all six heel strikes, the walk finished,
-    # no fall (docs/balance-walking.md: 5 of 5 seeds).
+    # no fall (5 of 5 seeds, DCM max 19.8-20.1 mm: docs/balance-walking.md,
+    # "The corrected actuators (session 12)").
     add_test(NAME sim_cli_walk_fast_1s
              COMMAND wbc-sim --scenario walk_fast_1s --no-capture --out ${CMAKE_BINARY_DIR}/sim_cli_walk_fast_1s)
     set_tests_properties(sim_cli_walk_fast_1s PROPERTIES LABELS "unit" TIMEOUT 300
@@ -90,18 +92,19 @@ if(WBC_BUILD_TESTS)
     set_tests_properties(sim_cli_walk_push PROPERTIES LABELS "unit" TIMEOUT 300
                          PASS_REGULAR_EXPRESSION "walks_finished: 1\n(.*\n)*.*walk_heel_strikes: 4\n(.*\n)*.*walk_recovery_steps: [1-9](.*\n)*.*stood: did not fall")
     # THOR's gait with the landing soles' edge contacts (walk_edge_landing,
-    # 4 steps, 20 s simulated): the landings on the toe edge become line
+    # 4 steps, 20 s simulated, on the held joints whose soles land toe-down:
+    # the scenario says why): the landings on the toe edge become line
     # contacts and the commanded CoP is tracked within 60 mm at every tick
-    # (50.0 mm measured; the same walk without them 70.4 mm, with the default
-    # touchdown 88.6 mm: docs/balance-walking.md, "Landing on an edge").
+    # (49.6 mm measured; docs/balance-walking.md, "Landing on an edge").
     add_test(NAME sim_cli_walk_edge_landing
              COMMAND wbc-sim --scenario walk_edge_landing --no-capture --out ${CMAKE_BINARY_DIR}/sim_cli_walk_edge_landing)
     set_tests_properties(sim_cli_walk_edge_landing PROPERTIES LABELS "unit" TIMEOUT 300
                          PASS_REGULAR_EXPRESSION "walks_finished: 1\n(.*\n)*.*walk_heel_strikes: 4\n(.*\n)*.*walk_edge_pivots: [1-9](.*\n)*.*stood: did not fall(.*\n)*.*CoP tracking \\(commanded vs measured\\): max 0\\.0[0-5][0-9]* m")
     # Issue 8's 1 cm debris step, its edge under a landing sole (walk_step_up,
-    # THOR's gait, 26 s simulated): stands on 5 of 5 seeds with the recovery
-    # step (on by default since session 8), 3 of 5 without
-    # (docs/unmodelled-terrain.md, "A recovery step after a bad landing").
+    # THOR's gait, 26 s simulated). Since session 12's actuators it stands on
+    # seeds 1 and 5 of 1-5 only (the sole tips over the step's edge while the
+    # QP keeps its CoP on the lifted heel); on the held joints it stood on 5
+    # of 5 (docs/balance-walking.md, "The corrected actuators (session 12)").
     add_test(NAME sim_cli_walk_step_up
              COMMAND wbc-sim --scenario walk_step_up --no-capture --out ${CMAKE_BINARY_DIR}/sim_cli_walk_step_up)
     set_tests_properties(sim_cli_walk_step_up PROPERTIES LABELS "unit" TIMEOUT 300

@@ -49,7 +49,7 @@ struct ActuatorParameters {
   double deflection_noise_rad = 2e-6;
   /// Between two physics steps the joint moves on at its last velocity
   /// (true), or is held where the step left it (false: the model before
-  /// session 12, on which the controller's gains were tuned; see above).
+  /// session 12; see above).
   bool joint_moves_on = true;
   double ReflectedInertia() const { return rotor_inertia_kgm2 * gear_ratio * gear_ratio; }
 };

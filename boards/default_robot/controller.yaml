@@ -14,6 +14,11 @@ controller:
   relax_joint_limits: false
   joint_limit_soft_weight: 100
   safe_decay: 0.9
+  # cop_margin: the QP's CoP box 10 mm inside each sole's corners. On the
+  # edge itself a sole's own tracking error rolls it about that edge; with
+  # the joints moving on between physics steps (robot.yaml sim.joint_motion)
+  # both soles rode their edges in the final double supports and the walks
+  # fell (docs/balance-walking.md, "The corrected actuators (session 12)").
   contacts:
     - name: l_sole
       frame: l_sole            # corners: the model's contact points of l_sole (robot.yaml)
@@ -22,6 +27,7 @@ controller:
       normal_force: [0, 1500]
       ramp_time: 0.1
       hard_no_acceleration: true
+      cop_margin: 0.01
     - name: r_sole
       frame: r_sole
       model: surface
@@ -29,6 +35,7 @@ controller:
       normal_force: [0, 1500]
       ramp_time: 0.1
       hard_no_acceleration: true
+      cop_margin: 0.01
   tasks:
     - {name: com, type: com, weight: 100, kp: 50, kd: 14}
     - {name: torso, type: frame_orientation, frame: torso, weight: 10, kp: 50, kd: 14}
@@ -122,21 +129,25 @@ actuator_feedforward: {force_loop_kp: 8, series_elastic: 1.0, rigid: 1.0}
 # setpoint (alpha = 75 1/s, gamma = 0.625, no position stiffness: compliance
 # comes from the ID); the stiff upper body tracks its position references
 # (alpha = 0: pure integral of q_ddot). Limits come from the generated model.
+# The legs' damping (6 N m s/rad at hips and knees, 4 at the ankles) is twice
+# what it was until session 12: the simulator's held joints had hidden a
+# damping of their own, and without it a sole landing on the 1 cm step's edge
+# rocked the stance leg (docs/balance-walking.md, "The corrected actuators").
 joint_output:
   defaults: {mode: impedance, stiffness: 80, damping: 4, leak_rate: 0, velocity_scale: 1, safe_damping: 2}
   joints:
-    l_hip_yaw: {stiffness: 0, damping: 3, leak_rate: 75, velocity_scale: 0.625, safe_damping: 5}
-    l_hip_roll: {stiffness: 0, damping: 3, leak_rate: 75, velocity_scale: 0.625, safe_damping: 5}
-    l_hip_pitch: {stiffness: 0, damping: 3, leak_rate: 75, velocity_scale: 0.625, safe_damping: 5}
-    l_knee_pitch: {stiffness: 0, damping: 3, leak_rate: 75, velocity_scale: 0.625, safe_damping: 5}
-    l_ankle_pitch: {stiffness: 0, damping: 2, leak_rate: 75, velocity_scale: 0.625, safe_damping: 3}
-    l_ankle_roll: {stiffness: 0, damping: 2, leak_rate: 75, velocity_scale: 0.625, safe_damping: 3}
-    r_hip_yaw: {stiffness: 0, damping: 3, leak_rate: 75, velocity_scale: 0.625, safe_damping: 5}
-    r_hip_roll: {stiffness: 0, damping: 3, leak_rate: 75, velocity_scale: 0.625, safe_damping: 5}
-    r_hip_pitch: {stiffness: 0, damping: 3, leak_rate: 75, velocity_scale: 0.625, safe_damping: 5}
-    r_knee_pitch: {stiffness: 0, damping: 3, leak_rate: 75, velocity_scale: 0.625, safe_damping: 5}
-    r_ankle_pitch: {stiffness: 0, damping: 2, leak_rate: 75, velocity_scale: 0.625, safe_damping: 3}
-    r_ankle_roll: {stiffness: 0, damping: 2, leak_rate: 75, velocity_scale: 0.625, safe_damping: 3}
+    l_hip_yaw: {stiffness: 0, damping: 6, leak_rate: 75, velocity_scale: 0.625, safe_damping: 5}
+    l_hip_roll: {stiffness: 0, damping: 6, leak_rate: 75, velocity_scale: 0.625, safe_damping: 5}
+    l_hip_pitch: {stiffness: 0, damping: 6, leak_rate: 75, velocity_scale: 0.625, safe_damping: 5}
+    l_knee_pitch: {stiffness: 0, damping: 6, leak_rate: 75, velocity_scale: 0.625, safe_damping: 5}
+    l_ankle_pitch: {stiffness: 0, damping: 4, leak_rate: 75, velocity_scale: 0.625, safe_damping: 3}
+    l_ankle_roll: {stiffness: 0, damping: 4, leak_rate: 75, velocity_scale: 0.625, safe_damping: 3}
+    r_hip_yaw: {stiffness: 0, damping: 6, leak_rate: 75, velocity_scale: 0.625, safe_damping: 5}
+    r_hip_roll: {stiffness: 0, damping: 6, leak_rate: 75, velocity_scale: 0.625, safe_damping: 5}
+    r_hip_pitch: {stiffness: 0, damping: 6, leak_rate: 75, velocity_scale: 0.625, safe_damping: 5}
+    r_knee_pitch: {stiffness: 0, damping: 6, leak_rate: 75, velocity_scale: 0.625, safe_damping: 5}
+    r_ankle_pitch: {stiffness: 0, damping: 4, leak_rate: 75, velocity_scale: 0.625, safe_damping: 3}
+    r_ankle_roll: {stiffness: 0, damping: 4, leak_rate: 75, velocity_scale: 0.625, safe_damping: 3}
     waist_yaw: {stiffness: 300, damping: 10, safe_damping: 5}
     waist_pitch: {stiffness: 400, damping: 12, safe_damping: 5}
     neck_yaw: {stiffness: 10, damping: 0.5, safe_damping: 0.5}

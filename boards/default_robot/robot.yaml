@@ -223,10 +223,10 @@ sim:
   # its force loop chatters at the drive's limits, and the torque delivered
   # falls short by about half the reflected inertia times the joint's
   # acceleration (a swinging ankle: +0.35 N m for -0.4 asked; the swing
-  # foot lands 0.02 rad toe-down). The controller's walking gains were tuned
-  # on hold, and under move_on the walks fall: hold stays the default until
-  # they are re-tuned (docs/simulator.md, "Joints between physics steps").
-  joint_motion: hold
+  # foot landed 0.02 rad toe-down). hold was the model until session 12; it
+  # stays selectable to reproduce earlier figures (docs/simulator.md,
+  # "Joints between physics steps").
+  joint_motion: move_on
   # The joint boards' SEA force loop for these actuators (reflected inertia
   # 1.2 to 5.1 kg m^2, 17x the firmware default's test actuator): kp 8, kd
   # from a 0.8 damping ratio with the output held, and NO disturbance

@@ -15,3 +15,9 @@ seed: 1
 terrain: {type: flat}
 walk: {type: straight, steps: 4, step_length: 0.175, step_duration: 3.5, transfer_fraction: 0.2, apex: 0.09, start: 1.0,
        heel_strike_force: 40, late_heel_strike_force: 40, replan_vrp_bridge: 0.1, edge_contact: true}
+# The joints held between physics steps (the simulator's model before session
+# 12): its swinging soles reach the ground 0.02 rad toe-down, so every landing
+# is on the toe edge, which is what this scenario exercises. With the joints
+# moving on (robot.yaml's default) the soles land flat and the edge contacts
+# never engage (0 pivots; docs/simulator.md, "Joints between physics steps").
+sim: {joint_motion: hold}

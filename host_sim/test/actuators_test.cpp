@@ -91,8 +91,8 @@ TEST(SimActuators, AForceLoopTracksAJointThePhysicsMovesAtALowerRate) {
 }
 
 TEST(SimActuators, HeldBetweenPhysicsStepsTheForceLoopChatters) {
-  // The model the controller's walking gains were tuned on (sim.joint_motion:
-  // hold), kept selectable until they are re-tuned: its artefact, measured.
+  // The model before session 12 (sim.joint_motion: hold), kept selectable to
+  // reproduce the figures measured on it: its artefact, measured.
   const TrackingFigures f = TrackWhileTheJointSwings(-0.4, false);
   std::printf("[figure] the same with the joint held between physics steps: mean |error| %.3f N m, max |motor command| "
               "%.1f N m\n", f.mean_abs_error_Nm, f.max_abs_command_Nm);

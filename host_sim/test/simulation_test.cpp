@@ -239,10 +239,10 @@ TEST(SimRun, AScenarioCanChooseTheSolver) {
 }
 
 TEST(SimRun, AScenarioCanChooseTheJointMotionBetweenPhysicsSteps) {
-  // sim: {joint_motion: move_on | hold} overrides robot.yaml's (hold, the
-  // model the walking gains were tuned on: host_sim/actuators.hpp).
+  // sim: {joint_motion: move_on | hold} overrides robot.yaml's (move_on;
+  // hold is the model before session 12: host_sim/actuators.hpp).
   const Inputs& in = Shared();
-  EXPECT_FALSE(in.settings.joints_move_on);
+  EXPECT_TRUE(in.settings.joints_move_on);
   const std::string file = ::testing::TempDir() + "/joint_motion_scenario.yaml";
   std::ofstream(file) << "name: joint_motion_scenario\nsim: {joint_motion: move_on}\n";
   EXPECT_EQ(LoadScenario(file).joint_motion, "move_on");
