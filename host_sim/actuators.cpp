@@ -19,8 +19,8 @@ SeriesElasticParameters<double> PlantParameters(const ActuatorParameters& a) {
   p.spring_stiffness_Nm_per_rad = a.spring_stiffness_Nm_per_rad;
   p.spring_damping_Nms_per_rad = a.spring_damping_Nms_per_rad;
   p.motor_torque_limit_Nm = a.torque_limit_Nm;
-  p.output_driven = a.joint_moves_on;  // the joint side is ODE's
-  p.output_locked = !a.joint_moves_on;
+  // The joint side is ODE's.
+  p.output = a.joint_moves_on ? SeriesElasticOutput::kDriven : SeriesElasticOutput::kLocked;
   return p;
 }
 

@@ -225,9 +225,7 @@ Scenario LoadScenario(const std::string& path) {
       if (const YAML::Node solver = sim["solver"]) {
         sc.solver = ParseExactSolver(path, solver) ? "exact" : "quick";
       }
-      if (const YAML::Node motion = sim["joint_motion"]) {
-        sc.joint_motion = ParseJointsMoveOn(path, motion) ? "move_on" : "hold";
-      }
+      if (const YAML::Node motion = sim["joint_motion"]) sc.joints_move_on = ParseJointsMoveOn(path, motion);
     }
     if (const YAML::Node pushes = root["pushes"]) {
       for (const auto& p : pushes) {

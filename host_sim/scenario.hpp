@@ -109,7 +109,7 @@ struct Scenario {
   /// converge on the chain world-hinge-plank-contacts-robot, and the robot's
   /// joints chatter with the error.
   std::string solver;
-  std::string joint_motion;  ///< sim.joint_motion override ("move_on" | "hold"); empty: the robot's
+  std::optional<bool> joints_move_on;  ///< sim.joint_motion override (move_on: true, hold: false); unset: the robot's
   std::vector<Push> pushes;
   std::vector<PostureKeyframe> keyframes;
   std::vector<FaultSpec> faults;

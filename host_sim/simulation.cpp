@@ -150,7 +150,7 @@ Simulation::Simulation(const codegen::RobotModel& model, const protocol::CanConf
     p.spring_stiffness_Nm_per_rad = a.spring_stiffness;
     p.spring_damping_Nms_per_rad = p.series_elastic ? settings.spring_damping_Nms_per_rad : 0.0;
     p.motor_friction_Nms = settings.motor_friction_Nms;
-    p.joint_moves_on = scenario.joint_motion.empty() ? settings.joints_move_on : scenario.joint_motion == "move_on";
+    p.joint_moves_on = scenario.joints_move_on.value_or(settings.joints_move_on);
     p.torque_limit_Nm = a.torque_limit;
     p.joint_encoder_bits = settings.joint_encoder_bits;
     p.position_noise_rad = settings.position_noise_rad;

@@ -18,6 +18,18 @@
 // Integrated with classical RK4 on a sub-step, in the Scalar the caller picks.
 namespace wbc::sim {
 
+/// What the joint side does over a step.
+enum class SeriesElasticOutput {
+  kFree,    ///< the load inertia, integrated with the motor
+  kLocked,  ///< q stays where it is (a test stand)
+  /// Driven from outside (SetState): q moves at the qdot last set, which
+  /// stays. A spring whose far end is held still between the rigid-body
+  /// simulation's steps would wind up by k qdot h each step and then jump
+  /// back: a sawtooth of 0.7 N m at 0.45 rad/s with 2 kHz physics, which the
+  /// joint board's force loop differentiates.
+  kDriven,
+};
+
 template <typename Scalar>
 struct SeriesElasticParameters {
   Scalar motor_inertia_kgm2 = Scalar(0.3);       ///< rotor inertia x gear ratio^2
@@ -26,13 +38,7 @@ struct SeriesElasticParameters {
   Scalar load_inertia_kgm2 = Scalar(1.0);
   Scalar load_friction_Nms = Scalar(0.5);
   Scalar motor_torque_limit_Nm = Scalar(200.0);  ///< the drive saturates here
-  bool output_locked = false;
-  /// The joint side is driven from outside (SetState): over a step q moves at
-  /// the qdot last set, which stays. A spring whose far end is held still
-  /// between the rigid-body simulation's steps would wind up by k qdot h each
-  /// step and then jump back: a sawtooth of 0.7 N m at 0.45 rad/s with 2 kHz
-  /// physics, which the joint board's force loop differentiates.
-  bool output_driven = false;
+  SeriesElasticOutput output = SeriesElasticOutput::kFree;
   Scalar spring_damping_Nms_per_rad = Scalar(0);  ///< b_s: damping in parallel with the spring
 };
 
@@ -86,9 +92,9 @@ class SeriesElasticPlant {
     Derivative out;
     out.d[0] = x.motor_velocity_rad_per_s;
     out.d[1] = (tau_m - p_.motor_friction_Nms * x.motor_velocity_rad_per_s - spring) / p_.motor_inertia_kgm2;
-    if (p_.output_driven) {
+    if (p_.output == SeriesElasticOutput::kDriven) {
       out.d[2] = x.joint_velocity_rad_per_s;
-    } else if (!p_.output_locked) {
+    } else if (p_.output == SeriesElasticOutput::kFree) {
       out.d[2] = x.joint_velocity_rad_per_s;
       out.d[3] = (spring - p_.load_friction_Nms * x.joint_velocity_rad_per_s + tau_ext) / p_.load_inertia_kgm2;
     }

@@ -245,18 +245,20 @@ TEST(SimRun, AScenarioCanChooseTheJointMotionBetweenPhysicsSteps) {
   EXPECT_TRUE(in.settings.joints_move_on);
   const std::string file = ::testing::TempDir() + "/joint_motion_scenario.yaml";
   std::ofstream(file) << "name: joint_motion_scenario\nsim: {joint_motion: move_on}\n";
-  EXPECT_EQ(LoadScenario(file).joint_motion, "move_on");
-  EXPECT_EQ(LoadScenario(kSource + "/host_sim/scenarios/walk.yaml").joint_motion, "");
+  EXPECT_EQ(LoadScenario(file).joints_move_on, std::optional<bool>(true));
+  EXPECT_EQ(LoadScenario(kSource + "/host_sim/scenarios/walk.yaml").joints_move_on, std::nullopt);
+  EXPECT_EQ(LoadScenario(kSource + "/host_sim/scenarios/walk_edge_landing.yaml").joints_move_on,
+            std::optional<bool>(false));
   for (const bool robot_moves_on : {false, true}) {
-    for (const char* motion : {"move_on", "hold", ""}) {
+    for (const std::optional<bool> motion : {std::optional<bool>(true), std::optional<bool>(false), std::optional<bool>()}) {
       SimSettings settings = in.settings;
       settings.joints_move_on = robot_moves_on;
       Scenario st = Stand(0.1);
-      st.joint_motion = motion;
+      st.joints_move_on = motion;
       Simulation sim(in.model, in.can, settings, st, SimulationOptions{});
-      const bool expected = std::string(motion).empty() ? robot_moves_on : std::string(motion) == "move_on";
+      const bool expected = motion.value_or(robot_moves_on);
       for (size_t k = 0; k < static_cast<size_t>(in.model.num_joints()); ++k) {
-        EXPECT_EQ(sim.Actuator(k).Parameters().joint_moves_on, expected) << motion << " joint " << k;
+        EXPECT_EQ(sim.Actuator(k).Parameters().joint_moves_on, expected) << motion.has_value() << " joint " << k;
       }
     }
   }

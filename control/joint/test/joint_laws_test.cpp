@@ -44,7 +44,7 @@ TEST(DisturbanceObserver, RecoversConstantInputDisturbance) {
   // On the nominal locked plant, a constant torque d added to the command is
   // estimated as d once the filters settle (Q has unit DC gain).
   sim::SeriesElasticParameters<double> p;
-  p.output_locked = true;
+  p.output = sim::SeriesElasticOutput::kLocked;
   sim::SeriesElasticPlant<double> plant(p);
   SpringForceDisturbanceObserver<double> dob;
   ASSERT_TRUE(dob.Configure({p.motor_inertia_kgm2, p.motor_friction_Nms, p.spring_stiffness_Nm_per_rad}, 300.0, 0.7,
@@ -62,7 +62,7 @@ TEST(SeaForceController, DisturbanceObserverCancelsFrictionBias) {
   // motor; with the observer the steady torque error vanishes without relying
   // on the integrator (ki = 0).
   sim::SeriesElasticParameters<double> p;
-  p.output_locked = true;
+  p.output = sim::SeriesElasticOutput::kLocked;
   sim::SeriesElasticPlant<double> plant(p);
   SeaForceController<double> with_dob, without_dob;
   SeaForceGains<double> gains{0.5, 0.0, 0.0, 2000.0, 50.0, 200.0, 300.0, 0.7};

@@ -45,7 +45,7 @@ JointBoardConfig Config() {
 
 sim::SeriesElasticParameters<double> LockedPlant() {
   sim::SeriesElasticParameters<double> p;
-  p.output_locked = true;
+  p.output = sim::SeriesElasticOutput::kLocked;
   // The real actuator differs from the firmware's nominal model (0.3, 2, 3000):
   // the observer and feedback have to cover the difference.
   p.motor_inertia_kgm2 = 0.33;

@@ -11,7 +11,7 @@ namespace {
 
 TEST(SeriesElasticPlant, LockedOutputSettlesToTorqueOverStiffness) {
   SeriesElasticParameters<double> p;
-  p.output_locked = true;
+  p.output = SeriesElasticOutput::kLocked;
   SeriesElasticPlant<double> plant(p);
   for (int i = 0; i < 10000; ++i) plant.Step(1e-3, 30.0, 0.0);  // 10 s: 33 decay times 2J/b
   EXPECT_NEAR(plant.SpringDeflectionRad(), 30.0 / p.spring_stiffness_Nm_per_rad, 1e-7);
@@ -21,7 +21,7 @@ TEST(SeriesElasticPlant, LockedOutputSettlesToTorqueOverStiffness) {
 TEST(SeriesElasticPlant, LockedNaturalFrequency) {
   // Undamped: theta(t) = theta0 cos(sqrt(k/J) t); a quarter period brings it to zero.
   SeriesElasticParameters<double> p;
-  p.output_locked = true;
+  p.output = SeriesElasticOutput::kLocked;
   p.motor_friction_Nms = 0.0;
   SeriesElasticPlant<double> plant(p);
   SeriesElasticState<double> x;
@@ -48,7 +48,7 @@ TEST(SeriesElasticPlant, SpringDampingIsTransmittedAndDampsTheLockedMode) {
   // b_s in parallel with the spring: the joint receives k d + b_s d', and the
   // locked-output mode decays at (b_m + b_s) / 2J instead of b_m / 2J.
   SeriesElasticParameters<double> p;
-  p.output_locked = true;
+  p.output = SeriesElasticOutput::kLocked;
   p.motor_friction_Nms = 0.0;
   SeriesElasticParameters<double> damped = p;
   damped.spring_damping_Nms_per_rad = 20.0;
