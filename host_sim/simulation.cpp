@@ -310,7 +310,7 @@ Simulation::Simulation(const codegen::RobotModel& model, const protocol::CanConf
                  "t_s,com_x,com_y,com_z,cop_x,cop_y,dcm_x,dcm_y,base_z,base_roll,base_pitch,l_fz,r_fz,l_foot_x,l_foot_y,"
                  "r_foot_x,r_foot_y,l_knee_q,l_knee_tau,r_knee_q,r_knee_tau,l_ankle_pitch_tau,states_rejected,"
                  "l_cop_x,l_cop_y,r_cop_x,r_cop_y,l_contacts,r_contacts,l_sole_roll,r_sole_roll,l_ankle_roll_q,l_ankle_roll_tau,"
-                 "r_ankle_roll_q,r_ankle_roll_tau,board_angle,board_rate,board_roll,board_pitch,board_wx,l_sole_pitch,r_sole_pitch,l_hip_pitch_tau,l_hip_pitch_tau_des,l_knee_tau_des,l_ankle_pitch_tau_des,l_ankle_pitch_q\n");
+                 "r_ankle_roll_q,r_ankle_roll_tau,board_angle,board_rate,board_roll,board_pitch,board_wx,l_sole_pitch,r_sole_pitch,l_hip_pitch_tau,l_hip_pitch_tau_des,l_knee_tau_des,l_ankle_pitch_tau_des,l_ankle_pitch_q,l_foot_yaw,r_foot_yaw\n");
   }
   summary_.scenario = scenario.name;
   summary_.placeholder = scenario.placeholder;

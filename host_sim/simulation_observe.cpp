@@ -167,9 +167,9 @@ void Simulation::Observe() {
                  actuators_[rr].JointTorqueNm(), board_angle, board_rate, std::atan2(R_Wb(2, 1), R_Wb(2, 2)),
                  -std::asin(std::clamp(R_Wb(2, 0), -1.0, 1.0)), w_Wb.x(), sole_pitch[0], sole_pitch[1]);
     const auto lh = static_cast<size_t>(joint("l_hip_pitch"));
-    std::fprintf(csv_, ",%.3f,%.3f,%.3f,%.3f,%.6f\n", actuators_[lh].JointTorqueNm(),
+    std::fprintf(csv_, ",%.3f,%.3f,%.3f,%.3f,%.6f,%.6f,%.6f\n", actuators_[lh].JointTorqueNm(),
                  boards_[FlatIndex("l_hip_pitch")].board.DesiredTorqueNm(), boards_[FlatIndex("l_knee_pitch")].board.DesiredTorqueNm(),
-                 boards_[FlatIndex("l_ankle_pitch")].board.DesiredTorqueNm(), q_[la]);
+                 boards_[FlatIndex("l_ankle_pitch")].board.DesiredTorqueNm(), q_[la], yaw_feet[0], yaw_feet[1]);
   }
 }
 

@@ -169,7 +169,13 @@ void UseWholeBodyController(SimulationOptions& options, const std::string& contr
       const char* side = s == 0 ? "l" : "r";
       const auto su = static_cast<std::size_t>(s);
       out.push_back({std::string(side) + "_ramp", o.ramp[su]});
+      // The QP's contact wrench (world axes, at the sole): its normal
+      // force, and the horizontal forces and yaw moment a sole on an edge
+      // or a single corner cannot hold (slip, spin: session 13).
       out.push_back({std::string(side) + "_fz_cmd", o.wrench_W[su](2)});
+      out.push_back({std::string(side) + "_fx_cmd", o.wrench_W[su](0)});
+      out.push_back({std::string(side) + "_fy_cmd", o.wrench_W[su](1)});
+      out.push_back({std::string(side) + "_mz_cmd", o.wrench_W[su](5)});
       out.push_back({std::string(side) + "_machine_ramp", w.contacts[su].ramp});
       out.push_back({std::string(side) + "_cop_x", o.cop[su].x()});
       out.push_back({std::string(side) + "_cop_y", o.cop[su].y()});
@@ -299,6 +305,7 @@ void UseWholeBodyController(SimulationOptions& options, const std::string& contr
       out.push_back({"walk_heel_strikes", static_cast<double>(s.walk_heel_strikes)});
       out.push_back({"walk_touchdowns_missed", static_cast<double>(s.walk_touchdowns_missed)});
       out.push_back({"walk_cop_boxes_shrunk", static_cast<double>(s.walk_cop_boxes_shrunk)});
+      out.push_back({"walk_foothold_pivots", static_cast<double>(s.walk_foothold_pivots)});
       out.push_back({"walk_toe_offs", static_cast<double>(s.walk_toe_offs)});
       out.push_back({"walk_toe_pivots", static_cast<double>(s.walk_toe_pivots)});
       out.push_back({"walk_edge_pivots", static_cast<double>(s.walk_edge_pivots)});

@@ -34,6 +34,13 @@ inline std::array<bool, 2> LoadedContacts(const std::array<bool, 2>& in_contact,
   return loaded[0] || loaded[1] ? loaded : in_contact;
 }
 
+/// A measured CoP (sole frame) at least edge_margin_m inside the sole's
+/// rectangle; a non-finite one is not.
+inline bool CopInsideSole(const Eigen::Vector2d& c, const CopBox& b, double edge_margin_m) {
+  return c.allFinite() && c.x() >= b.x_min + edge_margin_m && c.x() <= b.x_max - edge_margin_m &&
+         c.y() >= b.y_min + edge_margin_m && c.y() <= b.y_max - edge_margin_m;
+}
+
 /// The same rule, and a loaded sole must also stand on its area: its
 /// measured CoP (sole F/T, sole frame) at least edge_margin_m inside its
 /// sole rectangle. A sole whose CoP sits on an edge rotates about that edge
@@ -51,11 +58,7 @@ inline std::array<bool, 2> LoadedContacts(const std::array<bool, 2>& in_contact,
   if (!(std::isfinite(edge_margin_m) && edge_margin_m > 0.0)) return loaded;
   std::array<bool, 2> standing{};
   for (std::size_t i = 0; i < 2; ++i) {
-    const Eigen::Vector2d& c = cop_measured_S[i];
-    const CopBox& b = sole_S[i];
-    const bool inside = c.allFinite() && c.x() >= b.x_min + edge_margin_m && c.x() <= b.x_max - edge_margin_m &&
-                        c.y() >= b.y_min + edge_margin_m && c.y() <= b.y_max - edge_margin_m;
-    standing[i] = loaded[i] && inside;
+    standing[i] = loaded[i] && CopInsideSole(cop_measured_S[i], sole_S[i], edge_margin_m);
   }
   return standing[0] || standing[1] ? standing : loaded;
 }

@@ -22,6 +22,21 @@
 // the toe (on the step), and the rule cut the toe, the supported side
 // (docs/unmodelled-terrain.md, "The edge at 0.35 m and the 1.5 cm step").
 //
+// The pivot rule (UpdatePivot) sees that rocking directly. A loaded sole
+// that turns about one of its horizontal axes, faster than
+// pivot_rate_rad_per_s and the same way for pivot_time_s, turns about an
+// edge of the ground under it; all its load then passes through that edge,
+// so the measured CoP is on it. A sole landed across a 1 cm step's edge
+// rests on its heel and the edge: whenever the DCM plan's CoP moved past
+// the edge it tipped onto the box, then back when the CoP came back, at
+// 5-10 Hz, until the DCM left the sole (session 13). The box is cut at that
+// line, keeping the side with the sole's centre (the larger one: it holds
+// the ankle, and there the sole rests tilted but still), edge_margin_m
+// inside. A pivot near the sole's own edges (pivot_inset_m) is the sole
+// landing on its heel or rolling onto its toe, not a foothold's edge. The
+// rocking sole was seen loaded on both sides of the line, so this cut
+// ignores the CoPs seen; it keeps min_box_m.
+//
 // Plain data and arithmetic: no heap, bounded loops.
 #include <Eigen/Core>
 #include <algorithm>
@@ -38,6 +53,9 @@ struct PartialFootholdConfig {
   double pin_time_s = 0.1;       // ... for this long: that side is not supported
   double edge_margin_m = 0.01;   // the new edge this far inside the measured CoP
   double min_box_m = 0.04;       // the box keeps at least this length and width
+  double pivot_rate_rad_per_s = 0.8;  // a loaded sole turning faster than this (0: no pivot rule) ...
+  double pivot_time_s = 0.02;         // ... the same way for this long turns about an edge under it
+  double pivot_inset_m = 0.03;        // a line this close to the box's own edge is the sole's edge
 };
 
 /// A CoP box in the sole frame (x forward, y left), metres.
@@ -54,6 +72,7 @@ class PartialFoothold {
     // Nothing measured yet: an empty extent (min > max).
     seen_ = CopBox{full.x_max, full.x_min, full.y_max, full.y_min};
     pinned_s_.fill(0.0);
+    turning_s_.fill(0.0);
     shrunk_ = false;
   }
 
@@ -89,6 +108,43 @@ class PartialFoothold {
     return changed;
   }
 
+  /// The pivot rule, one tick. w_S: the sole's angular velocity in its own
+  /// frame (rad/s; its x and y rows are used); cop_measured_S and fz_N as
+  /// for Update. Returns true when the box changed.
+  bool UpdatePivot(const Eigen::Vector3d& w_S, const Eigen::Vector2d& cop_measured_S, double fz_N, double dt_s,
+                   const PartialFootholdConfig& config) {
+    const bool usable = config.enabled && config.pivot_rate_rad_per_s > 0.0 && w_S.allFinite() &&
+                        cop_measured_S.allFinite() && std::isfinite(fz_N) && fz_N >= config.min_force_N &&
+                        std::isfinite(dt_s) && dt_s > 0.0;
+    if (!usable) {
+      turning_s_.fill(0.0);
+      return false;
+    }
+    bool changed = false;
+    // Axis 0: turning about the sole's y axis, a line across x; axis 1: about x, a line across y.
+    for (std::size_t axis = 0; axis < 2; ++axis) {
+      const double rate = axis == 0 ? w_S.y() : w_S.x();
+      const double sign = rate > 0.0 ? 1.0 : -1.0;
+      const bool turning = std::abs(rate) > config.pivot_rate_rad_per_s;
+      turning_s_[axis] = turning && (turning_s_[axis] == 0.0 || sign == turning_sign_[axis]) ? turning_s_[axis] + dt_s
+                         : turning ? dt_s
+                                   : 0.0;
+      turning_sign_[axis] = sign;
+      if (turning_s_[axis] < config.pivot_time_s) continue;
+      turning_s_[axis] = 0.0;
+      const double line = cop_measured_S(static_cast<Eigen::Index>(axis));
+      const double lo = axis == 0 ? full_.x_min : full_.y_min;
+      const double hi = axis == 0 ? full_.x_max : full_.y_max;
+      if (line - lo < config.pivot_inset_m || hi - line < config.pivot_inset_m) continue;
+      // Keep the side with the sole's centre.
+      const bool cut_upper = line > 0.5 * (lo + hi);
+      const std::size_t side = 2 * axis + (cut_upper ? 1 : 0);
+      const double edge = cut_upper ? line - config.edge_margin_m : line + config.edge_margin_m;
+      changed = MoveEdge(side, edge, config.edge_margin_m, config.min_box_m, /*keep_seen=*/false) || changed;
+    }
+    return changed;
+  }
+
   const CopBox& Box() const { return box_; }
   bool Shrunk() const { return shrunk_; }
   /// The extent of the CoPs measured on the loaded sole since Reset (empty: min > max).
@@ -96,16 +152,17 @@ class PartialFoothold {
 
  private:
   // Moves one edge inwards to `edge` (never outwards, never past the whole
-  // sole, never more than margin_m inside a CoP measured in this stance,
-  // keeping min_box_m between opposite edges).
-  bool MoveEdge(std::size_t side, double edge, double margin_m, double min_box_m) {
+  // sole, keeping min_box_m between opposite edges and, with keep_seen,
+  // never more than margin_m inside a CoP measured in this stance).
+  bool MoveEdge(std::size_t side, double edge, double margin_m, double min_box_m, bool keep_seen = true) {
     double* e = side == 0 ? &box_.x_min : side == 1 ? &box_.x_max : side == 2 ? &box_.y_min : &box_.y_max;
+    constexpr double kFar = 1e9;
     double target = edge;
     switch (side) {
-      case 0: target = std::min({std::max(target, full_.x_min), seen_.x_min + margin_m, box_.x_max - min_box_m}); break;
-      case 1: target = std::max({std::min(target, full_.x_max), seen_.x_max - margin_m, box_.x_min + min_box_m}); break;
-      case 2: target = std::min({std::max(target, full_.y_min), seen_.y_min + margin_m, box_.y_max - min_box_m}); break;
-      default: target = std::max({std::min(target, full_.y_max), seen_.y_max - margin_m, box_.y_min + min_box_m}); break;
+      case 0: target = std::min({std::max(target, full_.x_min), keep_seen ? seen_.x_min + margin_m : kFar, box_.x_max - min_box_m}); break;
+      case 1: target = std::max({std::min(target, full_.x_max), keep_seen ? seen_.x_max - margin_m : -kFar, box_.x_min + min_box_m}); break;
+      case 2: target = std::min({std::max(target, full_.y_min), keep_seen ? seen_.y_min + margin_m : kFar, box_.y_max - min_box_m}); break;
+      default: target = std::max({std::min(target, full_.y_max), keep_seen ? seen_.y_max - margin_m : -kFar, box_.y_min + min_box_m}); break;
     }
     const bool inwards = side % 2 == 0 ? target > *e : target < *e;
     if (!inwards) return false;
@@ -116,6 +173,8 @@ class PartialFoothold {
 
   CopBox full_{}, box_{}, seen_{};
   std::array<double, 4> pinned_s_{};
+  std::array<double, 2> turning_s_{};     // how long each axis has turned the same way
+  std::array<double, 2> turning_sign_{};
   bool shrunk_ = false;
 };
 

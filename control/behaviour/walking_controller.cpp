@@ -224,7 +224,20 @@ void WalkingController::AdaptFootholds(const WalkingMeasurement& measured, int s
   // the plane the footholds ahead are put on. (At the heel strike itself a
   // sole is often still on its heel or toe edge: its tilt is no ground.)
   const FootstepPlan& plan = machine_.Plan();
-  const SolePose& landed = measured.sole[static_cast<std::size_t>(Index(Other(plan[step].swing_foot)))];
+  const std::size_t stance = static_cast<std::size_t>(Index(Other(plan[step].swing_foot)));
+  SolePose landed = measured.sole[stance];
+  // A stance sole on an edge (across a step's edge, rolled onto its side)
+  // is tilted by the edge, not by the ground: a foot landed across a 1 cm
+  // step, rolled 0.19 rad, sent the next foothold 0.19 rad into roll, and
+  // that foot landed on its side (session 13). The ground is then the level
+  // through the point the sole rests on (its measured CoP).
+  if (!measured.sole_on_ground[stance]) {
+    const Eigen::Vector2d& cop_S = measured.sole_cop_S[stance];
+    if (!cop_S.allFinite() || !landed.q_W.coeffs().allFinite() || landed.q_W.norm() < 1e-6) return;
+    landed.q_W.normalize();
+    landed.p_W += landed.q_W * Eigen::Vector3d(cop_S.x(), cop_S.y(), 0.0);
+    landed.q_W = Eigen::Quaterniond(Eigen::AngleAxisd(Yaw(landed.q_W), Eigen::Vector3d::UnitZ()));
+  }
   GroundPlane ground;
   if (!GroundUnderSole(landed, config_.terrain, ground)) return;
   for (int j = step; j < plan.num_steps; ++j) {

@@ -133,6 +133,12 @@ struct WalkingMeasurement {
   std::array<double, 2> knee_pitch_rad{};
   std::array<double, 2> ankle_pitch_rad{};
   std::array<double, 2> toe_pitch_rad{};
+  // The sole rests on its area (loaded, its measured CoP inside it, no edge
+  // of the ground under it seen): its pose is an estimate of the ground
+  // there (terrain footholds). A sole on an edge is tilted by the edge, and
+  // only the point it rests on, its measured CoP, is on the ground.
+  std::array<bool, 2> sole_on_ground = {true, true};
+  std::array<Eigen::Vector2d, 2> sole_cop_S = {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};  // sole frame
 };
 
 struct WalkingReferences {

@@ -131,6 +131,84 @@ TEST(BehaviourPartialFoothold, AFollowedCommandAnUnloadedSoleOrBadInputLeaveTheB
   EXPECT_EQ(pf.Box().x_min, kSole.x_min);
 }
 
+// Runs n ticks of the pivot rule at one angular velocity (sole frame) and
+// measured CoP; returns whether the box changed.
+bool RunPivot(PartialFoothold& pf, const Eigen::Vector3d& w_S, const Eigen::Vector2d& meas, double fz, int n,
+              const PartialFootholdConfig& config = {}) {
+  bool changed = false;
+  for (int i = 0; i < n; ++i) changed = pf.UpdatePivot(w_S, meas, fz, kDt, config) || changed;
+  return changed;
+}
+
+TEST(BehaviourPartialFoothold, ASoleTurningAboutAStepEdgeUnderItIsCutThere) {
+  // Session 13's failure: a sole landed across a 1 cm step's edge, 16 mm
+  // ahead of its centre, on its heel and that edge. Tipping onto the box
+  // (heel up: +y rotation) all its load passes the edge, so the F/T CoP
+  // sits on it. The box keeps the heel side (with the ankle), edge_margin_m
+  // behind the edge, though the toe side was loaded before (the rocking).
+  PartialFoothold pf;
+  pf.Reset(kSole);
+  const PartialFootholdConfig config;
+  RunTicks(pf, {0.09, 0.0}, {0.10, 0.0}, 500.0, 5, config);  // flat on the box for a while
+  ASSERT_GT(pf.Seen().x_max, 0.09);
+  const int ticks = static_cast<int>(std::ceil(config.pivot_time_s / kDt));
+  const Eigen::Vector3d w_S(0.0, 1.2, 0.0);
+  EXPECT_FALSE(RunPivot(pf, w_S, {0.016, -0.01}, 600.0, ticks - 1, config));
+  EXPECT_TRUE(RunPivot(pf, w_S, {0.016, -0.01}, 600.0, 2, config));
+  EXPECT_NEAR(pf.Box().x_max, 0.016 - config.edge_margin_m, 1e-12);
+  EXPECT_EQ(pf.Box().x_min, kSole.x_min);
+  EXPECT_EQ(pf.Box().y_min, kSole.y_min);
+  EXPECT_EQ(pf.Box().y_max, kSole.y_max);
+  // Turning back (heel down) about the same line cuts nothing more.
+  EXPECT_FALSE(RunPivot(pf, -w_S, {0.016, -0.01}, 600.0, 3 * ticks, config));
+  EXPECT_NEAR(pf.Box().x_max, 0.016 - config.edge_margin_m, 1e-12);
+
+  // A line behind the centre (the heel over a drop) keeps the toe side; a
+  // roll about a line across y cuts y the same way.
+  pf.Reset(kSole);
+  EXPECT_TRUE(RunPivot(pf, {0.0, -1.0, 0.0}, {-0.05, 0.0}, 600.0, ticks + 1, config));
+  EXPECT_NEAR(pf.Box().x_min, -0.05 + config.edge_margin_m, 1e-12);
+  EXPECT_EQ(pf.Box().x_max, kSole.x_max);
+  EXPECT_TRUE(RunPivot(pf, {1.0, 0.0, 0.0}, {0.0, 0.02}, 600.0, ticks + 1, config));
+  EXPECT_NEAR(pf.Box().y_max, 0.02 - config.edge_margin_m, 1e-12);
+  EXPECT_EQ(pf.Box().y_min, kSole.y_min);
+}
+
+TEST(BehaviourPartialFoothold, TurningAboutTheSolesOwnEdgeOrBrieflyOrUnloadedCutsNothing) {
+  const PartialFootholdConfig config;
+  const int ticks = static_cast<int>(std::ceil(config.pivot_time_s / kDt));
+  PartialFoothold pf;
+  pf.Reset(kSole);
+  // A heel landing rolling flat: the line is the heel edge itself.
+  EXPECT_FALSE(RunPivot(pf, {0.0, 1.5, 0.0}, {kSole.x_min + 0.01, 0.0}, 600.0, 5 * ticks, config));
+  // A toe roll at the toe edge.
+  EXPECT_FALSE(RunPivot(pf, {0.0, -1.5, 0.0}, {kSole.x_max - 0.02, 0.0}, 600.0, 5 * ticks, config));
+  // Slower than the rate, or too light a sole, or bad numbers.
+  EXPECT_FALSE(RunPivot(pf, {0.0, 0.5 * config.pivot_rate_rad_per_s, 0.0}, {0.02, 0.0}, 600.0, 5 * ticks, config));
+  EXPECT_FALSE(RunPivot(pf, {0.0, 1.5, 0.0}, {0.02, 0.0}, 0.5 * config.min_force_N, 5 * ticks, config));
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(RunPivot(pf, {0.0, nan, 0.0}, {0.02, 0.0}, 600.0, 5 * ticks, config));
+  EXPECT_FALSE(RunPivot(pf, {0.0, 1.5, 0.0}, {nan, 0.0}, 600.0, 5 * ticks, config));
+  // A vibration: the rate flips sign every tick, never turning one way for pivot_time_s.
+  for (int i = 0; i < 10 * ticks; ++i) {
+    EXPECT_FALSE(pf.UpdatePivot({0.0, i % 2 == 0 ? 1.5 : -1.5, 0.0}, {0.02, 0.0}, 600.0, kDt, config));
+  }
+  // A pause restarts the timer.
+  EXPECT_FALSE(RunPivot(pf, {0.0, 1.5, 0.0}, {0.02, 0.0}, 600.0, ticks - 1, config));
+  EXPECT_FALSE(RunPivot(pf, {0.0, 0.0, 0.0}, {0.02, 0.0}, 600.0, 1, config));
+  EXPECT_FALSE(RunPivot(pf, {0.0, 1.5, 0.0}, {0.02, 0.0}, 600.0, ticks - 1, config));
+  // Switched off.
+  PartialFootholdConfig off = config;
+  off.pivot_rate_rad_per_s = 0.0;
+  EXPECT_FALSE(RunPivot(pf, {0.0, 1.5, 0.0}, {0.02, 0.0}, 600.0, 5 * ticks, off));
+  off = config;
+  off.enabled = false;
+  EXPECT_FALSE(RunPivot(pf, {0.0, 1.5, 0.0}, {0.02, 0.0}, 600.0, 5 * ticks, off));
+  EXPECT_FALSE(pf.Shrunk());
+  // The rule on again: a turn long enough cuts.
+  EXPECT_TRUE(RunPivot(pf, {0.0, 1.5, 0.0}, {0.02, 0.0}, 600.0, ticks + 1, config));
+}
+
 TEST(BehaviourEstimatorContacts, ASoleLoadedOnItsEdgeIsNoFixedPoint) {
   using B = std::array<bool, 2>;
   using F = std::array<double, 2>;

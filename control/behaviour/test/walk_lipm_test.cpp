@@ -42,6 +42,8 @@ struct WalkResult {
   double worst_time_s = 0.0, worst_margin_time_s = 0.0, max_initial_shift_m = 0.0;
   std::uint32_t replans = 0;
   std::uint32_t recovery_steps = 0;
+  std::uint32_t footholds_adapted = 0;
+  SolePose last_foothold{};  // the plan's last foothold at the end (adapted to the terrain)
   double max_vrp_jump_at_step_start_m = 0.0;  // horizontal VRP reference change in a step-onset tick
   double first_vrp_offset_m = 0.0;  // the walk's first reference VRP from the standing CoM (horizontal)
 };
@@ -61,6 +63,9 @@ struct Disturbance {
   bool terrain_footholds = false;  // WalkingConfig::terrain.enabled
   double vrp_bridge_s = 0.0;       // WalkingConfig::replan_vrp_bridge_s
   bool recovery_step = false;      // WalkingConfig::recovery, on the plant's soles
+  double measured_sole_roll_rad = 0.0;  // every measured sole rolled by this (the plant's stay level)
+  bool soles_on_ground = true;          // WalkingMeasurement::sole_on_ground, both soles
+  Eigen::Vector2d sole_cop_S = Eigen::Vector2d::Zero();  // WalkingMeasurement::sole_cop_S, both soles
 };
 
 WalkResult Walk(const FootstepPlan& plan, const StanceFeet& start, const char* name, bool count_allocations = false,
@@ -87,6 +92,11 @@ WalkResult Walk(const FootstepPlan& plan, const StanceFeet& start, const char* n
     m.sole_force_z_N = plant.force_z;
     m.knee_pitch_rad = {0.6, 0.6};  // inside the soft limits: no toe-off on the point mass
     m.ankle_pitch_rad = {0.0, 0.0};
+    for (SolePose& sole : m.sole) {
+      sole.q_W = sole.q_W * Eigen::Quaterniond(Eigen::AngleAxisd(disturbance.measured_sole_roll_rad, Eigen::Vector3d::UnitX()));
+    }
+    m.sole_on_ground = {disturbance.soles_on_ground, disturbance.soles_on_ground};
+    m.sole_cop_S = {disturbance.sole_cop_S, disturbance.sole_cop_S};
   };
   plant.force_z = {0.5 * plant.mass_kg * plant.gravity, 0.5 * plant.mass_kg * plant.gravity};
   measure();
@@ -161,6 +171,8 @@ WalkResult Walk(const FootstepPlan& plan, const StanceFeet& start, const char* n
   if (counter) r.allocations = counter->Count();
   r.replans = controller->Replans();
   r.recovery_steps = controller->RecoverySteps();
+  r.footholds_adapted = controller->FootholdsAdapted();
+  r.last_foothold = controller->Plan()[controller->Plan().num_steps - 1].target;
   r.final_dcm_error_m = (plant.Dcm(ref.dcm.omega) - ref.dcm.xi).head<2>().norm();
   r.dcm_error_rms_m = std::sqrt(sum_sq / std::max(samples, 1));
   // The CoM comes to rest between the final feet (after the hold segment it
@@ -426,6 +438,32 @@ TEST(BehaviourWalkLipm, TerrainFootholdsPutTheStepsAfterTheFirstOnTheSlab) {
   EXPECT_GT(r.finish_time_s, blind.finish_time_s + 0.3);
   EXPECT_LT(r.dcm_error_max_m, 0.02);
   EXPECT_NEAR(r.final_com_height_m, 0.85, 0.01);
+}
+
+TEST(BehaviourWalkLipm, AStanceSoleOnAnEdgeGivesOnlyThePointItRestsOnAsGround) {
+  // Every stance sole measured rolled 0.15 rad, as one rocking on a step's
+  // edge was (session 13). Read as ground, the footholds ahead roll with it.
+  // Said to be off its area (sole_on_ground), the ground is level through
+  // the point it rests on: its CoP at the sole's centre changes nothing;
+  // at y = +50 mm (7.5 mm above the origin, the sole rolled) it raises the
+  // footholds by that and keeps them level.
+  FootstepPlan plan;
+  ASSERT_TRUE(WalkStraight(Standing(), 4, 0.175, ThorTiming(), plan));
+  Disturbance tilted;
+  tilted.terrain_footholds = true;
+  tilted.measured_sole_roll_rad = 0.15;
+  const WalkResult read = Walk(plan, Standing(), "rolled soles read", false, 1e9, 0.0, tilted);
+  EXPECT_GT(read.footholds_adapted, 0u);
+  EXPECT_GT(1.0 - std::abs(read.last_foothold.q_W.normalized().w()), 1e-3);  // tilted
+  tilted.soles_on_ground = false;
+  const WalkResult centre = Walk(plan, Standing(), "rolled soles on edges", false, 1e9, 0.0, tilted);
+  EXPECT_EQ(centre.footholds_adapted, 0u);
+  EXPECT_TRUE(centre.finished);
+  tilted.sole_cop_S = Eigen::Vector2d(0.0, 0.05);
+  const WalkResult edge = Walk(plan, Standing(), "rolled soles, CoP at an edge", false, 1e9, 0.0, tilted);
+  EXPECT_GT(edge.footholds_adapted, 0u);
+  EXPECT_NEAR(edge.last_foothold.p_W.z(), 0.05 * std::sin(0.15), 1e-9);
+  EXPECT_NEAR(std::abs(edge.last_foothold.q_W.normalized().w()), 1.0, 1e-12);  // level, yaw 0
 }
 
 TEST(BehaviourWalkLipm, UnplannedDipGivesLateHeelStrikes) {

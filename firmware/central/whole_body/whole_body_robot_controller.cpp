@@ -259,6 +259,7 @@ void WholeBodyRobotController<Model>::MeasureForStand() {
       if (f.frame != soles[s]) continue;
       m.sole[static_cast<std::size_t>(s)].p_W = f.p_WF;
       m.sole[static_cast<std::size_t>(s)].q_W = Eigen::Quaterniond(f.R_WF);
+      sole_w_W_[static_cast<std::size_t>(s)] = f.velocity.template tail<3>();
       break;
     }
     // The controller's own last normal force on a supporting foot; a lifted

@@ -119,6 +119,7 @@ struct WholeBodyRobotStatistics {
   uint64_t walk_heel_strikes = 0;       ///< early, on time or late
   uint64_t walk_touchdowns_missed = 0;
   uint64_t walk_cop_boxes_shrunk = 0;   ///< partial footholds: CoP box edges moved in (partial_foothold.hpp)
+  uint64_t walk_foothold_pivots = 0;    ///< of those, cut at a line a loaded sole turned about (the pivot rule)
   uint64_t walk_toe_offs = 0;           ///< toe-offs begun (kToeShifted: the CoP box a toe strip)
   uint64_t walk_toe_pivots = 0;         ///< of which went on to pivot about the toe edge (kToePivot)
   uint64_t walk_edge_pivots = 0;        ///< soles found on an edge, their contact made that edge (edge_contact.hpp)
@@ -246,6 +247,7 @@ class WholeBodyRobotController final : public RobotController {
   std::array<bool, 2> foot_in_contact_{true, true};
   std::array<behaviour::PartialFoothold, 2> partial_foothold_{};  // the stance soles' CoP boxes
   std::array<Eigen::Vector2d, 2> sole_cop_measured_S_{};  // this tick's sole F/T CoPs, sole frames (NaN: none)
+  std::array<Eigen::Vector3d, 2> sole_w_W_{};  // the soles' angular velocities (model update, world axes)
   std::array<behaviour::CopBox, 2> sole_box_S_{};  // the whole soles (configuration), sole frames
   std::array<behaviour::CopBox, 2> cop_box_S_{};   // the QP's CoP boxes (CopRectangleOf: less cop_margin)
   // Toe-off: the contact mode each sole contact was given last, and the

@@ -53,6 +53,13 @@ void WholeBodyRobotController<Model>::MeasureForWalk(const RobotInput& input) {
     sole_cop_measured_S_[su] = std::isfinite(fz) && std::abs(fz) > 1e-6
         ? Eigen::Vector2d(-static_cast<double>(w.torque_S_Nm[1]) / fz, static_cast<double>(w.torque_S_Nm[0]) / fz)
         : Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
+    // On its area, as the estimator's fixed feet are, and no edge under it
+    // found this stance (its partial foothold's box still whole).
+    m.sole_on_ground[su] = std::isfinite(fz) && fz >= setup_.walking.estimator_contact_force_N &&
+                           behaviour::CopInsideSole(sole_cop_measured_S_[su], sole_box_S_[su],
+                                                    setup_.walking.estimator_edge_margin_m) &&
+                           !partial_foothold_[su].Shrunk();
+    m.sole_cop_S[su] = sole_cop_measured_S_[su];
   }
 }
 
@@ -347,8 +354,15 @@ void WholeBodyRobotController<Model>::UpdatePartialFootholds(const std::array<be
     // was for the toe strip to be cut to.
     if (behaviour::IsToeOff(contacts[su].mode)) continue;
     const Eigen::Vector2d cop_commanded_S = o.cop[static_cast<std::size_t>(contact_[s])];
-    if (pf.Update(cop_commanded_S, sole_cop_measured_S_[su], walk_measured_.sole_force_z_N[su], setup_.controller.dt,
-                  setup_.walking.partial_foothold)) {
+    const behaviour::PartialFootholdConfig& config = setup_.walking.partial_foothold;
+    const double fz = walk_measured_.sole_force_z_N[su];
+    bool changed = pf.Update(cop_commanded_S, sole_cop_measured_S_[su], fz, setup_.controller.dt, config);
+    const Eigen::Vector3d w_S = walk_measured_.sole[su].q_W.normalized().conjugate() * sole_w_W_[su];
+    if (pf.UpdatePivot(w_S, sole_cop_measured_S_[su], fz, setup_.controller.dt, config)) {
+      ++stats_.walk_foothold_pivots;
+      changed = true;
+    }
+    if (changed) {
       const behaviour::CopBox& b = pf.Box();
       if (wbc_->SetContactCopBox(contact_[s], whole_body::SoleRectangle{b.x_min, b.x_max, b.y_min, b.y_max})) {
         ++stats_.walk_cop_boxes_shrunk;
