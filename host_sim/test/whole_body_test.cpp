@@ -103,6 +103,13 @@ TEST(SimWholeBody, KeyframesShiftTheWeight) {
   // The feet are 0.2 m apart: 80 % on the left puts the CoM 0.06 m toward it.
   EXPECT_GT(s.com_error_max_m, 0.04);
   EXPECT_LT(s.com_error_max_m, 0.08);
+  // The split follows the DCM law's CMP, so both soles' CoPs stay inside
+  // them while the CoM moves. Held at the keyframe's 50 % while the CoM was
+  // still over the left foot, it sent both CoPs to their +y edges and the
+  // soles rolled: 31.4 mm max, 4.4 mm rms (1.5 / 0.6 mm since session 13).
+  EXPECT_LT(s.cop_tracking_error_max_m, 0.01);
+  EXPECT_LT(s.cop_tracking_error_rms_m, 0.002);
+  std::printf("weight shift: CoP tracking max %.4f m rms %.4f m\n", s.cop_tracking_error_max_m, s.cop_tracking_error_rms_m);
 }
 
 // squat.yaml asks the CoM 9 cm down (com_height keyframe at 1 s, reached by

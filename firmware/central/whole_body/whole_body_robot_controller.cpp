@@ -311,6 +311,9 @@ void WholeBodyRobotController<Model>::SetReferences() {
   const Eigen::Vector3d com_d(between.x() + com_offset_.x(), between.y() + com_offset_.y(),
                               com_height_ + com_height_offset_);
   wbc_->SetComReference(task_com_, com_d);
+  // The weight split the split task asks for: the keyframes' (with the CoM
+  // offset), or with the DCM law the one its CMP gives (below).
+  double share_left = behaviour::SupportShareLeft(f, p_W_left_sole_, p_W_right_sole_, com_offset_);
   if (dcm_balance_) {
     MeasureForStand();
     // The weight split (and a scenario's offset) moves the balance point off
@@ -332,6 +335,14 @@ void WholeBodyRobotController<Model>::SetReferences() {
         wbc_->SetMomentumReference(task_angular_momentum_, Eigen::Vector3d::Zero(), stand_refs_.momentum.k_dot_W);
       }
       ApplyStandSupport();
+      // The split that puts the net CoP at the law's CMP with each sole's
+      // CoP at its origin. Standing still the CMP is under the balance point
+      // and this is the keyframes' split; while the CoM moves it leads. A
+      // split held at the keyframe's while the CoM was still over the other
+      // foot sent both CoPs to the edges on that side, and the soles rolled
+      // (weight_shift, session 13: CoP tracking 31 mm).
+      share_left = behaviour::LeftShareAt((stand_refs_.momentum.p_WCmp + shift).template head<2>(),
+                                          p_W_left_sole_.template head<2>(), p_W_right_sole_.template head<2>());
     }
   }
   if (task_torso_ >= 0) {
@@ -342,10 +353,7 @@ void WholeBodyRobotController<Model>::SetReferences() {
     for (int k = 0; k < kNj; ++k) q_d(k) = setup_.posture_rad[static_cast<std::size_t>(k)];
     wbc_->SetPostureReference(task_posture_, q_d);
   }
-  if (task_split_ >= 0) {
-    wbc_->SetWeightDistribution(task_split_,
-                                behaviour::SupportShareLeft(f, p_W_left_sole_, p_W_right_sole_, com_offset_));
-  }
+  if (task_split_ >= 0) wbc_->SetWeightDistribution(task_split_, share_left);
 }
 
 template <class Model>
