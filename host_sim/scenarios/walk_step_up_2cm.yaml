@@ -3,7 +3,8 @@
 # puts the sole across the edge: it lands on its heel and the box's edge,
 # tilted, and rocks onto the box whenever the commanded CoP passes the
 # edge, until the partial foothold's pivot rule keeps the CoP behind it
-# (docs/unmodelled-terrain.md, "The pivot rule (session 13)").
+# (docs/unmodelled-terrain.md, "The pivot rule and the ground under a sole
+# on an edge").
 name: walk_step_up_2cm
 description: "walk 6 steps of 0.175 m up onto an unmodelled 2 cm step"
 duration: 26
