@@ -23,11 +23,18 @@ namespace wbc::behaviour {
 
 struct TerrainFootholdConfig {
   bool enabled = true;
-  // The deadbands are above what a flat-ground walk measures under its
-  // stance soles at lift-off (the estimator's millimetres, a sole rocking
-  // on its edge in fast walking: 0.3 m strides at 1.5 s/step fell with
-  // 3 mm / 1.1 deg, a small tilt extrapolated over two strides).
-  double height_deadband_m = 0.005;  // a foothold moves only by more than this
+  // The tilt deadband is above what a flat-ground walk measures under its
+  // stance soles at lift-off (a sole rocking on its edge in fast walking:
+  // 0.3 m strides at 1.5 s/step fell with 3 mm / 1.1 deg, a small tilt
+  // extrapolated over two strides). The height deadband is not: on flat
+  // ground the loaded stance sole sits 1-1.5 mm above the plan's height in
+  // the estimator's world (contact and spring deflection), and a swing
+  // aimed at the plan's height met the ground that far above its end,
+  // still descending at 0.06-0.1 m/s: a 200-300 N impact at each heel
+  // strike. Aimed at the stance sole's height it lands slower (session 13:
+  // CoP tracking max 240.7 -> 188.4 mm at 1.0 s/step, 93.7 -> 75.2 mm in
+  // THOR's gait; 5 mm before, 0 let the unmodelled step fall).
+  double height_deadband_m = 0.001;  // a foothold moves only by more than this
   double tilt_deadband_rad = 0.035;  // a stance sole tilted less than this (2 deg) reads as level ground
   double max_tilt_rad = 0.2;         // the plane's tilt is clamped to this (11.5 deg)
   double max_height_change_m = 0.1;  // a foothold moves by at most this from its planned height

@@ -60,16 +60,24 @@ TEST(BehaviourTerrainFootholds, ALevelStepMovesTheFootholdsByItsHeight) {
 }
 
 TEST(BehaviourTerrainFootholds, DeadbandsKeepFlatGroundAsPlanned) {
-  // Millimetres of kinematic noise and a sole tilted by less than the
-  // deadband change nothing (flat-ground walks stay as they were).
+  // Sub-millimetre kinematic noise and a sole tilted by less than the
+  // deadband change nothing.
   TerrainFootholdConfig config;
   GroundPlane ground;
-  ASSERT_TRUE(GroundUnderSole(Pose({0.3, 0.1, 0.004}, 0.02, -0.025, 0.0), config, ground));
+  ASSERT_TRUE(GroundUnderSole(Pose({0.3, 0.1, 0.0008}, 0.02, -0.025, 0.0), config, ground));
   EXPECT_EQ(ground.n_W, Eigen::Vector3d::UnitZ());
   const SolePose planned = Pose({0.65, -0.1, 0.0}, 0.0, 0.0, 0.1);
   const SolePose moved = FootholdOnGround(planned, ground, config);
   EXPECT_EQ(moved.p_W, planned.p_W);
   EXPECT_TRUE(moved.q_W.isApprox(planned.q_W, 1e-15));
+  // The 1.5 mm a loaded stance sole sits above the plan on flat ground is
+  // the ground the next swing lands on (a slower touchdown, session 13);
+  // the foothold stays level.
+  ASSERT_TRUE(GroundUnderSole(Pose({0.3, 0.1, 0.0015}, 0.02, -0.025, 0.0), config, ground));
+  const SolePose raised = FootholdOnGround(planned, ground, config);
+  EXPECT_NEAR(raised.p_W.z(), 0.0015, 1e-12);
+  EXPECT_EQ(raised.p_W.head<2>(), planned.p_W.head<2>());
+  EXPECT_TRUE(raised.q_W.isApprox(planned.q_W, 1e-15));
 }
 
 TEST(BehaviourTerrainFootholds, TiltAndHeightChangeAreBounded) {
