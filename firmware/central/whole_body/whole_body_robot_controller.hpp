@@ -119,7 +119,7 @@ struct WholeBodyRobotStatistics {
   uint64_t walk_heel_strikes = 0;       ///< early, on time or late
   uint64_t walk_touchdowns_missed = 0;
   uint64_t walk_cop_boxes_shrunk = 0;   ///< partial footholds: CoP box edges moved in (partial_foothold.hpp)
-  uint64_t walk_foothold_pivots = 0;    ///< of those, cut at a line a loaded sole turned about (the pivot rule)
+  uint64_t walk_foothold_pivots = 0;    ///< of those, with a cut at a line a loaded sole turned about (the pivot rule)
   uint64_t walk_toe_offs = 0;           ///< toe-offs begun (kToeShifted: the CoP box a toe strip)
   uint64_t walk_toe_pivots = 0;         ///< of which went on to pivot about the toe edge (kToePivot)
   uint64_t walk_edge_pivots = 0;        ///< soles found on an edge, their contact made that edge (edge_contact.hpp)
@@ -204,6 +204,7 @@ class WholeBodyRobotController final : public RobotController {
   void MeasureForWalk(const RobotInput& input);
   void SetSwingCompliance(int foot, bool touching);
   void UpdatePartialFootholds(const std::array<behaviour::FootContact, 2>& contacts);
+  void ResetPartialFootholds();  // both soles' boxes whole, their rules' state cleared
   void ApplyContacts(const std::array<behaviour::FootContact, 2>& contacts);
   /// The toe-off contact modes as the WBC's sole contacts (toe_off.hpp):
   /// a toe strip CoP box, then the pivot about the toe edge.

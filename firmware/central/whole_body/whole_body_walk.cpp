@@ -117,12 +117,26 @@ bool WholeBodyRobotController<Model>::StartWalk(const RobotInput& input) {
   if (task_split_ >= 0) wbc_->SetTaskEnabled(task_split_, false);
   transfer_split_.Reset();
   if (task_pelvis_ >= 0) wbc_->SetTaskEnabled(task_pelvis_, true);
+  // The start feet are new stances for the partial footholds: their boxes
+  // whole (before, the first stance of a walk had an empty box to cut and
+  // a later walk began with the last one's cuts).
+  ResetPartialFootholds();
   return true;
+}
+
+template <class Model>
+void WholeBodyRobotController<Model>::ResetPartialFootholds() {
+  for (int s = 0; s < 2; ++s) {
+    const auto su = static_cast<std::size_t>(s);
+    if (partial_foothold_[su].Shrunk() && contact_[s] >= 0) wbc_->ResetContactCopBox(contact_[s]);
+    partial_foothold_[su].Reset(cop_box_S_[su]);
+  }
 }
 
 template <class Model>
 void WholeBodyRobotController<Model>::EndWalk() {
   mode_ = BehaviourMode::kStand;
+  ResetPartialFootholds();  // the stand has the whole soles
   for (int s = 0; s < 2; ++s) {
     if (task_swing_[s] >= 0) wbc_->SetTaskEnabled(task_swing_[s], false);
     if (contact_[s] >= 0) wbc_->SetContactActive(contact_[s], true);
@@ -356,17 +370,14 @@ void WholeBodyRobotController<Model>::UpdatePartialFootholds(const std::array<be
     const Eigen::Vector2d cop_commanded_S = o.cop[static_cast<std::size_t>(contact_[s])];
     const behaviour::PartialFootholdConfig& config = setup_.walking.partial_foothold;
     const double fz = walk_measured_.sole_force_z_N[su];
-    bool changed = pf.Update(cop_commanded_S, sole_cop_measured_S_[su], fz, setup_.controller.dt, config);
+    const bool pinned = pf.Update(cop_commanded_S, sole_cop_measured_S_[su], fz, setup_.controller.dt, config);
     const Eigen::Vector3d w_S = walk_measured_.sole[su].q_W.normalized().conjugate() * sole_w_W_[su];
-    if (pf.UpdatePivot(w_S, sole_cop_measured_S_[su], fz, setup_.controller.dt, config)) {
-      ++stats_.walk_foothold_pivots;
-      changed = true;
-    }
-    if (changed) {
-      const behaviour::CopBox& b = pf.Box();
-      if (wbc_->SetContactCopBox(contact_[s], whole_body::SoleRectangle{b.x_min, b.x_max, b.y_min, b.y_max})) {
-        ++stats_.walk_cop_boxes_shrunk;
-      }
+    const bool pivoted = pf.UpdatePivot(w_S, sole_cop_measured_S_[su], fz, setup_.controller.dt, config);
+    const behaviour::CopBox& b = pf.Box();
+    if ((pinned || pivoted) &&
+        wbc_->SetContactCopBox(contact_[s], whole_body::SoleRectangle{b.x_min, b.x_max, b.y_min, b.y_max})) {
+      ++stats_.walk_cop_boxes_shrunk;
+      if (pivoted) ++stats_.walk_foothold_pivots;
     }
   }
 }
@@ -452,6 +463,7 @@ template void WholeBodyRobotController<robots::default_robot::Model>::EndToeOff(
 template void WholeBodyRobotController<robots::default_robot::Model>::RestoreFootholdCopBox(int);
 template void WholeBodyRobotController<robots::default_robot::Model>::ApplyTransferSplit(const behaviour::WalkingReferences&);
 template void WholeBodyRobotController<robots::default_robot::Model>::ApplyEdgeContacts(const behaviour::WalkingReferences&);
+template void WholeBodyRobotController<robots::default_robot::Model>::ResetPartialFootholds();
 template void WholeBodyRobotController<robots::default_robot::Model>::UpdatePartialFootholds(
     const std::array<behaviour::FootContact, 2>&);
 
