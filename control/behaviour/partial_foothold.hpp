@@ -125,10 +125,14 @@ class PartialFoothold {
     for (std::size_t axis = 0; axis < 2; ++axis) {
       const double rate = axis == 0 ? w_S.y() : w_S.x();
       const double sign = rate > 0.0 ? 1.0 : -1.0;
-      const bool turning = std::abs(rate) > config.pivot_rate_rad_per_s;
-      turning_s_[axis] = turning && (turning_s_[axis] == 0.0 || sign == turning_sign_[axis]) ? turning_s_[axis] + dt_s
-                         : turning ? dt_s
-                                   : 0.0;
+      // The timer runs while the sole turns one way; a pause stops it, a
+      // turn the other way starts it again.
+      if (std::abs(rate) <= config.pivot_rate_rad_per_s) {
+        turning_s_[axis] = 0.0;
+      } else {
+        if (sign != turning_sign_[axis]) turning_s_[axis] = 0.0;
+        turning_s_[axis] += dt_s;
+      }
       turning_sign_[axis] = sign;
       if (turning_s_[axis] < config.pivot_time_s) continue;
       turning_s_[axis] = 0.0;

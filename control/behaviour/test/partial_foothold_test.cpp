@@ -16,11 +16,19 @@ namespace {
 constexpr double kDt = 0.002;
 const CopBox kSole{-0.12, 0.12, -0.06, 0.06};
 
-// Runs n ticks of the same commanded / measured CoP; returns whether the box changed.
+// Runs n ticks of the pin rule at the same commanded / measured CoP, or of
+// the pivot rule at one angular velocity (sole frame) and measured CoP;
+// returns whether the box changed.
 bool RunTicks(PartialFoothold& pf, const Eigen::Vector2d& cmd, const Eigen::Vector2d& meas, double fz, int n,
          const PartialFootholdConfig& config = {}) {
   bool changed = false;
   for (int i = 0; i < n; ++i) changed = pf.Update(cmd, meas, fz, kDt, config) || changed;
+  return changed;
+}
+bool RunPivot(PartialFoothold& pf, const Eigen::Vector3d& w_S, const Eigen::Vector2d& meas, double fz, int n,
+              const PartialFootholdConfig& config = {}) {
+  bool changed = false;
+  for (int i = 0; i < n; ++i) changed = pf.UpdatePivot(w_S, meas, fz, kDt, config) || changed;
   return changed;
 }
 
@@ -129,15 +137,6 @@ TEST(BehaviourPartialFoothold, AFollowedCommandAnUnloadedSoleOrBadInputLeaveTheB
   EXPECT_FALSE(RunTicks(pf, {-0.10, 0.0}, {0.0, 0.0}, 500.0, 500, off));
   EXPECT_FALSE(pf.Shrunk());
   EXPECT_EQ(pf.Box().x_min, kSole.x_min);
-}
-
-// Runs n ticks of the pivot rule at one angular velocity (sole frame) and
-// measured CoP; returns whether the box changed.
-bool RunPivot(PartialFoothold& pf, const Eigen::Vector3d& w_S, const Eigen::Vector2d& meas, double fz, int n,
-              const PartialFootholdConfig& config = {}) {
-  bool changed = false;
-  for (int i = 0; i < n; ++i) changed = pf.UpdatePivot(w_S, meas, fz, kDt, config) || changed;
-  return changed;
 }
 
 TEST(BehaviourPartialFoothold, ASoleTurningAboutAStepEdgeUnderItIsCutThere) {

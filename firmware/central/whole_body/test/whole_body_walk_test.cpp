@@ -146,19 +146,14 @@ TEST(WholeBodyRobotController, WalkPartialFootholdIsLiveOnTheStartFeet) {
   // one's cuts). The left sole's F/T CoP held 20 mm in front of its heel
   // while the QP keeps its CoP near the middle: the pin rule cuts its toe
   // side in the first transfer.
-  auto setup = WalkSetup();
+  const auto setup = WalkSetup();
   Controller controller(setup, IdentityOrder());
-  ASSERT_TRUE(controller.ConfigOk()) << controller.ConfigError();
-  WalkCommand walk;
-  walk.steps = 2;
-  walk.distance = 0.1;
-  walk.start_after_s = 0.002;
-  ASSERT_TRUE(controller.Walk(walk));
   StandingInput in(setup);
   const whole_body::SoleRectangle sole = whole_body::SoleRectangleOf(setup.controller.contacts[0]);
   const double fz = in.input.sole_wrench[0].force_S_N[2];
   in.input.sole_wrench[0].torque_S_Nm[1] = static_cast<float>(-(sole.x_min + 0.02) * fz);
   std::vector<hal::JointCommand> commands(kNj);
+  ASSERT_NO_FATAL_FAILURE(StartTwoShortSteps(controller, in.input, commands));
   const int ticks = static_cast<int>(0.3 / setup.controller.dt);
   for (int i = 0; i < ticks; ++i) controller.Compute(in.input, commands);
   ASSERT_EQ(controller.Mode(), BehaviourMode::kWalk);
