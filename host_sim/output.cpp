@@ -131,6 +131,7 @@ void WriteSummaryJson(const std::string& path, const SimulationSummary& s) {
   j["sensor_frames"] = {{"accepted_central", s.sensor_frames_accepted_central},
                         {"rejected_central", s.sensor_frames_rejected_central},
                         {"rejected_by_reason", sensor_reasons}};
+  j["controller_log_columns_dropped"] = s.controller_log_columns_dropped;
   j["send_failures"] = s.send_failures;
   j["board_command_timeouts"] = s.board_timeouts;
   j["faults_injected"] = Records(s.injected);

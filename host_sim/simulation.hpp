@@ -70,7 +70,9 @@ struct SimulationOptions {
   std::function<void(central::RobotController&, int support)> controller_support;
   /// Called at every log row with the factory's controller: name/value pairs
   /// of its internal references (DCM, VRP, step phase, ...), written to
-  /// out_dir/controller.csv (the names of the first call are the header).
+  /// out_dir/controller.csv. The names of the first call are the header; a
+  /// later row is written by those names (a missing one as nan, a new one
+  /// dropped and counted in summary.json's controller_log_columns_dropped).
   std::function<void(central::RobotController&, std::vector<std::pair<std::string, double>>&)> controller_trace;
   /// Called when a scenario keyframe moves the posture or the weight split
   /// (ramped, every central cycle while a ramp runs) with the factory's
@@ -136,6 +138,9 @@ struct SimulationSummary {
   uint64_t send_failures = 0;
   uint64_t board_timeouts = 0;
   uint64_t frames_on_bus = 0;
+  /// Values of a controller trace row whose name is not in controller.csv's
+  /// header (written from the first row): dropped, so counted.
+  uint64_t controller_log_columns_dropped = 0;
   uint64_t sensor_frames_accepted_central = 0;  ///< IMU / F/T frames over the bus (0: sensors not on the bus)
   uint64_t sensor_frames_rejected_central = 0;
   std::vector<std::pair<std::string, uint64_t>> sensor_rejections;  ///< by reason (non-zero only)
@@ -186,6 +191,7 @@ class Simulation {
   void ApplyFaults(double t);
   void ApplyKeyframes(double t);
   void Observe();
+  void WriteControllerRow(double t);
   std::string SubjectOf(const central::FaultEvent& e) const;
 
   const codegen::RobotModel& model_;
@@ -246,6 +252,7 @@ class Simulation {
   std::FILE* csv_ = nullptr;
   std::FILE* controller_csv_ = nullptr;
   std::vector<std::pair<std::string, double>> controller_row_;
+  std::vector<std::string> controller_columns_;  // controller.csv's header
   std::vector<TracePoint> trace_;
   SimulationSummary summary_;
   bool finished_ = false;

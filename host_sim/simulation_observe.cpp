@@ -129,12 +129,14 @@ void Simulation::Observe() {
       controller_csv_ = std::fopen((options_.out_dir + "/controller.csv").c_str(), "w");
       if (controller_csv_ == nullptr) throw std::runtime_error("cannot write " + options_.out_dir + "/controller.csv");
       std::fprintf(controller_csv_, "t_s");
-      for (const auto& [name, value] : controller_row_) std::fprintf(controller_csv_, ",%s", name.c_str());
+      controller_columns_.clear();
+      for (const auto& [name, value] : controller_row_) {
+        std::fprintf(controller_csv_, ",%s", name.c_str());
+        controller_columns_.push_back(name);
+      }
       std::fprintf(controller_csv_, "\n");
     }
-    std::fprintf(controller_csv_, "%.4f", t);
-    for (const auto& [name, value] : controller_row_) std::fprintf(controller_csv_, ",%.6g", value);
-    std::fprintf(controller_csv_, "\n");
+    WriteControllerRow(t);
   }
   if (csv_ != nullptr) {
     const FootContact l = world_->FootWrench(sole_frames_[0]), r = world_->FootWrench(sole_frames_[1]);
@@ -171,6 +173,35 @@ void Simulation::Observe() {
                  boards_[FlatIndex("l_hip_pitch")].board.DesiredTorqueNm(), boards_[FlatIndex("l_knee_pitch")].board.DesiredTorqueNm(),
                  boards_[FlatIndex("l_ankle_pitch")].board.DesiredTorqueNm(), q_[la], yaw_feet[0], yaw_feet[1]);
   }
+}
+
+void Simulation::WriteControllerRow(double t) {
+  std::fprintf(controller_csv_, "%.4f", t);
+  const bool same_layout =
+      controller_row_.size() == controller_columns_.size() &&
+      std::equal(controller_row_.begin(), controller_row_.end(), controller_columns_.begin(),
+                 [](const std::pair<std::string, double>& cell, const std::string& name) { return cell.first == name; });
+  if (same_layout) {
+    for (const auto& [name, value] : controller_row_) std::fprintf(controller_csv_, ",%.6g", value);
+  } else {
+    // The header's columns by name, so a value never lands under another
+    // column's name.
+    for (const std::string& column : controller_columns_) {
+      const auto cell = std::find_if(controller_row_.begin(), controller_row_.end(),
+                                     [&](const std::pair<std::string, double>& c) { return c.first == column; });
+      if (cell != controller_row_.end()) {
+        std::fprintf(controller_csv_, ",%.6g", cell->second);
+      } else {
+        std::fprintf(controller_csv_, ",nan");
+      }
+    }
+    for (const auto& [name, value] : controller_row_) {
+      if (std::find(controller_columns_.begin(), controller_columns_.end(), name) == controller_columns_.end()) {
+        ++summary_.controller_log_columns_dropped;
+      }
+    }
+  }
+  std::fprintf(controller_csv_, "\n");
 }
 
 const SimulationSummary& Simulation::Finish() {

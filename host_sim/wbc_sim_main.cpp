@@ -28,7 +28,7 @@ namespace {
 void Usage() {
   std::printf(
       "usage: wbc-sim [--robot default] [--config robot.yaml] [--urdf robot.urdf]\n"
-      "               [--scenario NAME|PATH] [--duration S] [--out DIR] [--seed N]\n"
+      "               [--scenario NAME|PATH] [--duration S] [--out DIR] [--seed N] [--log-rate HZ]\n"
       "               [--push-force N] [--push-direction X,Y,Z] [--push-time S] [--push-duration S]\n"
       "               [--push-body LINK] [--cheater] [--no-capture]\n"
       "               [--walk straight|sideways|turn|plan] [--footsteps PLAN.yaml] [--steps N]\n"
@@ -63,7 +63,7 @@ int main(int argc, char** argv) {
   std::string robot = "default", config, urdf, scenario_name = "stand", out_dir;
   double duration = -1, push_force = -1, push_time = -1, push_duration = -1, step_duration = -1;
   double step_length = std::numeric_limits<double>::quiet_NaN(), turn_angle = std::numeric_limits<double>::quiet_NaN();
-  double apex = -1, walk_start = -1;
+  double apex = -1, walk_start = -1, log_rate = -1;
   int steps = -1;
   std::string walk_type, footsteps;
   long long seed = -1;
@@ -87,6 +87,10 @@ int main(int argc, char** argv) {
       else if (a == "--duration") duration = std::stod(next());
       else if (a == "--out") out_dir = next();
       else if (a == "--seed") seed = std::stoll(next());
+      else if (a == "--log-rate") {
+        log_rate = std::stod(next());
+        if (!(log_rate > 0.0)) throw std::runtime_error("--log-rate needs a rate above 0 Hz");
+      }
       else if (a == "--push-force") push_force = std::stod(next());
       else if (a == "--push-direction") push_direction = next();
       else if (a == "--push-time") push_time = std::stod(next());
@@ -177,6 +181,7 @@ int main(int argc, char** argv) {
     sim::SimulationOptions options;
     options.out_dir = out_dir;
     options.capture = capture;
+    if (log_rate > 0) options.log_rate_hz = log_rate;
     if (controller == "whole_body") {
 #ifdef WBC_SIM_HAS_WHOLE_BODY
       // The whole-body pipeline (firmware/central/whole_body) in the seam; the

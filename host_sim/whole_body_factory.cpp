@@ -253,24 +253,31 @@ void UseWholeBodyController(SimulationOptions& options, const std::string& contr
     tilt(q_WB.toRotationMatrix(), roll, pitch);
     out.push_back({"pelvis_roll_est", roll});
     out.push_back({"pelvis_pitch_est", pitch});
-    if (const auto* f = slot("torso")) {
-      tilt(f->R_WF, roll, pitch);
-      out.push_back({"torso_roll_est", roll});
-      out.push_back({"torso_pitch_est", pitch});
-    }
+    // The columns do not depend on which frames the QP holds this tick
+    // (none on the first ticks): a frame that is absent logs NaN, so every
+    // row has the header's columns at any log rate.
+    constexpr double kAbsent = std::numeric_limits<double>::quiet_NaN();
+    const auto* torso = slot("torso");
+    if (torso != nullptr) tilt(torso->R_WF, roll, pitch);
+    out.push_back({"torso_roll_est", torso != nullptr ? roll : kAbsent});
+    out.push_back({"torso_pitch_est", torso != nullptr ? pitch : kAbsent});
     const Eigen::Matrix<double, DefaultModel::kNv, 1> qdd = o.qdd;
     for (int s = 0; s < 2; ++s) {
       const char* side = s == 0 ? "l" : "r";
       const auto* f = slot(s == 0 ? "l_sole" : "r_sole");
-      if (f == nullptr) continue;
-      const Eigen::Matrix<double, 6, 1> a = f->J * qdd + f->bias;
+      Eigen::Matrix<double, 6, 1> a = Eigen::Matrix<double, 6, 1>::Constant(kAbsent), v = a;
+      pitch = kAbsent;
+      if (f != nullptr) {
+        a = f->J * qdd + f->bias;
+        v = f->velocity;
+        tilt(f->R_WF, roll, pitch);
+      }
       out.push_back({std::string(side) + "_sole_az_qp", a(2)});
       out.push_back({std::string(side) + "_sole_ax_qp", a(0)});
-      out.push_back({std::string(side) + "_sole_vz", f->velocity(2)});
-      out.push_back({std::string(side) + "_sole_vx", f->velocity(0)});
-      tilt(f->R_WF, roll, pitch);
+      out.push_back({std::string(side) + "_sole_vz", v(2)});
+      out.push_back({std::string(side) + "_sole_vx", v(0)});
       out.push_back({std::string(side) + "_sole_pitch_est", pitch});
-      out.push_back({std::string(side) + "_sole_wy", f->velocity(4)});
+      out.push_back({std::string(side) + "_sole_wy", v(4)});
       out.push_back({std::string(side) + "_sole_wy_dot_qp", a(4)});
     }
     tilt(w.swing.R_W, roll, pitch);

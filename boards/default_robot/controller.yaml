@@ -19,12 +19,19 @@ controller:
   # the joints moving on between physics steps (robot.yaml sim.joint_motion)
   # both soles rode their edges in the final double supports and the walks
   # fell (docs/balance-walking.md, "The corrected actuators (session 12)").
+  # normal_force: [min, max] N. The 20 N floor keeps a foot in contact
+  # pressed on the ground: at 0 N a landed sole the DCM law did not need
+  # yet hovered, tipped onto its toe edge and spun about its yaw
+  # (walk_step_up: 3 of 10 seeds stood, 10 of 10 with the floor; 10 N: 5 of
+  # 10, 25 N: 8 of 10). The ramp's bound clips it, so a foot still takes
+  # off at 0 (docs/unmodelled-terrain.md, "A floor under the normal force
+  # (session 14)").
   contacts:
     - name: l_sole
       frame: l_sole            # corners: the model's contact points of l_sole (robot.yaml)
       model: surface
       friction: 0.7
-      normal_force: [0, 1500]
+      normal_force: [20, 1500]
       ramp_time: 0.1
       hard_no_acceleration: true
       cop_margin: 0.01
@@ -32,7 +39,7 @@ controller:
       frame: r_sole
       model: surface
       friction: 0.7
-      normal_force: [0, 1500]
+      normal_force: [20, 1500]
       ramp_time: 0.1
       hard_no_acceleration: true
       cop_margin: 0.01

@@ -71,6 +71,19 @@ std::vector<double> LogColumn(const std::string& dir, const std::string& name) {
   return column;
 }
 
+// Every row of a CSV file (the header first), split into cells.
+std::vector<std::vector<std::string>> CsvRows(const std::string& path) {
+  std::stringstream file(ReadFile(path));
+  std::vector<std::vector<std::string>> rows;
+  for (std::string line; std::getline(file, line);) {
+    std::stringstream ss(line);
+    std::vector<std::string> cells;
+    for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
 // 10 s natively; 3 s under the sanitizers and qemu (10x slower there), which
 // still covers start-up, settling and steady standing.
 TEST(SimWholeBody, StandsTenSeconds) {
@@ -153,6 +166,59 @@ TEST(SimWholeBody, RunsAreByteIdentical) {
   }
   ASSERT_GT(logs[0].size(), 1000u);
   EXPECT_TRUE(logs[0] == logs[1]);
+}
+
+// controller.csv at 1 kHz: its first row comes before the QP holds any
+// frame. The header was written from that row, so it lacked the per-frame
+// columns (l_sole_wy, ...) that every later row then appended: values under
+// no name, or another column's (session 13 found it, session 14 fixed it).
+// The factory's columns are now fixed (NaN while a frame is absent), and the
+// writer keys each row to the header by name, counting what it drops: here
+// a trace that leaves a column out of one row and adds one later.
+TEST(SimWholeBody, TheControllerLogKeepsItsColumnsAtAnyRate) {
+  const auto& in = DefaultRobot();
+  for (const bool disturb : {false, true}) {
+    const std::string dir = ::testing::TempDir() + "/wbc_sim_controller_log_" + std::to_string(disturb);
+    std::filesystem::create_directories(dir);
+    SimulationOptions options;
+    options.out_dir = dir;
+    options.log_rate_hz = 1000.0;
+    UseWholeBodyController(options, kRobotDir + "controller.yaml");
+    int calls = 0;
+    if (disturb) {
+      auto trace = options.controller_trace;
+      options.controller_trace = [trace, &calls](central::RobotController& c,
+                                                 std::vector<std::pair<std::string, double>>& out) {
+        trace(c, out);
+        if (calls == 2) out.erase(out.begin() + 1);  // "phase"
+        if (calls >= 5) out.push_back({"late", 1.0});
+        ++calls;
+      };
+    }
+    Simulation sim(in.model, in.can, in.settings, NamedScenario("stand", 0.05), options);
+    sim.Run();
+    const SimulationSummary& s = sim.Finish();
+    const std::vector<std::vector<std::string>> rows = CsvRows(dir + "/controller.csv");
+    ASSERT_GT(rows.size(), 40u);
+    const std::vector<std::string>& header = rows.front();
+    auto has = [&](const char* name) { return std::find(header.begin(), header.end(), name) != header.end(); };
+    EXPECT_TRUE(has("l_sole_wy")) << "the header lacks the per-frame columns";
+    EXPECT_TRUE(has("torso_pitch_est"));
+    EXPECT_FALSE(has("late"));
+    for (std::size_t r = 1; r < rows.size(); ++r) ASSERT_EQ(rows[r].size(), header.size()) << "row " << r;
+    // A column left out of a later row is written as nan under its name.
+    if (disturb) {
+      const auto phase = static_cast<std::size_t>(std::find(header.begin(), header.end(), "phase") - header.begin());
+      ASSERT_LT(phase, header.size());
+      int nan_rows = 0;
+      for (std::size_t r = 1; r < rows.size(); ++r) nan_rows += rows[r][phase] == "nan" ? 1 : 0;
+      EXPECT_EQ(nan_rows, 1);
+      EXPECT_EQ(s.controller_log_columns_dropped, static_cast<uint64_t>(calls - 5));
+      EXPECT_GT(s.controller_log_columns_dropped, 0u);
+    } else {
+      EXPECT_EQ(s.controller_log_columns_dropped, 0u);
+    }
+  }
 }
 
 // A walk the pipeline refuses at its start (here: a plan of no steps) runs no

@@ -337,6 +337,41 @@ TEST(wbc_controller, ContactReleaseAndCreationRampTheForceWithoutAJump) {
 
 // A step state machine's own ramp drives the bound tick by tick; 0 takes
 // the contact off; SetContactActive gives it back to the built-in ramp.
+// A contact's minimum normal force (normal_force: [min, max]): a foot in
+// contact keeps at least that much even when a task would unload it. A
+// landed foot the QP left at 0 N hovered, tipped onto an edge and spun
+// (walk_step_up, session 14). The ramp's bound clips the floor, so a foot
+// that takes off still goes to 0.
+TEST(wbc_controller, AMinimumNormalForceKeepsAFootPressedUntilItsRampLiftsIt) {
+  for (const double floor_N : {0.0, 20.0}) {
+    ControllerConfig cfg = DefaultConfig(ContactModel::kSurface, Formulation::kFull);
+    cfg.contacts[0].min_normal_force = cfg.contacts[1].min_normal_force = floor_N;
+    auto ctrl = std::make_unique<Controller>(cfg);
+    const auto ids = testing::FindStandingTasks(*ctrl);
+    ctrl->SetTaskWeight(ids.split, 1.0);
+    const auto q = StandingQ();
+    for (int i = 0; i < 20; ++i) {
+      ctrl->SetState(q, model::TangentVector<Model, double>::Zero());
+      ctrl->SetWeightDistribution(ids.split, 1.0);  // all on the left foot
+      if (i >= 10) {
+        ASSERT_TRUE(ctrl->SetContactRamp(1, 0.005));  // 7.5 N bound
+      }
+      const auto& o = ctrl->Solve();
+      ASSERT_EQ(o.status, SolveStatus::kOk) << i;
+      const double fr = o.wrench_local[1](2);
+      if (i < 10 && floor_N > 0.0) {
+        EXPECT_GE(fr, floor_N - 1e-6) << i;
+        EXPECT_LT(fr, floor_N + 1.0) << i;  // the split task still wants 0
+      } else if (i < 10) {
+        EXPECT_LT(fr, 1.0) << i;
+      } else {
+        EXPECT_LE(fr, 0.005 * 1500.0 + 1e-9) << i;
+        EXPECT_GE(fr, floor_N > 0.0 ? 0.005 * 1500.0 - 1e-6 : -1e-9) << i;
+      }
+    }
+  }
+}
+
 TEST(wbc_controller, CallersRampBoundsTheNormalForceAndTakesOffAtZero) {
   ControllerConfig cfg = DefaultConfig(ContactModel::kSurface, Formulation::kFull);
   cfg.contacts[0].ramp_time = 0.1;
