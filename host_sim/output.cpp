@@ -114,6 +114,7 @@ void WriteSummaryJson(const std::string& path, const SimulationSummary& s) {
   j["base_height_min_m"] = s.base_height_min_m;
   j["cop_margin_min_m"] = s.cop_margin_min_m;
   j["cop_tracking_error_m"] = {{"max", s.cop_tracking_error_max_m}, {"rms", s.cop_tracking_error_rms_m},
+                               {"p95", s.cop_tracking_error_p95_m}, {"p99", s.cop_tracking_error_p99_m},
                                {"reference", "the controller's commanded CoP, both relative to the middle of the soles"}};
   j["feet_travel_m"] = {s.feet_travel_m[0], s.feet_travel_m[1]};
   j["heading_change_deg"] = s.heading_change_rad * 180.0 / M_PI;
@@ -155,8 +156,9 @@ void PrintSummary(std::FILE* out, const SimulationSummary& s) {
                s.com_error_max_m, s.com_error_rms_m, s.dcm_error_max_m, s.dcm_error_rms_m, s.cop_error_max_m,
                s.cop_error_rms_m);
   std::fprintf(out, "  CoP margin to the support polygon: min %.4f m; CoP tracking (commanded vs measured): max %.4f m, "
-               "rms %.4f m; feet moved (%.3f, %.3f) m, heading %+.1f deg\n",
-               s.cop_margin_min_m, s.cop_tracking_error_max_m, s.cop_tracking_error_rms_m, s.feet_travel_m[0],
+               "rms %.4f m, p99 %.4f m; feet moved (%.3f, %.3f) m, heading %+.1f deg\n",
+               s.cop_margin_min_m, s.cop_tracking_error_max_m, s.cop_tracking_error_rms_m,
+               s.cop_tracking_error_p99_m, s.feet_travel_m[0],
                s.feet_travel_m[1], s.heading_change_rad * 180.0 / M_PI);
   std::fprintf(out, "  bus load:");
   for (size_t b = 0; b < s.bus_names.size(); ++b) std::fprintf(out, " %s %.0f%%", s.bus_names[b].c_str(), 100 * s.bus_load[b]);

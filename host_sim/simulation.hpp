@@ -125,6 +125,9 @@ struct SimulationSummary {
   /// |commanded - measured CoP| (both relative to the middle of the soles),
   /// when the controller reports its commanded CoP (cop_cmd_rel_x/y in its trace).
   double cop_tracking_error_max_m = 0.0, cop_tracking_error_rms_m = 0.0;
+  /// Its 95th and 99th percentiles over the log's samples: the max is one
+  /// heel strike's impact, these say how much of the walk is within them.
+  double cop_tracking_error_p95_m = 0.0, cop_tracking_error_p99_m = 0.0;
   std::array<double, 2> feet_travel_m{};  ///< mid-feet displacement, world xy, since the start
   double heading_change_rad = 0.0;        ///< mean sole heading change since the start
   std::vector<std::string> bus_names;
@@ -246,6 +249,7 @@ class Simulation {
   uint64_t com_samples_ = 0, cop_samples_ = 0;
   double cop_tracking_sq_ = 0.0;
   uint64_t cop_tracking_samples_ = 0;
+  std::vector<double> cop_tracking_errors_;  // every sample, for the percentiles
   Eigen::Vector2d feet_start_ = Eigen::Vector2d::Zero();
   double heading_start_ = 0.0;
   bool feet_start_set_ = false;

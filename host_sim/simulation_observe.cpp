@@ -120,6 +120,7 @@ void Simulation::Observe() {
     summary_.cop_tracking_error_max_m = std::max(summary_.cop_tracking_error_max_m, e);
     cop_tracking_sq_ += e * e;
     ++cop_tracking_samples_;
+    cop_tracking_errors_.push_back(e);
   }
   const double margin_now = cop_valid && support.size() >= 3 ? SignedDistanceToPolygon(ConvexHull(support), cop)
                                                              : std::numeric_limits<double>::quiet_NaN();
@@ -213,6 +214,18 @@ const SimulationSummary& Simulation::Finish() {
   summary_.cop_error_rms_m = cop_samples_ > 0 ? std::sqrt(cop_err_sq_ / static_cast<double>(cop_samples_)) : 0.0;
   summary_.cop_tracking_error_rms_m =
       cop_tracking_samples_ > 0 ? std::sqrt(cop_tracking_sq_ / static_cast<double>(cop_tracking_samples_)) : 0.0;
+  auto percentile = [&](double p) {
+    if (cop_tracking_errors_.empty()) return 0.0;
+    // The nearest-rank percentile: the smallest sample with at least p of them at or below it.
+    const auto n = cop_tracking_errors_.size();
+    const auto rank = static_cast<std::size_t>(std::ceil(p * static_cast<double>(n)));
+    const auto k = std::clamp<std::size_t>(rank, 1, n) - 1;
+    std::nth_element(cop_tracking_errors_.begin(), cop_tracking_errors_.begin() + static_cast<std::ptrdiff_t>(k),
+                     cop_tracking_errors_.end());
+    return cop_tracking_errors_[k];
+  };
+  summary_.cop_tracking_error_p95_m = percentile(0.95);
+  summary_.cop_tracking_error_p99_m = percentile(0.99);
   if (!std::isfinite(summary_.cop_margin_min_m)) summary_.cop_margin_min_m = 0.0;
   for (auto& bus : buses_) {
     summary_.bus_load.push_back(bus->Load().Load());

@@ -22,7 +22,7 @@ controller:
   # normal_force: [min, max] N. The 20 N floor keeps a foot in contact
   # pressed on the ground: at 0 N a landed sole the DCM law did not need
   # yet hovered, tipped onto its toe edge and spun about its yaw
-  # (walk_step_up: 3 of 10 seeds stood, 10 of 10 with the floor; 10 N: 5 of
+  # (walk_step_up: 3 of 10 seeds stood, 10 of 10 with the floor; 15 N: 4 of
   # 10, 25 N: 8 of 10). The ramp's bound clips it, so a foot still takes
   # off at 0 (docs/unmodelled-terrain.md, "A floor under the normal force
   # (session 14)").

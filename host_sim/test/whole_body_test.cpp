@@ -279,10 +279,15 @@ TEST(SimWholeBody, WalksAFewSteps) {
   // commanded CoP traced in another frame or instant fails this.
   EXPECT_GT(s.cop_tracking_error_rms_m, 0.0);
   EXPECT_LT(s.cop_tracking_error_rms_m, 0.02);
+  // The percentiles are samples of the same error: ordered, and below the max.
+  EXPECT_GT(s.cop_tracking_error_p95_m, 0.0);
+  EXPECT_LE(s.cop_tracking_error_p95_m, s.cop_tracking_error_p99_m);
+  EXPECT_LE(s.cop_tracking_error_p99_m, s.cop_tracking_error_max_m);
   std::printf("walk %d steps: feet moved %.3f m, DCM error max %.4f m rms %.4f m, CoP margin min %.4f m, "
-              "CoP tracking max %.4f m rms %.4f m\n",
+              "CoP tracking max %.4f m rms %.4f m p95 %.4f m p99 %.4f m\n",
               sc.steps, s.feet_travel_m[0], Statistic(s, "walk_dcm_error_max_m"), Statistic(s, "walk_dcm_error_rms_m"),
-              s.cop_margin_min_m, s.cop_tracking_error_max_m, s.cop_tracking_error_rms_m);
+              s.cop_margin_min_m, s.cop_tracking_error_max_m, s.cop_tracking_error_rms_m, s.cop_tracking_error_p95_m,
+              s.cop_tracking_error_p99_m);
 }
 
 TEST(SimWholeBody, BadControllerFileNamesTheFile) {
