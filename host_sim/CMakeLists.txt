@@ -114,13 +114,23 @@ if(WBC_BUILD_TESTS)
       set_tests_properties(sim_cli_walk_step_up_seed${seed} PROPERTIES LABELS "unit" TIMEOUT 300
                            PASS_REGULAR_EXPRESSION "walks_finished: 1\n.*\n.*\n.*walk_heel_strikes: 6\n(.*\n)*.*stood: did not fall")
     endforeach()
+    # Issue 8's "1 cm debris box": up onto a 0.4 m box and down off it
+    # (walk_debris_box, seed 2). Without the 20 N normal-force floor it falls
+    # on seeds 2 and 3 of 1-3 (12.4 / 10.0 s); with it all three stand
+    # (docs/unmodelled-terrain.md, "A floor under the normal force").
+    add_test(NAME sim_cli_walk_debris_box
+             COMMAND wbc-sim --scenario walk_debris_box --seed 2 --no-capture
+                     --out ${CMAKE_BINARY_DIR}/sim_cli_walk_debris_box)
+    set_tests_properties(sim_cli_walk_debris_box PROPERTIES LABELS "unit" TIMEOUT 300
+                         PASS_REGULAR_EXPRESSION "walks_finished: 1\n.*\n.*\n.*walk_heel_strikes: 8\n(.*\n)*.*stood: did not fall")
     # The 2 cm step (walk_step_up_2cm, seed 3): the sole across its edge
     # rocks onto the box whenever the commanded CoP passes the edge; the
     # partial foothold's pivot rule sees the sole turn and keeps the CoP
     # behind the edge. Without the rule seeds 1-3 all fall. With it, and the
-    # 20 N normal-force floor, seeds 3-6 of 1-6 stand (session 13, no floor:
-    # 1, 2, 5, 6; docs/unmodelled-terrain.md, "A floor under the normal
-    # force (session 14)").
+    # 20 N normal-force floor, seeds 3-6 of 1-6 stand; seeds 1 and 2, which
+    # stood without the floor, now fall (session 13, no floor: 1, 2, 5, 6
+    # stand; docs/unmodelled-terrain.md, "A floor under the normal force
+    # (session 14)").
     add_test(NAME sim_cli_walk_step_up_2cm
              COMMAND wbc-sim --scenario walk_step_up_2cm --seed 3 --no-capture
                      --out ${CMAKE_BINARY_DIR}/sim_cli_walk_step_up_2cm)

@@ -180,7 +180,8 @@ Scenario LoadScenario(const std::string& path) {
       else if (kind == "steps") sc.terrain.kind = TerrainKind::kSteps;
       else if (kind == "debris") sc.terrain.kind = TerrainKind::kDebris;
       else if (kind == "balance_board") sc.terrain.kind = TerrainKind::kBalanceBoard;
-      else throw std::runtime_error(Where(path, t) + "unknown terrain '" + kind + "' (flat, slope, steps, debris, balance_board)");
+      else if (kind == "box") sc.terrain.kind = TerrainKind::kBox;
+      else throw std::runtime_error(Where(path, t) + "unknown terrain '" + kind + "' (flat, slope, steps, debris, balance_board, box)");
       Read(t, "slope_deg", sc.terrain.slope_deg);
       Read(t, "start_x", sc.terrain.step_start_x_m);
       Read(t, "ramp_length", sc.terrain.ramp_length_m);
@@ -197,6 +198,11 @@ Scenario LoadScenario(const std::string& path) {
         throw std::runtime_error(Where(path, t) +
                                  "steps: step_height within (-0.5, 0.5) m and not 0 (< 0: down), step_count 1..20, "
                                  "step_depth > 0");
+      }
+      if (sc.terrain.kind == TerrainKind::kBox &&
+          !(sc.terrain.step_height_m > 0.0 && sc.terrain.step_height_m < 0.5 && sc.terrain.step_depth_m > 0.0 &&
+            sc.terrain.step_depth_m < 10.0)) {
+        throw std::runtime_error(Where(path, t) + "box: step_height within (0, 0.5) m and step_depth within (0, 10) m");
       }
       Read(t, "debris_count", sc.terrain.debris_count);
       Read(t, "debris_size", sc.terrain.debris_size_m);

@@ -6,6 +6,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "host_sim/percentile.hpp"
 #include "host_sim/simulation.hpp"
 #include "host_sim/support_polygon.hpp"
 
@@ -214,18 +215,8 @@ const SimulationSummary& Simulation::Finish() {
   summary_.cop_error_rms_m = cop_samples_ > 0 ? std::sqrt(cop_err_sq_ / static_cast<double>(cop_samples_)) : 0.0;
   summary_.cop_tracking_error_rms_m =
       cop_tracking_samples_ > 0 ? std::sqrt(cop_tracking_sq_ / static_cast<double>(cop_tracking_samples_)) : 0.0;
-  auto percentile = [&](double p) {
-    if (cop_tracking_errors_.empty()) return 0.0;
-    // The nearest-rank percentile: the smallest sample with at least p of them at or below it.
-    const auto n = cop_tracking_errors_.size();
-    const auto rank = static_cast<std::size_t>(std::ceil(p * static_cast<double>(n)));
-    const auto k = std::clamp<std::size_t>(rank, 1, n) - 1;
-    std::nth_element(cop_tracking_errors_.begin(), cop_tracking_errors_.begin() + static_cast<std::ptrdiff_t>(k),
-                     cop_tracking_errors_.end());
-    return cop_tracking_errors_[k];
-  };
-  summary_.cop_tracking_error_p95_m = percentile(0.95);
-  summary_.cop_tracking_error_p99_m = percentile(0.99);
+  summary_.cop_tracking_error_p95_m = NearestRankPercentile(cop_tracking_errors_, 0.95);
+  summary_.cop_tracking_error_p99_m = NearestRankPercentile(cop_tracking_errors_, 0.99);
   if (!std::isfinite(summary_.cop_margin_min_m)) summary_.cop_margin_min_m = 0.0;
   for (auto& bus : buses_) {
     summary_.bus_load.push_back(bus->Load().Load());

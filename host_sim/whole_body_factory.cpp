@@ -266,17 +266,17 @@ void UseWholeBodyController(SimulationOptions& options, const std::string& contr
       const char* side = s == 0 ? "l" : "r";
       const auto* f = slot(s == 0 ? "l_sole" : "r_sole");
       Eigen::Matrix<double, 6, 1> a = Eigen::Matrix<double, 6, 1>::Constant(kAbsent), v = a;
-      pitch = kAbsent;
+      double sole_roll = kAbsent, sole_pitch = kAbsent;
       if (f != nullptr) {
         a = f->J * qdd + f->bias;
         v = f->velocity;
-        tilt(f->R_WF, roll, pitch);
+        tilt(f->R_WF, sole_roll, sole_pitch);
       }
       out.push_back({std::string(side) + "_sole_az_qp", a(2)});
       out.push_back({std::string(side) + "_sole_ax_qp", a(0)});
       out.push_back({std::string(side) + "_sole_vz", v(2)});
       out.push_back({std::string(side) + "_sole_vx", v(0)});
-      out.push_back({std::string(side) + "_sole_pitch_est", pitch});
+      out.push_back({std::string(side) + "_sole_pitch_est", sole_pitch});
       out.push_back({std::string(side) + "_sole_wy", v(4)});
       out.push_back({std::string(side) + "_sole_wy_dot_qp", a(4)});
     }

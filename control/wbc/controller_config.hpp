@@ -113,10 +113,14 @@ struct ContactConfig {
   /// edge leaves no room for the sole's own tracking error, and a sole whose
   /// CoP reaches its edge rolls about it; 0 = the rectangle itself.
   double cop_margin = 0.0;
-  double min_normal_force = 0.0;  ///< N; unilateral (LQP (5): a contact that takes off carries none)
+  /// N; a floor that keeps a foot in contact pressed on the ground (a
+  /// landed sole left at 0 N hovers and spins: docs/unmodelled-terrain.md).
+  /// Clipped to the ramped maximum, so a contact that takes off carries none
+  /// (LQP (5)).
+  double min_normal_force = 0.0;
   double max_normal_force = 2000.0;
-  /// Contact creation and release ramp the maximum normal force (and the
-  /// minimum with it) over this time, never a jump; 0 switches at once.
+  /// Contact creation and release ramp the maximum normal force over this
+  /// time, never a jump (the minimum clipped to it); 0 switches at once.
   double ramp_time = 0.1;
   /// The no-acceleration condition J ẍ + J̇v = 0 (Feng III-A.1, LQP (3)):
   /// hard equality, or a soft task of this weight.

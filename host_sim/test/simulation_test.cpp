@@ -12,7 +12,9 @@
 #include <optional>
 #include <sstream>
 #include <utility>
+#include <vector>
 
+#include "host_sim/percentile.hpp"
 #include "host_sim/simulation.hpp"
 #include "host_sim/support_polygon.hpp"
 #include "host_sim/test/default_robot_inputs.hpp"
@@ -159,6 +161,25 @@ TEST(SimRun, AnotherControllerPlugsIntoTheSeam) {
   EXPECT_EQ(summary.controller_statistics[1].second, 1.0);
   EXPECT_EQ(summary.controller_statistics[2].second, 1.0);
   EXPECT_TRUE(summary.fell);  // damping alone cannot hold a standing robot
+}
+
+TEST(SimRun, NearestRankPercentileIsASampleOfTheRun) {
+  // 1..100 shuffled: the p-th percentile is the sample ceil(p n).
+  std::vector<double> v;
+  for (int k = 100; k >= 1; --k) v.push_back(static_cast<double>((k * 37) % 100 + 1));
+  EXPECT_EQ(NearestRankPercentile(v, 0.95), 95.0);
+  EXPECT_EQ(NearestRankPercentile(v, 0.99), 99.0);
+  EXPECT_EQ(NearestRankPercentile(v, 0.5), 50.0);
+  EXPECT_EQ(NearestRankPercentile(v, 1.0), 100.0);
+  EXPECT_EQ(NearestRankPercentile(v, 0.001), 1.0);
+  // Ten samples: the 95th is the largest (ceil 9.5 = 10), the 90th the ninth.
+  std::vector<double> ten = {0.3, 0.1, 0.2, 0.9, 0.5, 0.4, 0.8, 0.7, 0.6, 1.0};
+  EXPECT_EQ(NearestRankPercentile(ten, 0.95), 1.0);
+  EXPECT_EQ(NearestRankPercentile(ten, 0.9), 0.9);
+  std::vector<double> one = {0.25};
+  EXPECT_EQ(NearestRankPercentile(one, 0.99), 0.25);
+  std::vector<double> none;
+  EXPECT_EQ(NearestRankPercentile(none, 0.95), 0.0);
 }
 
 TEST(SimRun, SupportPolygonMarginIsSignedDistance) {
@@ -357,7 +378,8 @@ TEST(SimRun, AHardShoveIsAFallAndIsReportedAsOne) {
 
 TEST(SimRun, EveryTerrainBuildsAndTheRobotStandsOnIt) {
   const Inputs& in = Shared();
-  for (TerrainKind kind : {TerrainKind::kSlope, TerrainKind::kSteps, TerrainKind::kDebris, TerrainKind::kBalanceBoard}) {
+  for (TerrainKind kind : {TerrainKind::kSlope, TerrainKind::kSteps, TerrainKind::kDebris, TerrainKind::kBalanceBoard,
+                           TerrainKind::kBox}) {
     Scenario s = Stand(0.5);
     s.terrain.kind = kind;
     s.terrain.board_pivot_damping_Nms = 200.0;  // a stiff pivot: 0.5 s on the board is a build check

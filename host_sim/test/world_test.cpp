@@ -225,6 +225,22 @@ TEST(SimWorld, StepsDownStartOnTheirPlateauAndDropToTheGround) {
   }
 }
 
+TEST(SimWorld, ABoxIsSteppedOntoAndOffAgain) {
+  // A 1 cm debris box from x = 0.4 to 0.7 m: soles 0.5 mm into its top touch
+  // it at x = 0.55, before and after it the ground is at 0.
+  TerrainSpec t;
+  t.kind = TerrainKind::kBox;
+  t.step_height_m = 0.01;
+  t.step_depth_m = 0.3;
+  t.step_start_x_m = 0.4;
+  EXPECT_EQ(StartGroundHeight(t), 0.0);
+  for (const auto& [x, ground] : {std::pair{0.0, 0.0}, std::pair{0.55, 0.01}, std::pair{1.0, 0.0}}) {
+    for (const double dz : {-0.0005, 0.001}) {
+      EXPECT_EQ(SoleContactsOver(t, x, ground, dz).first, dz < 0.0 ? 4 : 0) << "x " << x << " dz " << dz;
+    }
+  }
+}
+
 TEST(SimWorld, DownhillSlopeStartsOnItsPlateau) {
   // slope_deg < 0: the robot starts on a plateau ramp_length tan|slope| up;
   // soles 0.5 mm into it touch with 4 corners each, 1 mm above it nothing.

@@ -339,6 +339,12 @@ OdeWorld::OdeWorld(const codegen::RobotModel& model, const WorldOptions& options
         static_box({depth, 3.0, h}, {x0 + depth / 2, 0, h / 2}, Eigen::Matrix3d::Identity());
       }
       break;
+    case TerrainKind::kBox:
+      // A debris box across the path: up onto it at step_start_x_m, down off
+      // it step_depth_m later.
+      static_box({t.step_depth_m, 3.0, t.step_height_m}, {t.step_start_x_m + t.step_depth_m / 2, 0, t.step_height_m / 2},
+                 Eigen::Matrix3d::Identity());
+      break;
     case TerrainKind::kDebris: {
       // Seeded layout (not ODE's generator: the layout must not depend on how
       // many random numbers ODE drew before).

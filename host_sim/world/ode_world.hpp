@@ -38,14 +38,14 @@ struct ContactParameters {
   int max_contacts_per_pair = 8;
 };
 
-enum class TerrainKind { kFlat, kSlope, kSteps, kDebris, kBalanceBoard };
+enum class TerrainKind { kFlat, kSlope, kSteps, kDebris, kBalanceBoard, kBox };
 
 struct TerrainSpec {
   TerrainKind kind = TerrainKind::kFlat;
   double slope_deg = 5.0;             ///< kSlope: incline about y (uphill along +x; < 0: downhill, from a plateau)
   double ramp_length_m = 1.0;         ///< kSlope, downhill: the ramp's horizontal length down to the ground
   double step_height_m = 0.05;        ///< kSteps: a staircase starting at step_start_x_m
-  double step_depth_m = 0.3;
+  double step_depth_m = 0.3;          ///< kBox: one box this long (x) and step_height_m high from step_start_x_m
   double step_start_x_m = 0.35;
   int step_count = 3;
   int debris_count = 6;               ///< kDebris: small boxes ahead of the robot

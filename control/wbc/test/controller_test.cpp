@@ -9,6 +9,7 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "boards/default_robot/generated/default_robot_model.hpp"
@@ -303,11 +304,16 @@ TEST(wbc_controller, HandReachesItsTargetWhileStanding) {
   }
 }
 
+// With or without a minimum normal force: the floor is clipped by the
+// ramped bound, so the release still ends at 0 without a jump.
 TEST(wbc_controller, ContactReleaseAndCreationRampTheForceWithoutAJump) {
-  for (ContactModel cm : {ContactModel::kSurface, ContactModel::kPyramid}) {
+  for (const auto& [cm, floor_N] : {std::pair{ContactModel::kSurface, 0.0}, std::pair{ContactModel::kPyramid, 0.0},
+                                    std::pair{ContactModel::kSurface, 20.0}, std::pair{ContactModel::kPyramid, 20.0}}) {
+    SCOPED_TRACE(floor_N);
     ControllerConfig cfg = DefaultConfig(cm, Formulation::kFull);
     cfg.contacts[0].ramp_time = 0.1;
     cfg.contacts[0].max_normal_force = 800.0;
+    cfg.contacts[0].min_normal_force = cfg.contacts[1].min_normal_force = floor_N;
     auto ctrl = std::make_unique<Controller>(cfg);
     const auto q = StandingQ();
     const double bound_step = 800.0 * cfg.dt / 0.1;  // the ramp's normal-force bound per tick
@@ -335,13 +341,13 @@ TEST(wbc_controller, ContactReleaseAndCreationRampTheForceWithoutAJump) {
   }
 }
 
-// A step state machine's own ramp drives the bound tick by tick; 0 takes
-// the contact off; SetContactActive gives it back to the built-in ramp.
 // A contact's minimum normal force (normal_force: [min, max]): a foot in
 // contact keeps at least that much even when a task would unload it. A
 // landed foot the QP left at 0 N hovered, tipped onto an edge and spun
-// (walk_step_up, session 14). The ramp's bound clips the floor, so a foot
-// that takes off still goes to 0.
+// (walk_step_up, session 14). The ramp's bound clips the floor
+// (min(floor, ramp * max)), so a foot whose ramp goes to 0 still takes off;
+// the built-in release with a floor is in
+// ContactReleaseAndCreationRampTheForceWithoutAJump.
 TEST(wbc_controller, AMinimumNormalForceKeepsAFootPressedUntilItsRampLiftsIt) {
   for (const double floor_N : {0.0, 20.0}) {
     ControllerConfig cfg = DefaultConfig(ContactModel::kSurface, Formulation::kFull);
@@ -350,11 +356,11 @@ TEST(wbc_controller, AMinimumNormalForceKeepsAFootPressedUntilItsRampLiftsIt) {
     const auto ids = testing::FindStandingTasks(*ctrl);
     ctrl->SetTaskWeight(ids.split, 1.0);
     const auto q = StandingQ();
-    for (int i = 0; i < 20; ++i) {
+    for (int i = 0; i < 30; ++i) {
       ctrl->SetState(q, model::TangentVector<Model, double>::Zero());
       ctrl->SetWeightDistribution(ids.split, 1.0);  // all on the left foot
       if (i >= 10) {
-        ASSERT_TRUE(ctrl->SetContactRamp(1, 0.005));  // 7.5 N bound
+        ASSERT_TRUE(ctrl->SetContactRamp(1, i < 20 ? 0.005 : 0.0));  // a 7.5 N bound, then off
       }
       const auto& o = ctrl->Solve();
       ASSERT_EQ(o.status, SolveStatus::kOk) << i;
@@ -364,14 +370,19 @@ TEST(wbc_controller, AMinimumNormalForceKeepsAFootPressedUntilItsRampLiftsIt) {
         EXPECT_LT(fr, floor_N + 1.0) << i;  // the split task still wants 0
       } else if (i < 10) {
         EXPECT_LT(fr, 1.0) << i;
-      } else {
+      } else if (i < 20) {
         EXPECT_LE(fr, 0.005 * 1500.0 + 1e-9) << i;
         EXPECT_GE(fr, floor_N > 0.0 ? 0.005 * 1500.0 - 1e-6 : -1e-9) << i;
+      } else {
+        EXPECT_FALSE(o.active[1]) << i;  // taken off, floor or not
+        EXPECT_EQ(fr, 0.0) << i;
       }
     }
   }
 }
 
+// A step state machine's own ramp drives the bound tick by tick; 0 takes
+// the contact off; SetContactActive gives it back to the built-in ramp.
 TEST(wbc_controller, CallersRampBoundsTheNormalForceAndTakesOffAtZero) {
   ControllerConfig cfg = DefaultConfig(ContactModel::kSurface, Formulation::kFull);
   cfg.contacts[0].ramp_time = 0.1;
