@@ -44,33 +44,6 @@ std::string ReadFile(const std::string& path) {
   return ss.str();
 }
 
-// One column of a run's log.csv (out_dir), every row; a missing column fails the test.
-std::vector<double> LogColumn(const std::string& dir, const std::string& name) {
-  std::stringstream log(ReadFile(dir + "/log.csv"));
-  auto split = [](const std::string& csv) {
-    std::stringstream ss(csv);
-    std::vector<std::string> cells;
-    for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
-    return cells;
-  };
-  std::string line;
-  std::getline(log, line);
-  const std::vector<std::string> names = split(line);
-  std::size_t k = 0;
-  while (k < names.size() && names[k] != name) ++k;
-  std::vector<double> column;
-  if (k == names.size()) {
-    ADD_FAILURE() << "no column " << name << " in " << dir << "/log.csv";
-    return {0.0};
-  }
-  while (std::getline(log, line)) {
-    const std::vector<std::string> cells = split(line);
-    if (k < cells.size()) column.push_back(std::stod(cells[k]));
-  }
-  if (column.empty()) column.push_back(0.0);
-  return column;
-}
-
 // Every row of a CSV file (the header first), split into cells.
 std::vector<std::vector<std::string>> CsvRows(const std::string& path) {
   std::stringstream file(ReadFile(path));
@@ -82,6 +55,23 @@ std::vector<std::vector<std::string>> CsvRows(const std::string& path) {
     rows.push_back(cells);
   }
   return rows;
+}
+
+// One column of a run's log.csv (out_dir), every row; a missing column fails the test.
+std::vector<double> LogColumn(const std::string& dir, const std::string& name) {
+  const std::vector<std::vector<std::string>> rows = CsvRows(dir + "/log.csv");
+  const std::vector<std::string> names = rows.empty() ? std::vector<std::string>{} : rows.front();
+  const auto k = static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin());
+  if (k == names.size()) {
+    ADD_FAILURE() << "no column " << name << " in " << dir << "/log.csv";
+    return {0.0};
+  }
+  std::vector<double> column;
+  for (std::size_t r = 1; r < rows.size(); ++r) {
+    if (k < rows[r].size()) column.push_back(std::stod(rows[r][k]));
+  }
+  if (column.empty()) column.push_back(0.0);
+  return column;
 }
 
 // 10 s natively; 3 s under the sanitizers and qemu (10x slower there), which
