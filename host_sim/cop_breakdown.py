@@ -3,7 +3,8 @@
 # the QP's commanded contact wrenches, relative to the controller's mid-soles,
 # against the measured total CoP relative to the true mid-soles) down by
 # phase (single / double support, the first 50 ms after a heel strike, the
-# last 50 ms before one, 100 ms either side of a lift-off, the walk's start), by axis, into the force distribution between the
+# last 50 ms before one, 100 ms either side of a lift-off, the walk's start,
+# the walk outside the heel strikes' impact windows), by axis, into the force distribution between the
 # feet and each sole's own CoP, and by time lag (measured CoP shifted by
 # 0..80 ms). Host-only tool, docs/balance-walking.md ("CoP tracking").
 # usage: host_sim/cop_breakdown.py DIR   (DIR: a wbc-sim --out with log.csv
@@ -58,6 +59,15 @@ stats([r for r in ds if near(r, lo, -0.1, 0)], 'DS last 100 ms before LO')
 stats([r for r in ss if near(r, lo, 0, 0.1)], 'SS first 100 ms after LO')
 if walk: stats([r for r in walk if r['t'] - walk[0]['t'] < 0.15], 'walk start, first 150 ms')
 print('heel strikes', len(hs), 'lift-offs', len(lo))
+# The heel strikes' impacts: from the last tick before the step machine sees
+# the strike (the sole already loading) to 50 ms after it. Outside these
+# windows, how much of the walk meets Feng's 1 cm.
+impact = lambda r: near(r, hs, -0.01, 0.05)
+outside = [r for r in walk if not impact(r)]
+stats(outside, 'walk outside HS-10..+50 ms')
+if walk:
+    over = lambda sel: sum(1 for r in sel if math.hypot(r['ex'], r['ey']) > 0.01)
+    print(f"samples over 1 cm: {over(walk)} of {len(walk)} in walk mode, {over(outside)} of {len(outside)} outside the impacts")
 # force distribution vs per-foot CoP: measured total CoP = sum w_s p_s.
 # With commanded per-foot CoP (l_cop_x,.. world) and forces, decompose:
 # error = [sum w_m,s p_m,s - sum w_c,s p_c,s]; distribution part: sum (w_m - w_c) p_c ; own-CoP part: sum w_m (p_m - p_c)

@@ -297,7 +297,7 @@ Scenario LoadScenario(const std::string& path) {
                          "max_turn_step_deg", "start", "footsteps", "steps", "hold_plan_while_late",
                          "late_heel_strike_force", "terrain_footholds", "touchdown_force", "partial_footholds",
                          "touchdown_tilt_deg", "estimator_edge_margin", "heel_strike_force", "contact_ramp",
-                         "touchdown_speed", "replan_vrp_bridge", "recovery", "toe_off", "knee_soft", "ankle_soft",
+                         "touchdown_speed", "replan_vrp_bridge", "start_vrp_bridge", "recovery", "toe_off", "knee_soft", "ankle_soft",
                          "edge_contact", "transfer_split"});
       sc.walk = true;
       Read(w, "type", sc.walk_type);
@@ -324,6 +324,7 @@ Scenario LoadScenario(const std::string& path) {
       Read(w, "contact_ramp", sc.contact_ramp_s);
       Read(w, "touchdown_speed", sc.touchdown_speed_mps);
       Read(w, "replan_vrp_bridge", sc.replan_vrp_bridge_s);
+      Read(w, "start_vrp_bridge", sc.start_vrp_bridge_s);
       Read(w, "transfer_split", sc.transfer_split_weight);
       if (const YAML::Node r = w["recovery"]) {
         RefuseUnknownKeys(path, r, "walk.recovery",
@@ -362,6 +363,8 @@ Scenario LoadScenario(const std::string& path) {
         *out = v;
       }
       Check(path, w, sc.replan_vrp_bridge_s, NonNegative, "walk.replan_vrp_bridge: a duration >= 0 s (0: off)");
+      Check(path, w, sc.start_vrp_bridge_s, NonNegative,
+            "walk.start_vrp_bridge: a duration >= 0 s (0: the replans' bridge)");
       Check(path, w, sc.transfer_split_weight, NonNegative, "walk.transfer_split: a task weight >= 0 (0: off)");
       Check(path, w, sc.heel_strike_force_N, Positive, "walk.heel_strike_force: a force above 0 N");
       Check(path, w, sc.contact_ramp_s, Positive, "walk.contact_ramp: a duration above 0 s");

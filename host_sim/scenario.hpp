@@ -145,6 +145,7 @@ struct Scenario {
   std::optional<double> contact_ramp_s;             ///< StepMachineConfig::contact_ramp_s
   std::optional<double> touchdown_speed_mps;        ///< WalkingConfig::touchdown_speed_mps
   std::optional<double> replan_vrp_bridge_s;        ///< WalkingConfig::replan_vrp_bridge_s (0: off)
+  std::optional<double> start_vrp_bridge_s;         ///< WalkingConfig::start_vrp_bridge_s (0: the replans')
   std::optional<double> transfer_split_weight;      ///< WalkingConfig::transfer_split_weight (0: off)
   // `walk: {recovery: {enabled, min_swing, foothold_gain, margin, reach: [x_min, x_max, y_min, y_max],
   // liftoff_replan_distance, mid_swing_until, mid_swing_persist}}` (behaviour::RecoveryStepConfig,

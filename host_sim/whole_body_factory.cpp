@@ -58,6 +58,7 @@ void ApplyScenarioWalkSettings(const Scenario& sc, behaviour::WalkingConfig& wal
   set(sc.estimator_edge_margin_m, walking.estimator_edge_margin_m);
   set(sc.touchdown_speed_mps, walking.touchdown_speed_mps);
   set(sc.replan_vrp_bridge_s, walking.replan_vrp_bridge_s);
+  set(sc.start_vrp_bridge_s, walking.start_vrp_bridge_s);
   set(sc.transfer_split_weight, walking.transfer_split_weight);
   behaviour::RecoveryStepConfig& r = walking.recovery;
   set(sc.recovery_enabled, r.enabled);

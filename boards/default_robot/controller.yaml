@@ -127,7 +127,19 @@ edge_contact: {enabled: false, edge_band: 0.01, min_force: 20, tilt: 0.002, stif
 # sim.sea_force_loop kp, falls short by that while the rotor accelerates with
 # the joint: 0.57 kg m^2 at a hip, more than the swinging leg's own inertia)
 # and J_r N^2 on the rigid ones, each times the share given here.
-actuator_feedforward: {force_loop_kp: 8, series_elastic: 1.0, rigid: 1.0}
+# Force-loop lag compensation (control/output/torque_lead.hpp): that loop,
+# with kd placed for force_loop_damping_ratio (robot.yaml sim.sea_force_loop),
+# delivers a changing torque 2 zeta / w_n late, 12-19 ms on these legs: at
+# 1.0 s/step a stance ankle 6 N m rms short, 1 cm of CoP. The torque sent
+# is led by lag_compensation times that lag, through a low-pass of
+# lag_filter s (high-frequency gain 1 + lead / lag_filter, 4.6-5.8 here; the
+# boards' own 18 Hz roll-off takes the QP's tick jitter out again). 0.5
+# (the boards' integrator makes up part of the lag, and all of it leads
+# THOR's gait's DCM further off): CoP tracking at 1.0 s/step 17.9 -> 14.6 mm
+# rms, single support 12.9 -> 8.4, CoP margin 5 -> 28 mm; THOR's gait's
+# DCM max 9.5 -> 11.3 mm (docs/balance-walking.md, "The walk's start and the
+# force loops' lag (session 15)"). 0: off.
+actuator_feedforward: {force_loop_kp: 8, series_elastic: 1.0, rigid: 1.0, force_loop_damping_ratio: 0.8, lag_compensation: 0.5, lag_filter: 0.002}
 
 # The output stage's per-joint table (schema: control/output/joint_output_yaml.hpp,
 # docs/ik-estimation-setpoints.md). Starting values in the spirit of Hopkins et

@@ -125,12 +125,14 @@ WalkingStatus WalkingController::Replan(const WalkingMeasurement& measured, int 
   // The CoP point the initial-condition shift moves: the first segment's
   // start, or with a VRP bridge the end of the bridge (the bridge itself
   // starts at the running VRP, so the commanded CoP does not jump).
-  bool bridged = config_.replan_vrp_bridge_s > 0.0 && req.num_segments < dcm::kMaxDcmSegments;
+  const double bridge_s =
+      replans_ == 0 && config_.start_vrp_bridge_s > 0.0 ? config_.start_vrp_bridge_s : config_.replan_vrp_bridge_s;
+  bool bridged = bridge_s > 0.0 && req.num_segments < dcm::kMaxDcmSegments;
   if (bridged) {
     for (int i = req.num_segments; i > 0; --i) req.segments[static_cast<std::size_t>(i)] = req.segments[static_cast<std::size_t>(i - 1)];
     ++req.num_segments;
     dcm::VrpSegment& next = req.segments[1];
-    const double tb = std::min(config_.replan_vrp_bridge_s, 0.5 * next.duration_s);
+    const double tb = std::min(bridge_s, 0.5 * next.duration_s);
     Eigen::Vector3d start = next.p_WCopStart;
     // The VRP's horizontal part is the CoP's. Before the first plan the
     // robot stands still, its VRP under the CoM; without the bridge the

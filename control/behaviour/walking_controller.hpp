@@ -57,10 +57,19 @@ struct WalkingConfig {
   // DCM) over this long a bridge segment, instead of jumping to it: the
   // jump was the commanded CoP's own 15-60 mm step at every heel strike
   // (docs/balance-walking.md, "CoP tracking through touchdowns (session 7)").
-  // The walk's first plan starts at the standing VRP, under the CoM (its
-  // jump was 40-43 mm, session 11). 0: off (the plan starts at its first
-  // CoP point).
+  // 0: off (the plan starts at its first CoP point).
   double replan_vrp_bridge_s = 0.0;
+  // The walk's first plan starts at the standing VRP, under the CoM, and
+  // reaches its (shifted) first CoP point over this long a bridge: without
+  // it the commanded CoP steps 44-50 mm sideways in the walk's first tick
+  // and the measured one takes 30 ms to follow. 0.2 s takes THOR's gait's
+  // largest CoP error outside the heel strikes from 49.9 to 13.1 mm, but it
+  // moves every later step, and the unmodelled 1 cm step then stands on 5
+  // of 10 seeds instead of 10: off by default (docs/balance-walking.md,
+  // "The walk's start and the force loops' lag (session 15)"). Standing
+  // still there is no hurry: the first transfer lasts min_first_transfer_s.
+  // 0: the first plan uses replan_vrp_bridge_s as well.
+  double start_vrp_bridge_s = 0.0;
   double min_first_transfer_s = 1.0;     // the first double support from standing lasts at least this
   bool hold_plan_while_late = false;     // the DCM plan's clock stops while a swing is past its nominal end
   double touchdown_speed_mps = 0.05;

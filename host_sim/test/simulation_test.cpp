@@ -299,17 +299,19 @@ TEST(SimRun, AScenarioSetsTheTouchdownParameters) {
   const std::string file = ::testing::TempDir() + "/touchdown_scenario.yaml";
   std::ofstream(file) << "name: touchdown_scenario\nwalk: {type: straight, steps: 2, step_length: 0.1, step_duration: 1.0,"
                          " heel_strike_force: 40, contact_ramp: 0.06, touchdown_speed: 0.03,"
-                         " replan_vrp_bridge: 0.1}\n";
+                         " replan_vrp_bridge: 0.1, start_vrp_bridge: 0.3}\n";
   const Scenario s = LoadScenario(file);
   EXPECT_DOUBLE_EQ(s.heel_strike_force_N.value_or(0.0), 40.0);
   EXPECT_DOUBLE_EQ(s.contact_ramp_s.value_or(0.0), 0.06);
   EXPECT_DOUBLE_EQ(s.touchdown_speed_mps.value_or(0.0), 0.03);
   EXPECT_DOUBLE_EQ(s.replan_vrp_bridge_s.value_or(0.0), 0.1);
+  EXPECT_DOUBLE_EQ(s.start_vrp_bridge_s.value_or(0.0), 0.3);
   const Scenario d = LoadScenario(kSource + "/host_sim/scenarios/walk.yaml");
   EXPECT_FALSE(d.heel_strike_force_N.has_value());
   EXPECT_FALSE(d.replan_vrp_bridge_s.has_value());
+  EXPECT_FALSE(d.start_vrp_bridge_s.has_value());
   for (const char* bad : {"heel_strike_force: 0", "contact_ramp: 0", "touchdown_speed: -0.1",
-                          "replan_vrp_bridge: -0.1", "transfer_split: -1"}) {
+                          "replan_vrp_bridge: -0.1", "start_vrp_bridge: -0.2", "start_vrp_bridge: .nan", "transfer_split: -1"}) {
     std::ofstream(file) << "name: touchdown_scenario\nwalk: {type: straight, steps: 2, " << bad << "}\n";
     EXPECT_THROW((void)LoadScenario(file), std::runtime_error) << bad;
   }

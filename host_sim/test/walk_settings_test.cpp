@@ -54,6 +54,7 @@ TEST(SimWalkSettings, EverySettingGivenReachesItsMember) {
       "{type: straight, steps: 2, hold_plan_while_late: true, late_heel_strike_force: 55, heel_strike_force: 140,"
       " contact_ramp: 0.12, terrain_footholds: false, touchdown_force: 25, touchdown_tilt_deg: 3,"
       " partial_footholds: false, estimator_edge_margin: 0.02, touchdown_speed: 0.04, replan_vrp_bridge: 0.1,"
+      " start_vrp_bridge: 0.3,"
       " transfer_split: 0.02,"
       " recovery: {enabled: false, min_swing: 0.6, foothold_gain: 0.8, margin: 0.02, reach: [-0.2, 0.4, 0.1, 0.4],"
       " liftoff_replan_distance: 0.03, mid_swing_until: 0.4, mid_swing_persist: 0.02},"
@@ -69,6 +70,7 @@ TEST(SimWalkSettings, EverySettingGivenReachesItsMember) {
   EXPECT_DOUBLE_EQ(w.estimator_edge_margin_m, 0.02);
   EXPECT_DOUBLE_EQ(w.touchdown_speed_mps, 0.04);
   EXPECT_DOUBLE_EQ(w.replan_vrp_bridge_s, 0.1);
+  EXPECT_DOUBLE_EQ(w.start_vrp_bridge_s, 0.3);
   EXPECT_DOUBLE_EQ(w.transfer_split_weight, 0.02);
   EXPECT_FALSE(w.recovery.enabled);
   EXPECT_DOUBLE_EQ(w.recovery.min_swing_s, 0.6);

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
@@ -310,6 +311,8 @@ TEST(SimWholeBody, BadSetupSectionsAreRefusedWithTheirKey) {
       {"actuator_feedforward: {series_elastic: .nan}\n", "actuator_feedforward.series_elastic"},
       {"actuator_feedforward: {rotor: 1}\n", "actuator_feedforward.rotor: unknown key"},
       {"actuator_feedforward: {rigid: fast}\n", "actuator_feedforward.rigid: expected a number"},
+      {"actuator_feedforward: {lag_filter: 0}\n", "actuator_feedforward.lag_filter: a time constant above 0 s"},
+      {"actuator_feedforward: {lag_compensation: -0.5}\n", "actuator_feedforward.lag_compensation: must be a finite"},
       {"stand: {com_offset_gain: -0.5}\n", "stand.com_offset_gain: must be a finite number >= 0"},
       {"stand: {com_offset_limit: .inf}\n", "stand.com_offset_limit: must be a finite number >= 0"},
       {"stand: {integrator: 1}\n", "stand.integrator: unknown key (com_offset_gain, com_offset_limit)"},
@@ -361,6 +364,66 @@ TEST(SimWholeBody, TheEdgeContactSectionReachesTheWalkingConfig) {
   central::WholeBodyRobotSetup<robots::default_robot::Model> defaults;
   ASSERT_TRUE(central::LoadWholeBodySetup(kRobotDir + "controller.yaml", defaults, error)) << error;
   EXPECT_FALSE(defaults.walking.edge_contact.enabled);
+}
+
+// The force loops' lag compensation (controller.yaml actuator_feedforward
+// lag_compensation, 0.5 by default): at 1.0 s/step the legs' force loops
+// deliver the stance ankle's torque 14 ms late, 1 cm of CoP; half the lag,
+// led, tracks the commanded CoP to 14.6 mm rms instead of 17.9 (seed 1,
+// measured; docs/balance-walking.md, "The walk's start and the force loops'
+// lag (session 15)"). The default file's keys reach the setup, and the walk
+// tracks closer than with the lead switched off.
+TEST(SimWholeBody, TheTorqueLeadTracksTheFastWalksCopCloser) {
+  const std::string off = ::testing::TempDir() + "/torque_lead_off.yaml";
+  std::ofstream(off) << ControllerFileWith({"actuator_feedforward:"},
+                                           "actuator_feedforward: {force_loop_kp: 8, series_elastic: 1.0, rigid: 1.0,"
+                                           " force_loop_damping_ratio: 0.8, lag_compensation: 0, lag_filter: 0.002}\n");
+  central::WholeBodyRobotSetup<robots::default_robot::Model> setup;
+  std::string error;
+  ASSERT_TRUE(central::LoadWholeBodySetup(kRobotDir + "controller.yaml", setup, error)) << error;
+  EXPECT_EQ(setup.tau_lead_s, (central::ForceLoopLag<robots::default_robot::Model>(8.0, 0.8, 0.5)));
+  EXPECT_DOUBLE_EQ(setup.tau_lead_filter_s, 0.002);
+  ASSERT_TRUE(central::LoadWholeBodySetup(off, setup, error)) << error;
+  for (const double t : setup.tau_lead_s) EXPECT_EQ(t, 0.0);
+  const auto& in = DefaultRobot();
+  double rms[2] = {0.0, 0.0};
+  for (const bool lead : {false, true}) {
+    SimulationOptions options;
+    UseWholeBodyController(options, lead ? kRobotDir + "controller.yaml" : off);
+    Simulation sim(in.model, in.can, in.settings, NamedScenario("walk_fast_1s", 10.0), options);
+    sim.Run();
+    const SimulationSummary& s = sim.Finish();
+    EXPECT_FALSE(s.fell) << (lead ? "with" : "without") << " the lead";
+    rms[lead ? 1 : 0] = s.cop_tracking_error_rms_m;
+  }
+  std::printf("[figure] walk_fast_1s, seed 1: CoP tracking rms %.1f mm without the torque lead, %.1f mm with it\n",
+              1e3 * rms[0], 1e3 * rms[1]);
+  EXPECT_LT(rms[1], 0.87 * rms[0]);
+}
+
+// The walk's start (scenario key walk.start_vrp_bridge, off by default):
+// without a bridge the first plan's reference VRP steps 44 mm sideways in
+// the walk's first tick, the commanded CoP with it, and the measured CoP
+// takes 30 ms to follow (49.9 mm, measured); the start's 0.2 s bridge
+// starts the VRP under the CoM. The run: THOR's gait up to 1.5 s into it.
+TEST(SimWholeBody, TheStartsBridgeKeepsTheFirstCommandedCopTracked) {
+  const auto& in = DefaultRobot();
+  double max_error[2] = {0.0, 0.0};
+  for (const bool bridge : {false, true}) {
+    SimulationOptions options;
+    UseWholeBodyController(options, kRobotDir + "controller.yaml");
+    Scenario scenario = NamedScenario("walk", 2.5);
+    if (bridge) scenario.start_vrp_bridge_s = 0.2;
+    Simulation sim(in.model, in.can, in.settings, scenario, options);
+    sim.Run();
+    const SimulationSummary& s = sim.Finish();
+    EXPECT_FALSE(s.fell);
+    max_error[bridge ? 1 : 0] = s.cop_tracking_error_max_m;
+  }
+  std::printf("[figure] THOR's gait, its first 1.5 s: CoP tracking max %.1f mm without the start's bridge, %.1f mm "
+              "with 0.2 s\n", 1e3 * max_error[0], 1e3 * max_error[1]);
+  EXPECT_GT(max_error[0], 0.03);
+  EXPECT_LT(max_error[1], 0.01);
 }
 
 // Feng V-A.3: the desired-CoM offset integrated from the measured CoP puts

@@ -62,6 +62,7 @@ struct Disturbance {
   double push_time_s = -1.0;                          // ... starting then
   bool terrain_footholds = false;  // WalkingConfig::terrain.enabled
   double vrp_bridge_s = 0.0;       // WalkingConfig::replan_vrp_bridge_s
+  double start_bridge_s = WalkingConfig{}.start_vrp_bridge_s;  // WalkingConfig::start_vrp_bridge_s
   bool recovery_step = false;      // WalkingConfig::recovery, on the plant's soles
   double measured_sole_roll_rad = 0.0;  // every measured sole rolled by this (the plant's stay level)
   bool soles_on_ground = true;          // WalkingMeasurement::sole_on_ground, both soles
@@ -74,6 +75,7 @@ WalkResult Walk(const FootstepPlan& plan, const StanceFeet& start, const char* n
   config.com_height_m = 0.85;
   config.terrain.enabled = disturbance.terrain_footholds;
   config.replan_vrp_bridge_s = disturbance.vrp_bridge_s;
+  config.start_vrp_bridge_s = disturbance.start_bridge_s;
   auto controller = std::make_unique<WalkingController>();
   test_plant::LipmPlant plant;
   plant.sole = start.sole;
@@ -397,26 +399,34 @@ TEST(BehaviourWalkLipm, AVrpBridgeKeepsTheReferenceVrpContinuousAtEarlyHeelStrik
   EXPECT_EQ(on.allocations, 0u);  // the bridge's extra plans allocate nothing either
 }
 
-TEST(BehaviourWalkLipm, AVrpBridgeStartsTheWalkAtTheStandingVrp) {
+TEST(BehaviourWalkLipm, TheWalkStartsAtTheStandingVrp) {
   // The first plan meets the standing robot's DCM by shifting its first CoP
-  // point away from the first stance foot: without the bridge the reference
+  // point away from the first stance foot: without a bridge the reference
   // VRP jumps there in the walk's first tick (the default robot's measured
-  // CoP then trailed the commanded one by 42 mm); with it the VRP starts
-  // under the CoM and reaches the shifted point over the bridge.
+  // CoP then trailed the commanded one by 50 mm for 30 ms). The start's own
+  // bridge and the replans' bridge (when the start's is 0) start the VRP
+  // under the CoM and reach the shifted point over the bridge; both are off
+  // by default.
   GaitTiming timing = ThorTiming();
   timing.swing_apex_m = 0.09;
   FootstepPlan plan;
   ASSERT_TRUE(WalkStraight(Standing(), 4, 0.175, timing, plan));
-  Disturbance bridged;
-  bridged.vrp_bridge_s = 0.1;
-  const WalkResult off = Walk(plan, Standing(), "THOR, no VRP bridge", false);
-  const WalkResult on = Walk(plan, Standing(), "THOR, VRP bridge 0.1 s", true, 1e9, 0.0, bridged);
-  std::printf("    first reference VRP from the standing CoM: %.1f mm without the bridge, %.2f mm with it\n",
-              1e3 * off.first_vrp_offset_m, 1e3 * on.first_vrp_offset_m);
+  Disturbance replans, start;
+  replans.vrp_bridge_s = 0.1;
+  start.start_bridge_s = 0.2;
+  const WalkResult off = Walk(plan, Standing(), "THOR, no VRP bridge (defaults)", false);
+  const WalkResult by_replans = Walk(plan, Standing(), "THOR, replans' VRP bridge 0.1 s", true, 1e9, 0.0, replans);
+  const WalkResult by_start = Walk(plan, Standing(), "THOR, the start's VRP bridge 0.2 s", true, 1e9, 0.0, start);
+  std::printf("    first reference VRP from the standing CoM: %.1f mm without a bridge, %.2f mm with the replans'"
+              " 0.1 s, %.2f mm with the start's 0.2 s\n",
+              1e3 * off.first_vrp_offset_m, 1e3 * by_replans.first_vrp_offset_m, 1e3 * by_start.first_vrp_offset_m);
   EXPECT_GT(off.first_vrp_offset_m, 0.02);
-  EXPECT_LT(on.first_vrp_offset_m, 1e-3);  // one tick of the bridge's own motion
-  ExpectWalked(on, 4, 0.002);
-  EXPECT_EQ(on.allocations, 0u);
+  EXPECT_LT(by_replans.first_vrp_offset_m, 1e-3);  // one tick of the bridge's own motion
+  EXPECT_LT(by_start.first_vrp_offset_m, 1e-3);
+  ExpectWalked(by_replans, 4, 0.002);
+  ExpectWalked(by_start, 4, 0.002);
+  ExpectWalked(off, 4, 0.002);
+  EXPECT_EQ(by_start.allocations, 0u);
 }
 
 TEST(BehaviourWalkLipm, TerrainFootholdsPutTheStepsAfterTheFirstOnTheSlab) {

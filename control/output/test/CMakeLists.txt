@@ -9,3 +9,6 @@ if(WBC_HOST_TOOLS)
                              WBC_OUTPUT_TEST_YAML="${CMAKE_CURRENT_SOURCE_DIR}/joint_output_test.yaml"
                              WBC_OUTPUT_DEFAULT_ROBOT_YAML="${PROJECT_SOURCE_DIR}/boards/default_robot/controller.yaml")
 endif()
+if(NOT WBC_BAREMETAL)
+  wbc_add_gtest(output_torque_lead_test SOURCES torque_lead_test.cpp LIBS wbc::control_output)
+endif()

@@ -107,6 +107,8 @@ WholeBodyRobotController<Model>::WholeBodyRobotController(const WholeBodyRobotSe
     config_error_ = wbc_->ConfigError();
   } else if (!output_->configured()) {
     config_error_ = "joint output table refused (joint_setpoints.hpp IsValid)";
+  } else if (!tau_lead_.Configure(setup_.tau_lead_s, setup_.tau_lead_filter_s, setup_.controller.dt)) {
+    config_error_ = "torque lead refused (tau_lead_s finite and >= 0, tau_lead_filter_s > 0)";
   } else if (!setup_.use_input_base && !estimator_->configured()) {
     config_error_ = "estimator: the IMU frame is not on the base body";
   } else if (left_sole_ < 0 || right_sole_ < 0) {
@@ -395,6 +397,7 @@ template <class Model>
 void WholeBodyRobotController<Model>::Emit(std::vector<hal::JointCommand>& commands, bool safe) {
   if (safe) {
     output_->SafeCommands(model_commands_);
+    tau_lead_.Reset();  // the next torques start from themselves, without a step's lead
   } else {
     const auto& out = wbc_->outputs();
     const JointVector qdd = out.qdd.template tail<kNj>();
@@ -404,6 +407,7 @@ void WholeBodyRobotController<Model>::Emit(std::vector<hal::JointCommand>& comma
       q_d(k) = setup_.posture_rad[static_cast<std::size_t>(k)];
       tau(k) += setup_.tau_per_qdd[static_cast<std::size_t>(k)] * qdd(k);  // rotor inertia (setup)
     }
+    tau_lead_.Apply(tau);  // the force loops' lag (setup)
     output_->Update(q_d, qdd, tau, qd_j_, model_commands_);
   }
   for (int k = 0; k < kNj; ++k) {

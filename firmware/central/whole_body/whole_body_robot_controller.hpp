@@ -27,6 +27,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <cmath>
 #include <vector>
 
 #include "control/behaviour/footstep_plan.hpp"
@@ -36,6 +37,7 @@
 #include "control/behaviour/walking_controller.hpp"
 #include "control/estimation/floating_base_estimator.hpp"
 #include "control/output/joint_setpoints.hpp"
+#include "control/output/torque_lead.hpp"
 #include "control/wbc/whole_body_controller.hpp"
 #include "firmware/central/central_cycle.hpp"
 #include "firmware/central/robot_controller.hpp"
@@ -68,6 +70,12 @@ struct WholeBodyRobotSetup {
   /// spring force short by J_r N^2 q̈ / (1 + kp) while the motor accelerates
   /// (ActuatorFeedForward below). All zero: none.
   std::array<double, Model::kNumJoints> tau_per_qdd{};
+  /// Force-loop lag compensation (control/output/torque_lead.hpp): the
+  /// torque sent, feed-forward included, is led by tau_lead_s per joint
+  /// (ForceLoopLag below), through a filter of tau_lead_filter_s. All zero:
+  /// none.
+  std::array<double, Model::kNumJoints> tau_lead_s{};
+  double tau_lead_filter_s = 0.005;
 };
 
 /// The feed-forward of WholeBodyRobotSetup::tau_per_qdd from the model's
@@ -86,6 +94,25 @@ std::array<double, Model::kNumJoints> ActuatorFeedForward(double force_loop_kp, 
         j.spring_stiffness > 0.0 ? sea_scale * reflected / (1.0 + force_loop_kp) : rigid_scale * reflected;
   }
   return c;
+}
+
+/// The lead of WholeBodyRobotSetup::tau_lead_s: scale times the ramp lag of
+/// a series-elastic joint's force loop with the output held,
+/// 2 zeta / w_n = 2 zeta sqrt(J_r N^2 / (k (1 + kp))), its gains those the
+/// boards run (kp, and kd placed for the damping ratio zeta: robot.yaml
+/// sim.sea_force_loop); 0 for a rigid joint, which passes its torque through.
+template <class Model>
+std::array<double, Model::kNumJoints> ForceLoopLag(double force_loop_kp, double damping_ratio, double scale) {
+  std::array<double, Model::kNumJoints> lag{};
+  for (int k = 0; k < Model::kNumJoints; ++k) {
+    const auto& j = Model::kJoints[static_cast<std::size_t>(k)];
+    const double reflected = j.rotor_inertia * j.gear_ratio * j.gear_ratio;
+    if (j.spring_stiffness > 0.0 && reflected > 0.0) {
+      lag[static_cast<std::size_t>(k)] =
+          scale * 2.0 * damping_ratio * std::sqrt(reflected / (j.spring_stiffness * (1.0 + force_loop_kp)));
+    }
+  }
+  return lag;
 }
 
 /// What the walk mode walks: a footstep plan whose footholds are given in
@@ -224,6 +251,7 @@ class WholeBodyRobotController final : public RobotController {
   std::unique_ptr<Wbc> wbc_;
   std::unique_ptr<Estimator> estimator_;
   std::unique_ptr<output::JointSetpointStage<Model>> output_;
+  output::TorqueLead<kNj> tau_lead_;  // the force loops' lag (setup tau_lead_s)
   std::unique_ptr<model::Data<Model, double>> data_;
   int task_com_ = -1, task_torso_ = -1, task_posture_ = -1, task_split_ = -1;
   int task_linear_momentum_ = -1, task_angular_momentum_ = -1;

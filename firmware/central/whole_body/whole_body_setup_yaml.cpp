@@ -141,8 +141,11 @@ bool ParseEdgeContact(const YAML::Node& root, behaviour::EdgeContactConfig& c, s
 }
 
 /// The optional sections beside controller: and joint_output:
-///   actuator_feedforward: {force_loop_kp: 8, series_elastic: 1.0, rigid: 1.0}
-///     (WholeBodyRobotSetup::tau_per_qdd; absent: no feed-forward)
+///   actuator_feedforward: {force_loop_kp: 8, series_elastic: 1.0, rigid: 1.0,
+///                          force_loop_damping_ratio: 0.8, lag_compensation: 0.5, lag_filter: 0.005}
+///     (WholeBodyRobotSetup::tau_per_qdd, and tau_lead_s / tau_lead_filter_s:
+///     lag_compensation times the force loops' lag, 0 or absent: none;
+///     absent section: no feed-forward)
 ///   stand: {com_offset_gain: 0.5, com_offset_limit: 0.03}
 ///     (Feng V-A.3's desired-CoM offset from the measured CoP, gain 1/s, limit m; gain 0: off)
 ///   toe_off: {...} (ParseToeOff)
@@ -157,12 +160,24 @@ bool ParseSetupSections(const std::string& text, WholeBodyRobotSetup<robots::def
     return false;
   }
   if (root["actuator_feedforward"]) {
-    double kp = 0.0, sea = 0.0, rigid = 0.0;
-    if (!ParseNumberSection(root, "actuator_feedforward", {{"force_loop_kp", &kp}, {"series_elastic", &sea}, {"rigid", &rigid}},
+    double kp = 0.0, sea = 0.0, rigid = 0.0, zeta = 0.8, lead = 0.0, filter = setup.tau_lead_filter_s;
+    if (!ParseNumberSection(root, "actuator_feedforward",
+                            {{"force_loop_kp", &kp},
+                             {"series_elastic", &sea},
+                             {"rigid", &rigid},
+                             {"force_loop_damping_ratio", &zeta},
+                             {"lag_compensation", &lead},
+                             {"lag_filter", &filter}},
                             error)) {
       return false;
     }
+    if (!(filter > 0.0)) {
+      error = "actuator_feedforward.lag_filter: a time constant above 0 s";
+      return false;
+    }
     setup.tau_per_qdd = ActuatorFeedForward<robots::default_robot::Model>(kp, sea, rigid);
+    setup.tau_lead_s = ForceLoopLag<robots::default_robot::Model>(kp, zeta, lead);
+    setup.tau_lead_filter_s = filter;
   }
   behaviour::StandConfig& stand = setup.stand;
   if (!ParseNumberSection(root, "stand",

@@ -6,8 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "firmware/central/whole_body/test/pipeline_fixtures.hpp"
@@ -160,6 +162,51 @@ TEST(WholeBodyRobotController, ActuatorFeedForwardAddsRotorInertiaTimesQdd) {
     if (std::abs(setup.tau_per_qdd[ku] * qdd(6 + k)) > 0.01) ++checked;
   }
   EXPECT_GT(checked, 0);
+}
+
+TEST(WholeBodyRobotController, TheTorqueLeadLeadsWhatIsSentAndAllocatesNothing) {
+  // The lags from the model's actuator data: 2 zeta sqrt(J_r N^2 / (k (1 + kp)))
+  // on a series-elastic joint, none on a rigid one.
+  const auto lag = ForceLoopLag<Model>(8.0, 0.8, 0.5);
+  const auto hip = static_cast<size_t>(JointIndex("l_hip_pitch"));
+  const auto waist = static_cast<size_t>(JointIndex("waist_pitch"));
+  const auto& jh = Model::kJoints[hip];
+  EXPECT_DOUBLE_EQ(lag[hip], 0.5 * 1.6 * std::sqrt(jh.rotor_inertia * jh.gear_ratio * jh.gear_ratio /
+                                                   (jh.spring_stiffness * 9.0)));
+  EXPECT_GT(lag[hip], 0.005);  // 19 ms for the whole lag: the default robot's hip
+  EXPECT_EQ(lag[waist], 0.0);
+  // Sent: plain in the first tick (the lead starts from its input), then
+  // plain + (T / T_f)(tau - its low-pass) while the QP's torques change.
+  auto setup = StandSetup();
+  Controller plain(setup, IdentityOrder());
+  setup.tau_lead_s = lag;
+  setup.tau_lead_filter_s = 0.002;
+  Controller led(setup, IdentityOrder());
+  ASSERT_TRUE(led.ConfigOk()) << led.ConfigError();
+  StandingInput in(setup);
+  in.joints[hip].state.velocity_rad_per_s = 0.5f;
+  std::vector<hal::JointCommand> a(kNj), b(kNj);
+  plain.Compute(in.input, a);
+  led.Compute(in.input, b);
+  for (int k = 0; k < kNj; ++k) EXPECT_FLOAT_EQ(b[static_cast<size_t>(k)].feedforward_torque_Nm,
+                                                a[static_cast<size_t>(k)].feedforward_torque_Nm);
+  double moved = 0.0;
+  for (int i = 0; i < 5; ++i) {
+    plain.Compute(in.input, a);
+    led.Compute(in.input, b);
+    moved = std::max(moved, std::abs(static_cast<double>(b[hip].feedforward_torque_Nm - a[hip].feedforward_torque_Nm)));
+    EXPECT_FLOAT_EQ(b[waist].feedforward_torque_Nm, a[waist].feedforward_torque_Nm);
+  }
+  EXPECT_GT(moved, 1e-4);
+  wbc::testing::AllocationCounter counter;
+  for (int i = 0; i < 10; ++i) led.Compute(in.input, b);
+  EXPECT_EQ(counter.Count(), 0u);
+  EXPECT_TRUE(AllFinite(b));
+  // A lead it cannot run is a configuration error, not a silent default.
+  setup.tau_lead_s[hip] = -0.01;
+  const Controller refused(setup, IdentityOrder());
+  EXPECT_FALSE(refused.ConfigOk());
+  EXPECT_NE(std::string(refused.ConfigError()).find("torque lead"), std::string::npos);
 }
 
 TEST(WholeBodyRobotController, ComputeDoesNotAllocate) {
