@@ -133,10 +133,10 @@ edge_contact: {enabled: false, edge_band: 0.01, min_force: 20, tilt: 0.002, stif
 # 1.0 s/step a stance ankle 6 N m rms short, 1 cm of CoP. The torque sent
 # is led by lag_compensation times that lag, through a low-pass of
 # lag_filter s (high-frequency gain 1 + lead / lag_filter, 4.6-5.8 here; the
-# boards' own 18 Hz roll-off takes the QP's tick jitter out again). 0.5
+# boards' own 13-22 Hz roll-off takes the QP's tick jitter out again). 0.5
 # (the boards' integrator makes up part of the lag, and all of it leads
-# THOR's gait's DCM further off): CoP tracking at 1.0 s/step 17.9 -> 14.6 mm
-# rms, single support 12.9 -> 8.4, CoP margin 5 -> 28 mm; THOR's gait's
+# THOR's gait's DCM further off): CoP tracking at 1.0 s/step 18.0 -> 14.1 mm
+# rms, single support 12.9 -> 8.1 (1 kHz rows), CoP margin 5 -> 28 mm; THOR's gait's
 # DCM max 9.5 -> 11.3 mm (docs/balance-walking.md, "The walk's start and the
 # force loops' lag (session 15)"). 0: off.
 actuator_feedforward: {force_loop_kp: 8, series_elastic: 1.0, rigid: 1.0, force_loop_damping_ratio: 0.8, lag_compensation: 0.5, lag_filter: 0.002}

@@ -20,9 +20,10 @@
 // force loop's own roll-off takes it out again). Per joint T_k; 0 for a
 // joint whose actuator does not lag (a rigid joint).
 //
-// Plain data, fixed size, no allocation; a non-finite input passes through
-// untouched (the output stage's NaN guard handles it) and re-seeds that
-// joint's filter with the next finite value, so one NaN does not poison it.
+// Plain data, fixed size, no allocation; a non-finite input (or one so large
+// that the lead would overflow) passes through untouched (the output stage's
+// guard and clamps handle it) and re-seeds that joint's filter with the next
+// finite value, so one NaN does not poison it.
 #include <array>
 #include <cmath>
 
@@ -52,7 +53,8 @@ class TorqueLead {
   }
 
   /// Forgets the history: the next Apply starts from its own input (no lead
-  /// in that tick). After a safe output, a fault or a mode change.
+  /// in that tick). The whole-body controller calls it on every safe output
+  /// (its own and the QP's), so a lead never acts on a decaying torque.
   void Reset() { seeded_.fill(false); }
 
   /// Leads `tau` in place.
@@ -70,7 +72,12 @@ class TorqueLead {
         seeded_[ku] = true;
       }
       filtered_(k) += alpha_ * (x - filtered_(k));
-      tau(k) = x + gain_(k) * (x - filtered_(k));
+      const double y = x + gain_(k) * (x - filtered_(k));
+      if (!std::isfinite(y)) {  // |x| near the double range: pass it, start afresh
+        seeded_[ku] = false;
+        continue;
+      }
+      tau(k) = y;
     }
   }
 

@@ -127,7 +127,7 @@ RampFigures TrackARamp(double lead_s) {
   ConfigureSimForceLoop(p, loop);
   const double k = p.spring_stiffness_Nm_per_rad;
   output::TorqueLead<1> lead;
-  EXPECT_TRUE(lead.Configure({lead_s}, 0.005, 1e-3));
+  EXPECT_TRUE(lead.Configure({lead_s}, 0.002, 1e-3));  // controller.yaml lag_filter
   GaussianNoise noise(1);
   const double slope = 300.0;
   auto wanted = [&](double t) {  // 0.1 s up to 30 N m, held 0.3 s, 0.1 s back down

@@ -313,6 +313,10 @@ TEST(SimWholeBody, BadSetupSectionsAreRefusedWithTheirKey) {
       {"actuator_feedforward: {rigid: fast}\n", "actuator_feedforward.rigid: expected a number"},
       {"actuator_feedforward: {lag_filter: 0}\n", "actuator_feedforward.lag_filter: a time constant above 0 s"},
       {"actuator_feedforward: {lag_compensation: -0.5}\n", "actuator_feedforward.lag_compensation: must be a finite"},
+      {"actuator_feedforward: {force_loop_kp: 8, lag_compensation: 3}\n", "actuator_feedforward.lag_compensation: a share"},
+      {"actuator_feedforward: {lag_compensation: 0.5}\n", "actuator_feedforward.lag_compensation: needs force_loop_kp"},
+      {"actuator_feedforward: {force_loop_kp: 8, force_loop_damping_ratio: 0, lag_compensation: 0.5}\n",
+       "actuator_feedforward.lag_compensation: needs force_loop_kp"},
       {"stand: {com_offset_gain: -0.5}\n", "stand.com_offset_gain: must be a finite number >= 0"},
       {"stand: {com_offset_limit: .inf}\n", "stand.com_offset_limit: must be a finite number >= 0"},
       {"stand: {integrator: 1}\n", "stand.integrator: unknown key (com_offset_gain, com_offset_limit)"},
@@ -369,7 +373,7 @@ TEST(SimWholeBody, TheEdgeContactSectionReachesTheWalkingConfig) {
 // The force loops' lag compensation (controller.yaml actuator_feedforward
 // lag_compensation, 0.5 by default): at 1.0 s/step the legs' force loops
 // deliver the stance ankle's torque 14 ms late, 1 cm of CoP; half the lag,
-// led, tracks the commanded CoP to 14.6 mm rms instead of 17.9 (seed 1,
+// led, tracks the commanded CoP to 14.1 mm rms instead of 18.0 (seed 1,
 // measured; docs/balance-walking.md, "The walk's start and the force loops'
 // lag (session 15)"). The default file's keys reach the setup, and the walk
 // tracks closer than with the lead switched off.

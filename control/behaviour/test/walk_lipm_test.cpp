@@ -387,9 +387,16 @@ TEST(BehaviourWalkLipm, AVrpBridgeKeepsTheReferenceVrpContinuousAtEarlyHeelStrik
   bridged.vrp_bridge_s = 0.1;
   const WalkResult off = Walk(plan, Standing(), "slab, no VRP bridge", false, 0.4, 0.01);
   const WalkResult on = Walk(plan, Standing(), "slab, VRP bridge 0.1 s", true, 0.4, 0.01, bridged);
-  std::printf("    largest VRP step at a step onset: %.1f mm without the bridge, %.1f mm with it\n",
-              1e3 * off.max_vrp_jump_at_step_start_m, 1e3 * on.max_vrp_jump_at_step_start_m);
+  Disturbance start_only;  // the walk's start bridged, its replans not
+  start_only.start_bridge_s = 0.2;
+  const WalkResult start = Walk(plan, Standing(), "slab, start's VRP bridge only", false, 0.4, 0.01, start_only);
+  std::printf("    largest VRP step at a step onset: %.1f mm without the bridge, %.1f mm with it, %.1f mm with the"
+              " start's only\n",
+              1e3 * off.max_vrp_jump_at_step_start_m, 1e3 * on.max_vrp_jump_at_step_start_m,
+              1e3 * start.max_vrp_jump_at_step_start_m);
   EXPECT_GT(off.max_vrp_jump_at_step_start_m, 0.01);
+  EXPECT_GT(start.max_vrp_jump_at_step_start_m, 0.01);  // the start's bridge stays out of the replans
+  EXPECT_LT(start.first_vrp_offset_m, 1e-3);
   EXPECT_LT(on.max_vrp_jump_at_step_start_m, 0.003);  // one tick of the bridge's own motion
   EXPECT_TRUE(on.finished);
   EXPECT_EQ(on.heel_strikes, 6);

@@ -57,6 +57,13 @@ TEST(TorqueLead, ANonFiniteTorquePassesAndReseedsItsJoint) {
   tau(0) = 7.0;
   lead.Apply(tau);
   EXPECT_DOUBLE_EQ(tau(0), 7.0);
+  // A value the lead would take past the double range passes as it is.
+  tau(0) = 1e308;
+  lead.Apply(tau);
+  EXPECT_EQ(tau(0), 1e308);
+  tau(0) = 3.0;
+  lead.Apply(tau);
+  EXPECT_DOUBLE_EQ(tau(0), 3.0);
 }
 
 TEST(TorqueLead, RefusesBadArgumentsAndIsOffWithoutALead) {

@@ -407,7 +407,14 @@ void WholeBodyRobotController<Model>::Emit(std::vector<hal::JointCommand>& comma
       q_d(k) = setup_.posture_rad[static_cast<std::size_t>(k)];
       tau(k) += setup_.tau_per_qdd[static_cast<std::size_t>(k)] * qdd(k);  // rotor inertia (setup)
     }
-    tau_lead_.Apply(tau);  // the force loops' lag (setup)
+    // The force loops' lag (setup). Not the QP's safe output: led, its
+    // decay (0.9 per tick, faster than any lag) would turn into a reversal
+    // of every torque for ~10 ms, and the recovery's step would be amplified.
+    if (out.safe_output) {
+      tau_lead_.Reset();
+    } else {
+      tau_lead_.Apply(tau);
+    }
     output_->Update(q_d, qdd, tau, qd_j_, model_commands_);
   }
   for (int k = 0; k < kNj; ++k) {

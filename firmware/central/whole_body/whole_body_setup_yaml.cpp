@@ -142,10 +142,12 @@ bool ParseEdgeContact(const YAML::Node& root, behaviour::EdgeContactConfig& c, s
 
 /// The optional sections beside controller: and joint_output:
 ///   actuator_feedforward: {force_loop_kp: 8, series_elastic: 1.0, rigid: 1.0,
-///                          force_loop_damping_ratio: 0.8, lag_compensation: 0.5, lag_filter: 0.005}
+///                          force_loop_damping_ratio: 0.8, lag_compensation: 0.5, lag_filter: 0.002}
 ///     (WholeBodyRobotSetup::tau_per_qdd, and tau_lead_s / tau_lead_filter_s:
-///     lag_compensation times the force loops' lag, 0 or absent: none;
-///     absent section: no feed-forward)
+///     lag_compensation (at most 2) times the force loops' lag, 0 or absent:
+///     none; with a lead, force_loop_kp and a damping ratio above 0 must be
+///     given; lag_filter absent: WholeBodyRobotSetup's 0.005 s; absent
+///     section: no feed-forward)
 ///   stand: {com_offset_gain: 0.5, com_offset_limit: 0.03}
 ///     (Feng V-A.3's desired-CoM offset from the measured CoP, gain 1/s, limit m; gain 0: off)
 ///   toe_off: {...} (ParseToeOff)
@@ -173,6 +175,16 @@ bool ParseSetupSections(const std::string& text, WholeBodyRobotSetup<robots::def
     }
     if (!(filter > 0.0)) {
       error = "actuator_feedforward.lag_filter: a time constant above 0 s";
+      return false;
+    }
+    if (lead > 2.0) {
+      error = "actuator_feedforward.lag_compensation: a share of the force loops' lag, 0 to 2";
+      return false;
+    }
+    // The lag follows from the boards' gains: a lead on a default kp of 0
+    // would be 3 times the default robot's.
+    if (lead > 0.0 && (!root["actuator_feedforward"]["force_loop_kp"] || !(zeta > 0.0))) {
+      error = "actuator_feedforward.lag_compensation: needs force_loop_kp and a force_loop_damping_ratio above 0";
       return false;
     }
     setup.tau_per_qdd = ActuatorFeedForward<robots::default_robot::Model>(kp, sea, rigid);

@@ -176,7 +176,9 @@ TEST(WholeBodyRobotController, TheTorqueLeadLeadsWhatIsSentAndAllocatesNothing) 
   EXPECT_GT(lag[hip], 0.005);  // 19 ms for the whole lag: the default robot's hip
   EXPECT_EQ(lag[waist], 0.0);
   // Sent: plain in the first tick (the lead starts from its input), then
-  // plain + (T / T_f)(tau - its low-pass) while the QP's torques change.
+  // plain + (T / T_f)(tau - its low-pass): the led controller's QP sees the
+  // same inputs, so its torques are the plain one's and the lead can be
+  // recomputed from them.
   auto setup = StandSetup();
   Controller plain(setup, IdentityOrder());
   setup.tau_lead_s = lag;
@@ -186,22 +188,39 @@ TEST(WholeBodyRobotController, TheTorqueLeadLeadsWhatIsSentAndAllocatesNothing) 
   StandingInput in(setup);
   in.joints[hip].state.velocity_rad_per_s = 0.5f;
   std::vector<hal::JointCommand> a(kNj), b(kNj);
-  plain.Compute(in.input, a);
-  led.Compute(in.input, b);
-  for (int k = 0; k < kNj; ++k) EXPECT_FLOAT_EQ(b[static_cast<size_t>(k)].feedforward_torque_Nm,
-                                                a[static_cast<size_t>(k)].feedforward_torque_Nm);
-  double moved = 0.0;
-  for (int i = 0; i < 5; ++i) {
+  const double alpha = setup.controller.dt / (0.002 + setup.controller.dt), gain = lag[hip] / 0.002;
+  double low_pass = 0.0, moved = 0.0;
+  for (int i = 0; i < 6; ++i) {
     plain.Compute(in.input, a);
     led.Compute(in.input, b);
+    const double x = a[hip].feedforward_torque_Nm;
+    low_pass = i == 0 ? x : low_pass + alpha * (x - low_pass);
+    EXPECT_NEAR(b[hip].feedforward_torque_Nm, x + gain * (x - low_pass), 1e-3) << i;
+    EXPECT_FLOAT_EQ(b[waist].feedforward_torque_Nm, a[waist].feedforward_torque_Nm) << i;
     moved = std::max(moved, std::abs(static_cast<double>(b[hip].feedforward_torque_Nm - a[hip].feedforward_torque_Nm)));
-    EXPECT_FLOAT_EQ(b[waist].feedforward_torque_Nm, a[waist].feedforward_torque_Nm);
   }
-  EXPECT_GT(moved, 1e-4);
+  EXPECT_GT(moved, 1e-3);  // the QP's torques changed, and the lead with them
   wbc::testing::AllocationCounter counter;
   for (int i = 0; i < 10; ++i) led.Compute(in.input, b);
   EXPECT_EQ(counter.Count(), 0u);
   EXPECT_TRUE(AllFinite(b));
+  // The QP's safe output (every joint at 15 rad/s: the position limits'
+  // rows cannot all be met; decayed torques, q̈ = 0) is sent as it is, not
+  // led: a lead would turn its decay into a reversal.
+  for (int i = 0; i < 10; ++i) plain.Compute(in.input, a);
+  for (int k = 0; k < kNj; ++k) in.joints[static_cast<size_t>(k)].state.velocity_rad_per_s = 15.0f;
+  int safe_ticks = 0;
+  for (int i = 0; i < 3; ++i) {
+    plain.Compute(in.input, a);
+    led.Compute(in.input, b);
+    if (!led.LastOutputs().safe_output) continue;
+    ++safe_ticks;
+    for (int k = 0; k < kNj; ++k) {
+      EXPECT_FLOAT_EQ(b[static_cast<size_t>(k)].feedforward_torque_Nm, a[static_cast<size_t>(k)].feedforward_torque_Nm)
+          << Model::kJoints[static_cast<size_t>(k)].name << " tick " << i;
+    }
+  }
+  EXPECT_GT(safe_ticks, 0) << "the bad velocity did not reach the QP's safe output";
   // A lead it cannot run is a configuration error, not a silent default.
   setup.tau_lead_s[hip] = -0.01;
   const Controller refused(setup, IdentityOrder());
