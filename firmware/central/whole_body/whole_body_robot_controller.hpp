@@ -25,9 +25,9 @@
 // Real-time: all workspaces are allocated once, in the constructor; Compute
 // does not allocate (proven by the test beside this file).
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <memory>
-#include <cmath>
 #include <vector>
 
 #include "control/behaviour/footstep_plan.hpp"
@@ -78,6 +78,19 @@ struct WholeBodyRobotSetup {
   double tau_lead_filter_s = 0.005;
 };
 
+/// One value per joint, model order, from its actuator data:
+/// f(J_r N^2 (the rotor inertia reflected to the joint), spring stiffness,
+/// 0 for a rigid joint).
+template <class Model, class F>
+std::array<double, Model::kNumJoints> PerActuator(F f) {
+  std::array<double, Model::kNumJoints> out{};
+  for (int k = 0; k < Model::kNumJoints; ++k) {
+    const auto& j = Model::kJoints[static_cast<std::size_t>(k)];
+    out[static_cast<std::size_t>(k)] = f(j.rotor_inertia * j.gear_ratio * j.gear_ratio, j.spring_stiffness);
+  }
+  return out;
+}
+
 /// The feed-forward of WholeBodyRobotSetup::tau_per_qdd from the model's
 /// actuator data: a series-elastic joint whose board runs the force loop
 /// F_m = F_d + kp (F_d - F) + ... (control/joint/sea_force_control.hpp)
@@ -86,14 +99,9 @@ struct WholeBodyRobotSetup {
 /// torque through and gets rigid_scale J_r N^2.
 template <class Model>
 std::array<double, Model::kNumJoints> ActuatorFeedForward(double force_loop_kp, double sea_scale, double rigid_scale) {
-  std::array<double, Model::kNumJoints> c{};
-  for (int k = 0; k < Model::kNumJoints; ++k) {
-    const auto& j = Model::kJoints[static_cast<std::size_t>(k)];
-    const double reflected = j.rotor_inertia * j.gear_ratio * j.gear_ratio;
-    c[static_cast<std::size_t>(k)] =
-        j.spring_stiffness > 0.0 ? sea_scale * reflected / (1.0 + force_loop_kp) : rigid_scale * reflected;
-  }
-  return c;
+  return PerActuator<Model>([&](double reflected, double spring_stiffness) {
+    return spring_stiffness > 0.0 ? sea_scale * reflected / (1.0 + force_loop_kp) : rigid_scale * reflected;
+  });
 }
 
 /// The lead of WholeBodyRobotSetup::tau_lead_s: scale times the ramp lag of
@@ -103,16 +111,11 @@ std::array<double, Model::kNumJoints> ActuatorFeedForward(double force_loop_kp, 
 /// sim.sea_force_loop); 0 for a rigid joint, which passes its torque through.
 template <class Model>
 std::array<double, Model::kNumJoints> ForceLoopLag(double force_loop_kp, double damping_ratio, double scale) {
-  std::array<double, Model::kNumJoints> lag{};
-  for (int k = 0; k < Model::kNumJoints; ++k) {
-    const auto& j = Model::kJoints[static_cast<std::size_t>(k)];
-    const double reflected = j.rotor_inertia * j.gear_ratio * j.gear_ratio;
-    if (j.spring_stiffness > 0.0 && reflected > 0.0) {
-      lag[static_cast<std::size_t>(k)] =
-          scale * 2.0 * damping_ratio * std::sqrt(reflected / (j.spring_stiffness * (1.0 + force_loop_kp)));
-    }
-  }
-  return lag;
+  return PerActuator<Model>([&](double reflected, double spring_stiffness) {
+    return spring_stiffness > 0.0 && reflected > 0.0
+               ? scale * 2.0 * damping_ratio * std::sqrt(reflected / (spring_stiffness * (1.0 + force_loop_kp)))
+               : 0.0;
+  });
 }
 
 /// What the walk mode walks: a footstep plan whose footholds are given in
