@@ -8,6 +8,11 @@
 # toolchain file), which ctest prepends to the command line.
 
 set(WBC_TEST_OUTPUT_DIR "${CMAKE_BINARY_DIR}/tests")
+# ::testing::TempDir() for every gtest ctest runs (TEST_TMPDIR): the build
+# tree's own, so that two suites running at once (two checkouts, two presets)
+# never write the same file under /tmp.
+set(WBC_TEST_TMP_DIR "${CMAKE_BINARY_DIR}/test-tmp/")
+file(MAKE_DIRECTORY "${WBC_TEST_TMP_DIR}")
 
 function(wbc_add_gtest name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
@@ -17,10 +22,12 @@ function(wbc_add_gtest name)
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main GTest::gmock wbc::warnings)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${WBC_TEST_OUTPUT_DIR}")
+  target_compile_definitions(${name} PRIVATE WBC_TEST_TMP_DIR="${WBC_TEST_TMP_DIR}")
   # PRE_TEST discovery: listing the tests of an aarch64 binary needs qemu, so
   # do it when ctest runs, not at every build.
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
-                       PROPERTIES LABELS "unit" TIMEOUT 600)
+                       PROPERTIES LABELS "unit" TIMEOUT 600
+                                  ENVIRONMENT "TEST_TMPDIR=${WBC_TEST_TMP_DIR}")
 endfunction()
 
 function(wbc_add_selftest_image name)

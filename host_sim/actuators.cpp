@@ -1,5 +1,6 @@
 #include "host_sim/actuators.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -25,6 +26,16 @@ SeriesElasticParameters<double> PlantParameters(const ActuatorParameters& a) {
 }
 
 }  // namespace
+
+double SeaForceLoopKd(const ActuatorParameters& p, double kp, double damping_ratio) {
+  const double k = p.spring_stiffness_Nm_per_rad;
+  const double wn = std::sqrt(k * (1.0 + kp) / p.ReflectedInertia());
+  return std::max(0.0, 2.0 * damping_ratio * (1.0 + kp) / wn - p.motor_friction_Nms / k);
+}
+
+double SeaForceLoopRampLag(const ActuatorParameters& p, double kp, double kd) {
+  return (p.motor_friction_Nms / p.spring_stiffness_Nm_per_rad + kd) / (1.0 + kp);
+}
 
 JointActuator::JointActuator(const ActuatorParameters& parameters, double q0)
     : p_(parameters), plant_(PlantParameters(parameters)), q_(q0) {

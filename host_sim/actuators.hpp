@@ -54,6 +54,18 @@ struct ActuatorParameters {
   double ReflectedInertia() const { return rotor_inertia_kgm2 * gear_ratio * gear_ratio; }
 };
 
+/// kd of a series-elastic actuator's force loop (the board's SeaForceController)
+/// that places the damping ratio zeta at proportional gain kp, the output
+/// held: J/k F'' + (b/k + kd) F' + (1 + kp) F = (1 + kp) F_d, so
+/// kd = 2 zeta (1 + kp) / w_n - b/k with w_n = sqrt(k (1 + kp) / J), J the
+/// reflected rotor inertia, b the motor friction. Clamped at 0: a friction
+/// larger than the damping asked for leaves the loop overdamped.
+double SeaForceLoopKd(const ActuatorParameters& p, double kp, double damping_ratio);
+/// The lag of that loop behind a torque ramp, (b/k + kd) / (1 + kp): what the
+/// central side's torque lead (central::ForceLoopLag) must assume; it is
+/// 2 zeta / w_n unless SeaForceLoopKd's clamp binds.
+double SeaForceLoopRampLag(const ActuatorParameters& p, double kp, double kd);
+
 enum class SensorFault : uint8_t { kNone, kStuckEncoder, kNaN };
 
 class JointActuator {

@@ -77,6 +77,22 @@ codegen::RobotModel LoadRobotModel(const std::string& urdf_path, const std::stri
   return codegen::BuildRobotModel(urdf, &config);
 }
 
+ActuatorParameters ActuatorParametersOf(const codegen::Actuator& a, const SimSettings& settings) {
+  ActuatorParameters p;
+  p.series_elastic = a.spring_stiffness > 0.0;
+  p.gear_ratio = a.gear_ratio;
+  p.rotor_inertia_kgm2 = a.rotor_inertia;
+  p.spring_stiffness_Nm_per_rad = a.spring_stiffness;
+  p.spring_damping_Nms_per_rad = p.series_elastic ? settings.spring_damping_Nms_per_rad : 0.0;
+  p.motor_friction_Nms = settings.motor_friction_Nms;
+  p.joint_moves_on = settings.joints_move_on;
+  p.torque_limit_Nm = a.torque_limit;
+  p.joint_encoder_bits = settings.joint_encoder_bits;
+  p.position_noise_rad = settings.position_noise_rad;
+  p.velocity_noise_rad_per_s = settings.velocity_noise_rad_per_s;
+  return p;
+}
+
 namespace {
 
 uint32_t Divider(double fast_hz, double slow_hz, const char* what) {
@@ -142,19 +158,8 @@ Simulation::Simulation(const codegen::RobotModel& model, const protocol::CanConf
 
   // Actuators.
   for (int k = 0; k < nj; ++k) {
-    const codegen::Actuator& a = model.actuators[static_cast<size_t>(k)];
-    ActuatorParameters p;
-    p.series_elastic = a.spring_stiffness > 0.0;
-    p.gear_ratio = a.gear_ratio;
-    p.rotor_inertia_kgm2 = a.rotor_inertia;
-    p.spring_stiffness_Nm_per_rad = a.spring_stiffness;
-    p.spring_damping_Nms_per_rad = p.series_elastic ? settings.spring_damping_Nms_per_rad : 0.0;
-    p.motor_friction_Nms = settings.motor_friction_Nms;
+    ActuatorParameters p = ActuatorParametersOf(model.actuators[static_cast<size_t>(k)], settings);
     p.joint_moves_on = scenario.joints_move_on.value_or(settings.joints_move_on);
-    p.torque_limit_Nm = a.torque_limit;
-    p.joint_encoder_bits = settings.joint_encoder_bits;
-    p.position_noise_rad = settings.position_noise_rad;
-    p.velocity_noise_rad_per_s = settings.velocity_noise_rad_per_s;
     actuators_.emplace_back(p, q0[k]);
     actuators_.back().SetJointState(q_[static_cast<size_t>(k)], 0.0);  // where ODE put the joint
   }
@@ -195,17 +200,12 @@ Simulation::Simulation(const codegen::RobotModel& model, const protocol::CanConf
                      static_cast<float>(ap.spring_stiffness_Nm_per_rad)};
         c.sea_gains.output_limit = static_cast<float>(ap.torque_limit_Nm);
         // The board's default force-loop gains suit a 0.3 kg m^2 test actuator;
-        // this one's reflected inertia is up to 17x that. With the output held,
-        // J/k F'' + (b/k + kd) F' + (1 + kp) F = (1 + kp) F_d: keep kp and
-        // place the damping ratio at 0.8 with kd = 2 zeta (1 + kp) / w_n,
-        // w_n = sqrt(k (1 + kp) / J).
+        // this one's reflected inertia is up to 17x that: keep kp and place
+        // the loop's damping ratio (SeaForceLoopKd).
         c.sea_gains.kp = static_cast<float>(settings.sea_force_kp);
         c.sea_gains.ki = static_cast<float>(settings.sea_force_ki);
         c.sea_gains.dob_bandwidth_rad_per_s = static_cast<float>(settings.sea_dob_bandwidth_rad_per_s);
-        const double kp = c.sea_gains.kp;
-        const double wn = std::sqrt(ap.spring_stiffness_Nm_per_rad * (1.0 + kp) / ap.ReflectedInertia());
-        c.sea_gains.kd = static_cast<float>(std::max(0.0, 2.0 * settings.sea_force_damping_ratio * (1.0 + kp) / wn -
-                                                          ap.motor_friction_Nms / ap.spring_stiffness_Nm_per_rad));
+        c.sea_gains.kd = static_cast<float>(SeaForceLoopKd(ap, settings.sea_force_kp, settings.sea_force_damping_ratio));
       } else {
         // Rigid joint: the force loop passes the desired torque through
         // (no feedback, no observer); the "spring" is the torque sensor.

@@ -276,5 +276,9 @@ void PrintSummary(std::FILE* out, const SimulationSummary& summary);
 
 /// Builds the robot model from the URDF and robot.yaml (codegen front end).
 codegen::RobotModel LoadRobotModel(const std::string& urdf_path, const std::string& config_path);
+/// One joint's actuator in the simulator: the model's (gear, rotor, spring,
+/// torque limit) with robot.yaml sim's friction, spring damping, encoders and
+/// noise; the joints move on between physics steps as sim.joint_motion says.
+ActuatorParameters ActuatorParametersOf(const codegen::Actuator& actuator, const SimSettings& settings);
 
 }  // namespace wbc::sim

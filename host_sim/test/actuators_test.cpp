@@ -45,8 +45,7 @@ ActuatorParameters AnkleLike() {
 // output held, no disturbance observer.
 void ConfigureSimForceLoop(const ActuatorParameters& p, control::SeaForceController<float>& loop) {
   const double kp = 8.0, J = p.ReflectedInertia(), k = p.spring_stiffness_Nm_per_rad;
-  const double wn = std::sqrt(k * (1.0 + kp) / J);
-  const double kd = 2.0 * 0.8 * (1.0 + kp) / wn - p.motor_friction_Nms / k;
+  const double kd = SeaForceLoopKd(p, kp, 0.8);
   const control::SeaForceGains<float> gains{static_cast<float>(kp), 30.0f, static_cast<float>(kd), 3000.0f,
                                             60.0f, static_cast<float>(p.torque_limit_Nm), 0.0f, 0.8f};
   const control::NominalSeaModel<float> nominal{static_cast<float>(J), static_cast<float>(p.motor_friction_Nms),

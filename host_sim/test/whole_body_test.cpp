@@ -18,6 +18,8 @@
 #include <sstream>
 #include <vector>
 
+#include <yaml-cpp/yaml.h>
+
 #include "firmware/central/whole_body/whole_body_setup_yaml.hpp"
 #include "host_sim/test/default_robot_inputs.hpp"
 #include "host_sim/whole_body_factory.hpp"
@@ -368,6 +370,41 @@ TEST(SimWholeBody, TheEdgeContactSectionReachesTheWalkingConfig) {
   central::WholeBodyRobotSetup<robots::default_robot::Model> defaults;
   ASSERT_TRUE(central::LoadWholeBodySetup(kRobotDir + "controller.yaml", defaults, error)) << error;
   EXPECT_FALSE(defaults.walking.edge_contact.enabled);
+}
+
+// The central side's rotor feed-forward and torque lead (controller.yaml
+// actuator_feedforward) assume the boards' force-loop gains; the simulator
+// gives its boards robot.yaml's sim.sea_force_loop. Two files, one loop: per
+// series-elastic joint, the lead is lag_compensation times the lag of the
+// loop the simulator configures (its kd, friction and clamp included), and
+// the feed-forward is series_elastic times the reflected inertia over 1 + kp.
+TEST(SimWholeBody, TheFeedForwardAndTheLeadAssumeTheSimulatedForceLoops) {
+  using Model = robots::default_robot::Model;
+  central::WholeBodyRobotSetup<Model> setup;
+  std::string error;
+  ASSERT_TRUE(central::LoadWholeBodySetup(kRobotDir + "controller.yaml", setup, error)) << error;
+  const YAML::Node shipped = YAML::LoadFile(kRobotDir + "controller.yaml")["actuator_feedforward"];
+  ASSERT_TRUE(shipped.IsMap());
+  const double lead = shipped["lag_compensation"].as<double>(), sea = shipped["series_elastic"].as<double>();
+  EXPECT_GT(lead, 0.0);
+  const auto& in = DefaultRobot();
+  ASSERT_EQ(in.model.joint_bodies.size(), static_cast<std::size_t>(Model::kNumJoints));
+  int series_elastic = 0;
+  for (std::size_t j = 0; j < in.model.joint_bodies.size(); ++j) {
+    const std::string name = Model::kJoints[j].name;
+    ASSERT_EQ(in.model.bodies[static_cast<std::size_t>(in.model.joint_bodies[j])].joint_name, name);
+    const ActuatorParameters p = ActuatorParametersOf(in.model.actuators[j], in.settings);
+    if (!p.series_elastic) {
+      EXPECT_EQ(setup.tau_lead_s[j], 0.0) << name;
+      continue;
+    }
+    ++series_elastic;
+    const double kp = in.settings.sea_force_kp;
+    const double kd = SeaForceLoopKd(p, kp, in.settings.sea_force_damping_ratio);
+    EXPECT_NEAR(setup.tau_lead_s[j], lead * SeaForceLoopRampLag(p, kp, kd), 1e-9) << name;
+    EXPECT_NEAR(setup.tau_per_qdd[j], sea * p.ReflectedInertia() / (1.0 + kp), 1e-9) << name;
+  }
+  EXPECT_EQ(series_elastic, 12);  // the legs
 }
 
 // The force loops' lag compensation (controller.yaml actuator_feedforward

@@ -4,6 +4,7 @@ target_include_directories(wbc_selftest PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(wbc_selftest PUBLIC wbc::board_interface PRIVATE wbc::warnings)
 
 wbc_add_gtest(selftest_format_test SOURCES selftest_format_test.cpp LIBS wbc::selftest wbc::board_host)
+wbc_add_gtest(test_environment_test SOURCES test_environment_test.cpp)
 
 # Proof that the Cortex-M4 harness can fail: three images that misbehave in
 # three ways, each of which must come out of scripts/qemu-m4.sh as a failure
