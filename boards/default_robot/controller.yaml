@@ -82,7 +82,16 @@ controller:
     - {name: angular_momentum, type: angular_momentum_rate, weight: 0.001, kd: 1, enabled: false}
     - {name: reg_qdd, type: regularize_acceleration, weight: 1.0e-6}
     - {name: reg_tau, type: regularize_torque, weight: 1.0e-9}
-    - {name: reg_force, type: regularize_force, weight: 1.0e-9}
+    # reg_force at 1e-6, not 1e-9: the split of the soles' tangential forces
+    # and yaw moments between them is free in every task, and at 1e-9 the
+    # solve left an arbitrary squeeze there (THOR's gait: 3.0 N rms, 8.3 N
+    # at most, of fx pushed into one sole and out of the other in double
+    # support; 0.0 at 1e-6). Where a sole lands on an edge that squeeze is
+    # more than the edge holds: the unmodelled terrain's 54 runs stood 31
+    # times at 1e-9 and 44 at 1e-6, the step family 39 / 43 of 46; the flat
+    # walks' DCM and CoP figures move by under 1 mm (docs/unmodelled-terrain.md,
+    # "The soles' squeeze (session 16)").
+    - {name: reg_force, type: regularize_force, weight: 1.0e-6}
     - {name: torque_change, type: torque_change, weight: 1.0e-6, enabled: false}
 
 # Feng V-A.3's desired-CoM offset, integrated from the CoP the soles'

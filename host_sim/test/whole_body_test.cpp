@@ -239,6 +239,8 @@ TEST(SimWholeBody, WalksAFewSteps) {
   const auto& in = DefaultRobot();
   SimulationOptions options;
   UseWholeBodyController(options, kRobotDir + "controller.yaml");
+  options.out_dir = ::testing::TempDir() + "/wbc_sim_walks_a_few_steps";
+  std::filesystem::remove_all(options.out_dir);
   Scenario sc = NamedScenario("walk", 0.0);
   sc.steps = wbc::testing::CasesForThisBuild(3, 2, 2);
   sc.step_length_m = 0.175;
@@ -276,11 +278,44 @@ TEST(SimWholeBody, WalksAFewSteps) {
   EXPECT_GT(s.cop_tracking_error_p95_m, 0.0);
   EXPECT_LE(s.cop_tracking_error_p95_m, s.cop_tracking_error_p99_m);
   EXPECT_LE(s.cop_tracking_error_p99_m, s.cop_tracking_error_max_m);
+  // In double support no task asks the soles to push tangentially against
+  // each other: the QP's commands (controller.csv) have no squeeze, the part
+  // of fx or fy that one sole takes and the other gives back. With the force
+  // regularisation at 1e-9 the solve left some: here 0.90 N rms, 8.1 N at
+  // most (measured); 2-3 N rms, up to 16 N, in the scenarios' flat walks,
+  // more than a sole landed on an edge holds (controller.yaml reg_force;
+  // docs/unmodelled-terrain.md, "The soles' squeeze (session 16)").
+  const std::vector<std::vector<std::string>> rows = CsvRows(options.out_dir + "/controller.csv");
+  ASSERT_GT(rows.size(), 100u);
+  auto column = [&](const char* name) {
+    const auto it = std::find(rows.front().begin(), rows.front().end(), name);
+    EXPECT_NE(it, rows.front().end()) << name;
+    return static_cast<std::size_t>(it - rows.front().begin());
+  };
+  const std::size_t lfz = column("l_fz_cmd"), rfz = column("r_fz_cmd");
+  const std::size_t lf[2] = {column("l_fx_cmd"), column("l_fy_cmd")}, rf[2] = {column("r_fx_cmd"), column("r_fy_cmd")};
+  double squeeze_sq = 0.0, squeeze_max = 0.0;
+  int double_support_rows = 0;
+  for (std::size_t r = 1; r < rows.size(); ++r) {
+    if (!(std::stod(rows[r][lfz]) > 1.0 && std::stod(rows[r][rfz]) > 1.0)) continue;
+    ++double_support_rows;
+    for (int axis = 0; axis < 2; ++axis) {
+      const double a = std::stod(rows[r][lf[axis]]), b = std::stod(rows[r][rf[axis]]);
+      const double squeeze = a * b < 0.0 ? std::min(std::abs(a), std::abs(b)) : 0.0;
+      squeeze_sq += squeeze * squeeze;
+      squeeze_max = std::max(squeeze_max, squeeze);
+    }
+  }
+  ASSERT_GT(double_support_rows, 50);
+  const double squeeze_rms = std::sqrt(squeeze_sq / (2.0 * double_support_rows));
+  EXPECT_LT(squeeze_rms, 0.3);
+  EXPECT_LT(squeeze_max, 3.0);
   std::printf("walk %d steps: feet moved %.3f m, DCM error max %.4f m rms %.4f m, CoP margin min %.4f m, "
-              "CoP tracking max %.4f m rms %.4f m p95 %.4f m p99 %.4f m\n",
+              "CoP tracking max %.4f m rms %.4f m p95 %.4f m p99 %.4f m; the soles' squeeze in double support "
+              "rms %.2f N, max %.2f N\n",
               sc.steps, s.feet_travel_m[0], Statistic(s, "walk_dcm_error_max_m"), Statistic(s, "walk_dcm_error_rms_m"),
               s.cop_margin_min_m, s.cop_tracking_error_max_m, s.cop_tracking_error_rms_m, s.cop_tracking_error_p95_m,
-              s.cop_tracking_error_p99_m);
+              s.cop_tracking_error_p99_m, squeeze_rms, squeeze_max);
 }
 
 TEST(SimWholeBody, BadControllerFileNamesTheFile) {
