@@ -22,7 +22,6 @@ function(wbc_add_gtest name)
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main GTest::gmock wbc::warnings)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${WBC_TEST_OUTPUT_DIR}")
-  target_compile_definitions(${name} PRIVATE WBC_TEST_TMP_DIR="${WBC_TEST_TMP_DIR}")
   # PRE_TEST discovery: listing the tests of an aarch64 binary needs qemu, so
   # do it when ctest runs, not at every build.
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60

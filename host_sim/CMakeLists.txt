@@ -138,9 +138,9 @@ if(WBC_BUILD_TESTS)
     # stood without the floor, now fall (session 13, no floor: 1, 2, 5, 6
     # stand; docs/unmodelled-terrain.md, "A floor under the normal force
     # (session 14)"). After session 15's torque lead: 1-4 and 6. With the
-    # force regularisation at 1e-6 (session 16): 1, 5 and 6 only, the one
-    # terrain it made worse ("The soles' squeeze (session 16)"); seed 3
-    # falls, so the test runs seed 1.
+    # force regularisation at 1e-6 (session 16): 1, 5 and 6 only (it made
+    # this step and the 1 cm step down worse, "The soles' squeeze (session
+    # 16)"); seed 3 falls, so the test runs seed 1.
     add_test(NAME sim_cli_walk_step_up_2cm
              COMMAND wbc-sim --scenario walk_step_up_2cm --seed 1 --no-capture
                      --out ${CMAKE_BINARY_DIR}/sim_cli_walk_step_up_2cm)

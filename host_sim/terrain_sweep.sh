@@ -9,52 +9,87 @@
 #           seeds 1-6: 46 runs
 #   unseen  nine terrains the step family's rules were not chosen on (steps
 #           at 0.25 / 0.60 m, a step down, two steps up, three 1 cm boxes,
-#           loose debris, a step at 1.0 s/step) on seeds 1-6: 54 runs
+#           static debris 5-15 mm high, a step at 1.0 s/step) on seeds 1-6: 54 runs
 # FIRST_SEED LAST_SEED replace the family's seeds (fresh seeds: 7 9).
 # JOBS (environment, default 2) runs that many at once; OUT (default a
 # temporary directory, removed) keeps each run's output as OUT/<scenario>-s<seed>.
+# A run that ends in an error (wbc-sim's exit status 1: a bad option, a bad
+# file) is reported as such and makes the script fail; a fall is exit 2.
 # e.g. host_sim/terrain_sweep.sh build/host/bin/wbc-sim unseen -- --controller-config /tmp/c.yaml
 set -euo pipefail
-here=$(cd "$(dirname "$0")" && pwd)
+usage() {
+  echo "usage: $0 WBC_SIM steps|unseen [FIRST_SEED LAST_SEED] [-- wbc-sim options]" >&2
+  exit 2
+}
+[[ $# -ge 2 ]] || usage
+here=$(CDPATH='' cd -- "$(dirname -- "$0")" && pwd)
 sim=$1 family=$2
 shift 2
+[[ -x $sim ]] || { echo "$0: $sim is not an executable" >&2; exit 2; }
 first="" last=""
-if [[ $# -ge 2 && $1 != -- ]]; then first=$1 last=$2; shift 2; fi
-[[ ${1:-} == -- ]] && shift
+if [[ $# -gt 0 && $1 != -- ]]; then
+  [[ $# -ge 2 && $1 =~ ^[0-9]+$ && $2 =~ ^[0-9]+$ && $1 -le $2 ]] || usage
+  first=$1 last=$2
+  shift 2
+fi
+if [[ $# -gt 0 ]]; then
+  [[ $1 == -- ]] || usage
+  shift
+fi
 scen=$here/scenarios terr=$here/scenarios/terrain
 case $family in
-  steps) runs=("$scen/walk_step_up.yaml 1 10" "$terr/step_1cm_at_0.30.yaml 1 6" "$terr/step_1cm_at_0.35.yaml 1 6"
-               "$terr/step_1cm_at_0.45.yaml 1 6" "$terr/step_1cm_at_0.50.yaml 1 6" "$terr/step_1.5cm_at_0.40.yaml 1 6"
-               "$scen/walk_step_up_2cm.yaml 1 6") ;;
-  unseen) runs=("$terr/fast_step_up.yaml 1 6" "$terr/stairs_up_2x1cm.yaml 1 6" "$terr/step_down_1cm.yaml 1 6"
-                "$terr/step_1cm_at_0.25.yaml 1 6" "$terr/step_1cm_at_0.60.yaml 1 6" "$terr/walk_debris.yaml 1 6"
-                "$terr/box_1cm_0.30_long.yaml 1 6" "$scen/walk_debris_box.yaml 1 6" "$terr/box_1cm_0.50_long.yaml 1 6") ;;
-  *) echo "family: steps or unseen" >&2; exit 2 ;;
+  steps) family_runs=("$scen/walk_step_up.yaml" 1 10 "$terr/step_1cm_at_0.30.yaml" 1 6
+                      "$terr/step_1cm_at_0.35.yaml" 1 6 "$terr/step_1cm_at_0.45.yaml" 1 6
+                      "$terr/step_1cm_at_0.50.yaml" 1 6 "$terr/step_1.5cm_at_0.40.yaml" 1 6
+                      "$scen/walk_step_up_2cm.yaml" 1 6) ;;
+  unseen) family_runs=("$terr/fast_step_up.yaml" 1 6 "$terr/stairs_up_2x1cm.yaml" 1 6
+                       "$terr/step_down_1cm.yaml" 1 6 "$terr/step_1cm_at_0.25.yaml" 1 6
+                       "$terr/step_1cm_at_0.60.yaml" 1 6 "$terr/walk_debris.yaml" 1 6
+                       "$terr/box_1cm_0.30_long.yaml" 1 6 "$scen/walk_debris_box.yaml" 1 6
+                       "$terr/box_1cm_0.50_long.yaml" 1 6) ;;
+  *) usage ;;
 esac
 out=${OUT:-}
-if [[ -z $out ]]; then out=$(mktemp -d); trap 'rm -rf "$out"' EXIT; fi
+if [[ -z $out ]]; then
+  out=$(mktemp -d)
+  trap 'rm -rf "$out"' EXIT
+fi
 mkdir -p "$out"
-jobs=()
-for r in "${runs[@]}"; do
-  read -r file lo hi <<<"$r"
-  for ((s = ${first:-$lo}; s <= ${last:-$hi}; ++s)); do jobs+=("$file $s"); done
+# The runs as NUL-separated (file, seed) pairs, so that paths may hold spaces.
+runs_file=$out/runs.list
+: >"$runs_file"
+count=0
+for ((i = 0; i < ${#family_runs[@]}; i += 3)); do
+  file=${family_runs[i]}
+  for ((s = ${first:-${family_runs[i + 1]}}; s <= ${last:-${family_runs[i + 2]}}; ++s)); do
+    printf '%s\0%s\0' "$file" "$s" >>"$runs_file"
+    count=$((count + 1))
+  done
 done
-# The extra options travel as one string: options with spaces in them are not supported.
-sim_args="$*"
-export sim out sim_args
 run_one() {
-  local file=$1 seed=$2 name
+  local file=$1 seed=$2 name rc=0
+  shift 2
   name=$(basename "$file" .yaml)-s$seed
-  # shellcheck disable=SC2086
-  if "$sim" --scenario "$file" --seed "$seed" --no-capture --out "$out/$name" $sim_args >"$out/$name.txt" 2>&1 &&
-     grep -q "stood: did not fall" "$out/$name.txt"; then
+  "$sim" --scenario "$file" --seed "$seed" --no-capture --out "$out/$name" "$@" >"$out/$name.txt" 2>&1 || rc=$?
+  if [[ $rc -eq 0 ]] && grep -q "stood: did not fall" "$out/$name.txt"; then
     echo "$name stood"
+  elif [[ $rc -eq 2 ]]; then
+    echo "$name fell $(grep -o 'FELL at [0-9.]* s' "$out/$name.txt" || echo '(no fall time)')"
   else
-    echo "$name fell $(grep -o 'FELL at [0-9.]* s' "$out/$name.txt" || echo '(no result)')"
+    echo "$name error (exit $rc; $out/$name.txt: $(tail -n 1 "$out/$name.txt"))"
   fi
 }
+export sim out
 export -f run_one
-printf '%s\n' "${jobs[@]}" | xargs -P "${JOBS:-2}" -L1 bash -c 'run_one "$0" "$1"' | sort | tee "$out/results.txt"
-awk '{split($1, a, "-s"); n[a[1]]++; if ($2 == "stood") s[a[1]]++}
+# xargs puts each (file, seed) pair after the extra options: run_one takes them back.
+# shellcheck disable=SC2016
+xargs -0 -r -n 2 -P "${JOBS:-2}" bash -c 'n=$#; run_one "${@:n-1:1}" "${@:n:1}" "${@:1:n-2}"' run_one "$@" \
+  <"$runs_file" | sort -V >"$out/results.txt"
+cat "$out/results.txt"
+awk '{i = match($1, /-s[0-9]+$/); k = substr($1, 1, i - 1); n[k]++; if ($2 == "stood") s[k]++}
      END {for (k in n) printf "%-24s %d of %d stood\n", k, s[k], n[k]}' "$out/results.txt" | sort
-echo "$family: $(grep -c ' stood$' "$out/results.txt" || true) of ${#jobs[@]} runs stood"
+echo "$family: $(grep -c ' stood$' "$out/results.txt" || true) of $count runs stood"
+if grep -q ' error (' "$out/results.txt"; then
+  echo "$0: some runs ended in an error (above)" >&2
+  exit 1
+fi

@@ -88,9 +88,10 @@ controller:
     # at most, of fx pushed into one sole and out of the other in double
     # support; 0.0 at 1e-6). Where a sole lands on an edge that squeeze is
     # more than the edge holds: the unmodelled terrain's 54 runs stood 31
-    # times at 1e-9 and 44 at 1e-6, the step family 39 / 43 of 46; the flat
-    # walks' DCM and CoP figures move by under 1 mm (docs/unmodelled-terrain.md,
-    # "The soles' squeeze (session 16)").
+    # times at 1e-9 and 44 at 1e-6, the step family 39 / 43 of 46, though
+    # 1e-7, which removes the squeeze too, does not do that: why is not shown.
+    # Figures, the 2 cm step and the 5 deg slope down that it made worse:
+    # docs/unmodelled-terrain.md, "The soles' squeeze (session 16)".
     - {name: reg_force, type: regularize_force, weight: 1.0e-6}
     - {name: torque_change, type: torque_change, weight: 1.0e-6, enabled: false}
 

@@ -202,7 +202,8 @@ TEST(SimRun, SupportPolygonMarginIsSignedDistance) {
 
 TEST(SimRun, EveryScenarioFileLoads) {
   int count = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(kSource + "/host_sim/scenarios")) {
+  // host_sim/scenarios/terrain/ (the robustness sweeps' terrains) included.
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(kSource + "/host_sim/scenarios")) {
     if (entry.path().extension() != ".yaml") continue;
     ++count;
     Scenario s;
@@ -210,7 +211,7 @@ TEST(SimRun, EveryScenarioFileLoads) {
     EXPECT_EQ(s.name, entry.path().stem().string());
     EXPECT_GT(s.duration_s, 0.0) << entry.path();
   }
-  EXPECT_GE(count, 10);
+  EXPECT_GE(count, 35);
   // A bad file is refused with its name and line.
   const std::string bad = ::testing::TempDir() + "/bad_scenario.yaml";
   std::ofstream(bad) << "name: bad\nfaults:\n  - {type: meteor_strike, time: 1}\n";

@@ -282,21 +282,23 @@ TEST(SimWholeBody, WalksAFewSteps) {
   // each other: the QP's commands (controller.csv) have no squeeze, the part
   // of fx or fy that one sole takes and the other gives back. With the force
   // regularisation at 1e-9 the solve left some: here 0.90 N rms, 8.1 N at
-  // most (measured); 2-3 N rms, up to 16 N, in the scenarios' flat walks,
+  // most (measured); 1.6-3.0 N rms, up to 15.6 N, in the scenarios' flat walks,
   // more than a sole landed on an edge holds (controller.yaml reg_force;
   // docs/unmodelled-terrain.md, "The soles' squeeze (session 16)").
   const std::vector<std::vector<std::string>> rows = CsvRows(options.out_dir + "/controller.csv");
   ASSERT_GT(rows.size(), 100u);
-  auto column = [&](const char* name) {
-    const auto it = std::find(rows.front().begin(), rows.front().end(), name);
-    EXPECT_NE(it, rows.front().end()) << name;
-    return static_cast<std::size_t>(it - rows.front().begin());
-  };
-  const std::size_t lfz = column("l_fz_cmd"), rfz = column("r_fz_cmd");
-  const std::size_t lf[2] = {column("l_fx_cmd"), column("l_fy_cmd")}, rf[2] = {column("r_fx_cmd"), column("r_fy_cmd")};
+  const std::vector<std::string>& header = rows.front();
+  std::size_t col[6];
+  const char* names[6] = {"l_fz_cmd", "r_fz_cmd", "l_fx_cmd", "l_fy_cmd", "r_fx_cmd", "r_fy_cmd"};
+  for (int k = 0; k < 6; ++k) {
+    col[k] = static_cast<std::size_t>(std::find(header.begin(), header.end(), names[k]) - header.begin());
+    ASSERT_LT(col[k], header.size()) << "controller.csv has no column " << names[k];
+  }
+  const std::size_t lfz = col[0], rfz = col[1], lf[2] = {col[2], col[3]}, rf[2] = {col[4], col[5]};
   double squeeze_sq = 0.0, squeeze_max = 0.0;
   int double_support_rows = 0;
   for (std::size_t r = 1; r < rows.size(); ++r) {
+    ASSERT_EQ(rows[r].size(), header.size()) << "row " << r;
     if (!(std::stod(rows[r][lfz]) > 1.0 && std::stod(rows[r][rfz]) > 1.0)) continue;
     ++double_support_rows;
     for (int axis = 0; axis < 2; ++axis) {

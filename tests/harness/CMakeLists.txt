@@ -5,6 +5,11 @@ target_link_libraries(wbc_selftest PUBLIC wbc::board_interface PRIVATE wbc::warn
 
 wbc_add_gtest(selftest_format_test SOURCES selftest_format_test.cpp LIBS wbc::selftest wbc::board_host)
 wbc_add_gtest(test_environment_test SOURCES test_environment_test.cpp)
+if(TARGET test_environment_test)
+  # On this test alone: a build path in every test's flags would defeat ccache
+  # across checkouts (WbcPlatform.cmake).
+  target_compile_definitions(test_environment_test PRIVATE WBC_TEST_TMP_DIR="${WBC_TEST_TMP_DIR}")
+endif()
 
 # Proof that the Cortex-M4 harness can fail: three images that misbehave in
 # three ways, each of which must come out of scripts/qemu-m4.sh as a failure
