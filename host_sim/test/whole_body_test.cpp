@@ -60,13 +60,13 @@ std::vector<std::vector<std::string>> CsvRows(const std::string& path) {
   return rows;
 }
 
-// One column of a run's log.csv (out_dir), every row; a missing column fails the test.
-std::vector<double> LogColumn(const std::string& dir, const std::string& name) {
-  const std::vector<std::vector<std::string>> rows = CsvRows(dir + "/log.csv");
+// One column of a CSV file with a header row, every row; a missing column fails the test.
+std::vector<double> CsvColumn(const std::string& path, const std::string& name) {
+  const std::vector<std::vector<std::string>> rows = CsvRows(path);
   const std::vector<std::string> names = rows.empty() ? std::vector<std::string>{} : rows.front();
   const auto k = static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin());
   if (k == names.size()) {
-    ADD_FAILURE() << "no column " << name << " in " << dir << "/log.csv";
+    ADD_FAILURE() << "no column " << name << " in " << path;
     return {0.0};
   }
   std::vector<double> column;
@@ -75,6 +75,11 @@ std::vector<double> LogColumn(const std::string& dir, const std::string& name) {
   }
   if (column.empty()) column.push_back(0.0);
   return column;
+}
+
+// One column of a run's log.csv (out_dir).
+std::vector<double> LogColumn(const std::string& dir, const std::string& name) {
+  return CsvColumn(dir + "/log.csv", name);
 }
 
 // 10 s natively; 3 s under the sanitizers and qemu (10x slower there), which
@@ -285,24 +290,19 @@ TEST(SimWholeBody, WalksAFewSteps) {
   // most (measured); 1.6-3.0 N rms, up to 15.6 N, in the scenarios' flat walks,
   // more than a sole landed on an edge holds (controller.yaml reg_force;
   // docs/unmodelled-terrain.md, "The soles' squeeze (session 16)").
-  const std::vector<std::vector<std::string>> rows = CsvRows(options.out_dir + "/controller.csv");
-  ASSERT_GT(rows.size(), 100u);
-  const std::vector<std::string>& header = rows.front();
-  std::size_t col[6];
-  const char* names[6] = {"l_fz_cmd", "r_fz_cmd", "l_fx_cmd", "l_fy_cmd", "r_fx_cmd", "r_fy_cmd"};
-  for (int k = 0; k < 6; ++k) {
-    col[k] = static_cast<std::size_t>(std::find(header.begin(), header.end(), names[k]) - header.begin());
-    ASSERT_LT(col[k], header.size()) << "controller.csv has no column " << names[k];
-  }
-  const std::size_t lfz = col[0], rfz = col[1], lf[2] = {col[2], col[3]}, rf[2] = {col[4], col[5]};
+  const std::string controller_csv = options.out_dir + "/controller.csv";
+  const std::vector<double> l_fz = CsvColumn(controller_csv, "l_fz_cmd"), r_fz = CsvColumn(controller_csv, "r_fz_cmd");
+  const std::vector<double> l_f[2] = {CsvColumn(controller_csv, "l_fx_cmd"), CsvColumn(controller_csv, "l_fy_cmd")};
+  const std::vector<double> r_f[2] = {CsvColumn(controller_csv, "r_fx_cmd"), CsvColumn(controller_csv, "r_fy_cmd")};
+  ASSERT_GT(l_fz.size(), 100u);
+  for (const std::vector<double>* c : {&r_fz, &l_f[0], &l_f[1], &r_f[0], &r_f[1]}) ASSERT_EQ(c->size(), l_fz.size());
   double squeeze_sq = 0.0, squeeze_max = 0.0;
   int double_support_rows = 0;
-  for (std::size_t r = 1; r < rows.size(); ++r) {
-    ASSERT_EQ(rows[r].size(), header.size()) << "row " << r;
-    if (!(std::stod(rows[r][lfz]) > 1.0 && std::stod(rows[r][rfz]) > 1.0)) continue;
+  for (std::size_t r = 0; r < l_fz.size(); ++r) {
+    if (!(l_fz[r] > 1.0 && r_fz[r] > 1.0)) continue;
     ++double_support_rows;
     for (int axis = 0; axis < 2; ++axis) {
-      const double a = std::stod(rows[r][lf[axis]]), b = std::stod(rows[r][rf[axis]]);
+      const double a = l_f[axis][r], b = r_f[axis][r];
       const double squeeze = a * b < 0.0 ? std::min(std::abs(a), std::abs(b)) : 0.0;
       squeeze_sq += squeeze * squeeze;
       squeeze_max = std::max(squeeze_max, squeeze);
