@@ -146,6 +146,13 @@ if(WBC_BUILD_TESTS)
                      --out ${CMAKE_BINARY_DIR}/sim_cli_walk_step_up_2cm)
     set_tests_properties(sim_cli_walk_step_up_2cm PROPERTIES LABELS "unit" TIMEOUT 300
                          PASS_REGULAR_EXPRESSION "walks_finished: 1\n.*\n.*\n.*walk_heel_strikes: 6\n(.*\n)*.*walk_foothold_pivots: [1-9](.*\n)*.*stood: did not fall")
+    # --qp-report refuses a time list it cannot read before the run starts
+    # (the report itself: SimWholeBody.TheQpReportLaysOpenTheTicksProblem).
+    add_test(NAME sim_cli_qp_report_bad_times
+             COMMAND wbc-sim --scenario stand --duration 0.1 --no-capture --qp-report 0.05,x
+                     --out ${CMAKE_BINARY_DIR}/sim_cli_qp_report_bad_times)
+    set_tests_properties(sim_cli_qp_report_bad_times PROPERTIES LABELS "unit" TIMEOUT 60
+                         PASS_REGULAR_EXPRESSION "--qp-report: times in s, T\\[,T...\\], not '0.05,x'")
   endif()
 endif()
 

@@ -461,12 +461,29 @@ void Simulation::CentralCycleDue() {
     }
   }
   cycle_->RunCycle();
+  WriteDueQpReports();
   if (settings_.central_compute_s > 1.0 / settings_.central_rate_hz) ++summary_.central_deadline_misses;
   // New detections of the central's fault monitor, stamped with this time.
   const auto& events = cycle_->Monitor().Events();
   for (; monitor_events_seen_ < events.size(); ++monitor_events_seen_) {
     const central::FaultEvent& e = events[monitor_events_seen_];
     summary_.detected.push_back({central::FaultKindName(e.kind), SubjectOf(e), TimeS()});
+  }
+}
+
+void Simulation::WriteDueQpReports() {
+  const std::vector<double>& times = options_.qp_report_times_s;
+  for (; qp_reports_written_ < times.size() && times[qp_reports_written_] <= TimeS(); ++qp_reports_written_) {
+    if (!options_.controller_qp_report || !custom_controller_) {
+      throw std::runtime_error("--qp-report: this run's controller has no QP to report");
+    }
+    char name[64];
+    std::snprintf(name, sizeof name, "/qp_report_%.3f.txt", times[qp_reports_written_]);
+    const std::string path = options_.out_dir + name;
+    std::FILE* f = std::fopen(path.c_str(), "w");
+    if (f == nullptr) throw std::runtime_error("cannot write " + path);
+    options_.controller_qp_report(*custom_controller_, TimeS(), f);
+    std::fclose(f);
   }
 }
 

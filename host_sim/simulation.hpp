@@ -80,6 +80,11 @@ struct SimulationOptions {
   std::function<void(central::RobotController&, const std::array<double, DefaultModel::kNumJoints>& posture,
                      double support_fraction_left)>
       controller_keyframe;
+  /// Simulated times (s) of the QP reports: after the first central cycle
+  /// at or past each, controller_qp_report writes out_dir/qp_report_T.txt
+  /// (T with three decimals) of the factory's controller.
+  std::vector<double> qp_report_times_s;
+  std::function<void(central::RobotController&, double t_s, std::FILE* out)> controller_qp_report;
   /// Called at Finish with the factory's controller: name/value pairs for
   /// summary.json's "teleop" object (host_sim/teleop_hook.hpp).
   std::function<void(central::RobotController&, std::vector<std::pair<std::string, double>>&)> teleop_statistics;
@@ -187,6 +192,7 @@ class Simulation {
     bool started = false, ended = false;
   };
   void CentralCycleDue();
+  void WriteDueQpReports();
   void BoardsTick();
   void PhysicsStep();
   void PublishSensors();
@@ -235,6 +241,7 @@ class Simulation {
   double com_height_from_ = 0.0, com_height_to_ = 0.0, com_height_now_ = 0.0;
   bool ramping_ = false;
   size_t monitor_events_seen_ = 0;
+  size_t qp_reports_written_ = 0;  // of options_.qp_report_times_s, in order
   int sole_frames_[2] = {-1, -1};
   int imu_frame_ = -1;
   Eigen::Vector3d last_imu_velocity_W_ = Eigen::Vector3d::Zero();

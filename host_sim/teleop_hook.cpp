@@ -394,6 +394,11 @@ void UseTeleop(SimulationOptions& options, const TeleopRunOptions& run) {
                                                        std::vector<std::pair<std::string, double>>& out) {
     if (statistics) statistics(unwrap(c), out);
   };
+  if (auto report = options.controller_qp_report) {
+    options.controller_qp_report = [report, unwrap](central::RobotController& c, double t_s, std::FILE* out) {
+      report(unwrap(c), t_s, out);
+    };
+  }
   options.teleop_statistics = [](central::RobotController& c, std::vector<std::pair<std::string, double>>& out) {
     static_cast<const TeleopRobotController&>(c).Statistics(out);
   };

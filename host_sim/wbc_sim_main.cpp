@@ -3,6 +3,7 @@
 //   wbc-sim --robot default --scenario stand --duration 10 --out DIR
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -11,6 +12,7 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "firmware/protocol/can_config_yaml.hpp"
 #ifdef WBC_SIM_HAS_WHOLE_BODY
@@ -36,6 +38,7 @@ void Usage() {
       "               [--controller posture_hold|whole_body] [--controller-config controller.yaml]\n"
       "               [--motion FILE | --teleop-listen PORT] [--teleop-key KEY] [--teleop-config teleop.yaml]\n"
       "               [--zmp-correction on|off] [--teleop-bad-input] [--teleop-stop T:D] [--teleop-start S]\n"
+      "               [--qp-report T[,T...]]   (whole_body: the QP of the tick at T s, out/qp_report_T.txt)\n"
       "Scenarios: host_sim/scenarios/*.yaml. Options override the scenario's values.\n");
 }
 
@@ -73,6 +76,7 @@ int main(int argc, char** argv) {
   int teleop_port = 0;
   bool teleop_bad_input = false;
   double teleop_start = -1;
+  std::vector<double> qp_report_times;
   try {
     for (int i = 1; i < argc; ++i) {
       const std::string a = argv[i];
@@ -116,6 +120,22 @@ int main(int argc, char** argv) {
       else if (a == "--teleop-bad-input") teleop_bad_input = true;
       else if (a == "--teleop-stop") teleop_stop = next();
       else if (a == "--teleop-start") teleop_start = std::stod(next());
+      else if (a == "--qp-report") {
+        const std::string list = next();
+        std::size_t begin = 0;
+        while (begin <= list.size()) {
+          const std::size_t comma = std::min(list.find(',', begin), list.size());
+          const std::string item = list.substr(begin, comma - begin);
+          char* end = nullptr;
+          const double t = std::strtod(item.c_str(), &end);
+          if (item.empty() || end != item.c_str() + item.size() || !(t >= 0.0) || !std::isfinite(t)) {
+            throw std::runtime_error("--qp-report: times in s, T[,T...], not '" + list + "'");
+          }
+          qp_report_times.push_back(t);
+          begin = comma + 1;
+        }
+        std::sort(qp_report_times.begin(), qp_report_times.end());
+      }
       else if (a == "--help" || a == "-h") {
         Usage();
         return 0;
@@ -182,6 +202,10 @@ int main(int argc, char** argv) {
     options.out_dir = out_dir;
     options.capture = capture;
     if (log_rate > 0) options.log_rate_hz = log_rate;
+    if (!qp_report_times.empty() && controller != "whole_body") {
+      throw std::runtime_error("--qp-report needs --controller whole_body (the posture hold solves no QP)");
+    }
+    options.qp_report_times_s = qp_report_times;
     if (controller == "whole_body") {
 #ifdef WBC_SIM_HAS_WHOLE_BODY
       // The whole-body pipeline (firmware/central/whole_body) in the seam; the

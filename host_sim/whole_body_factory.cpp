@@ -10,6 +10,7 @@
 
 #include "control/behaviour/footstep_plan_yaml.hpp"
 #include "firmware/central/whole_body/whole_body_setup_yaml.hpp"
+#include "host_sim/qp_report.hpp"
 
 namespace wbc::sim {
 namespace {
@@ -287,6 +288,9 @@ void UseWholeBodyController(SimulationOptions& options, const std::string& contr
     out.push_back({"swing_az", w.swing.a_W.z()});
     out.push_back({"swing_vx", w.swing.v_W.x()});
     out.push_back({"swing_ax", w.swing.a_W.x()});
+  };
+  options.controller_qp_report = [](central::RobotController& c, double t_s, std::FILE* out) {
+    WriteQpReport(static_cast<Controller&>(c).WholeBodyForDiagnostics(), t_s, out);
   };
   options.controller_statistics = [](central::RobotController& c, std::vector<std::pair<std::string, double>>& out) {
     const central::WholeBodyRobotStatistics& s = static_cast<Controller&>(c).Statistics();

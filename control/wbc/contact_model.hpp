@@ -151,6 +151,14 @@ inline WrenchRow YawMomentRow(const SoleRectangle& box, double mu, int k) {
   return mu * (hx + hy) * fz - s1 * (hy * fx + mu * tx) - s2 * (hx * fy + mu * ty) - tz;
 }
 
+/// What each of a kSurface contact's rows bounds, in WriteContactConstraints'
+/// order (reports; a pivoting contact's rows are in its line's frame).
+inline constexpr const char* kSurfaceContactRowNames[16] = {
+    "fx <= mu fz",     "fx >= -mu fz",    "fy <= mu fz",     "fy >= -mu fz",
+    "cop x <= x_max",  "cop x >= x_min",  "cop y <= y_max",  "cop y >= y_min",
+    "yaw moment cone 0", "yaw moment cone 1", "yaw moment cone 2", "yaw moment cone 3",
+    "yaw moment cone 4", "yaw moment cone 5", "yaw moment cone 6", "yaw moment cone 7"};
+
 /// Writes the contact's inequality rows into C (rows row.., columns col..)
 /// with their sides, and its variable bounds into x_lower/x_upper (from
 /// col), for a normal force in [fz_min, fz_max]. Returns the rows written

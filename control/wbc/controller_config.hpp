@@ -59,6 +59,12 @@ enum class TaskType : std::uint8_t {
   /// -> its wrench of the previous tick: how fast the commanded CoP and the
   /// force split may move, which the joint boards' force loops follow with a lag.
   kWrenchChange,
+  /// Every active contact's tangential force over the root of its normal
+  /// force of the previous tick (at least its min_normal_force):
+  /// w Σ_c (fx_c² + fy_c²) / fz_c. Friction is dear where a sole carries
+  /// little, so a landing sole is not given the pyramid's bound when the
+  /// loaded sole can push instead (docs/unmodelled-terrain.md, session 17).
+  kFrictionUse,
 };
 
 /// The moment rows of kWrenchChange are divided by this arm (m), so that a

@@ -176,7 +176,7 @@ class Reader {
     Name(n["name"], key + ".name", t.name);
     if (!n["type"]) Fail(key + ".type", "missing");
     t.type = Enum(n["type"], key + ".type",
-                  std::array<std::pair<const char*, TaskType>, 15>{{
+                  std::array<std::pair<const char*, TaskType>, 16>{{
                       {"frame_pose", TaskType::kFramePose},
                       {"frame_position", TaskType::kFramePosition},
                       {"frame_orientation", TaskType::kFrameOrientation},
@@ -191,6 +191,7 @@ class Reader {
                       {"regularize_torque", TaskType::kRegularizeTorque},
                       {"regularize_force", TaskType::kRegularizeForce},
                       {"torque_change", TaskType::kTorqueChange},
+                      {"friction_use", TaskType::kFrictionUse},
                       {"wrench_change", TaskType::kWrenchChange},
                   }});
     if (n["weight"]) t.weight = Number(n["weight"], key + ".weight");

@@ -32,7 +32,7 @@
 //               angular_momentum_rate | posture | cop | weight_distribution |
 //               contact_no_acceleration | regularize_acceleration | regularize_torque |
 //               regularize_force | torque_change |
-//               wrench_change
+//               wrench_change | friction_use
 //         weight: 1.0
 //         level: 0
 //         enabled: true

@@ -69,10 +69,13 @@ void WholeBodyController<Model, kMaxContactsT>::BuildConstraints() {
     problem_.b_eq(2) -= Model::kTotalMass * model::kStandardGravity;
     eq = 6;
   }
+  contact_eq_row_.fill(-1);
+  contact_ineq_row_.fill(-1);
   // Hard contacts: J_c q̈ + J̇_c v = 0 (LQP (3), Feng III-A.1 as a constraint).
   for (int c = 0; c < kMaxContacts; ++c) {
     const auto cu = static_cast<std::size_t>(c);
     if (!ctx_.active[cu] || !config_.contacts[cu].hard_no_acceleration) continue;
+    contact_eq_row_[cu] = eq;
     const FrameTerms<Model>& f = terms_.frames[static_cast<std::size_t>(ctx_.frame_slot[cu])];
     if (pivot_set_[cu]) {  // the line held, the rotation about it free (pivot_line.hpp)
       eq += WritePivotAccelerationRows(f.R_WF, f.J, f.velocity, f.bias, pivot_frame_[cu], pivot_line_[cu], eq, A,
@@ -144,6 +147,7 @@ void WholeBodyController<Model, kMaxContactsT>::BuildConstraints() {
     const double fz_max = ramp_[cu] * k.max_normal_force;
     const double fz_min = std::min(k.min_normal_force, fz_max);
     const int col = ctx_.rho_column[cu] - kNv - kNj + rho_x;
+    contact_ineq_row_[cu] = ineq;
     ineq += WriteContactConstraints(k, fz_min, fz_max, col, ineq, problem_.C, problem_.c_lower,
                                     problem_.c_upper, problem_.x_lower, problem_.x_upper,
                                     cop_box_set_[cu] ? &cop_box_[cu] : nullptr,
@@ -165,8 +169,21 @@ void WholeBodyController<Model, kMaxContactsT>::BuildConstraints() {
 template <class Model, int kMaxContactsT>
 void WholeBodyController<Model, kMaxContactsT>::BuildCost(int level) {
   qp::BeginLeastSquaresCost(problem_, cost_rows_);
+  cost_level_ = level;
+  VisitCostTerms(level, [this](const CostTerm& term, const auto& A, const auto& b) {
+    qp::AddLeastSquaresTask(problem_, A, b, term.weight, cost_rows_);
+  });
+  qp::EndLeastSquaresCost(problem_, cost_rows_);
+}
+
+template <class Model, int kMaxContactsT>
+template <class Fold>
+void WholeBodyController<Model, kMaxContactsT>::VisitCostTerms(int level, Fold&& fold) {
   const auto is_tau = [](TaskType type) {
     return type == TaskType::kRegularizeTorque || type == TaskType::kTorqueChange;
+  };
+  const auto emit = [&](const CostTerm& term, int r) {
+    if (r > 0) fold(term, rows_x_.topLeftCorner(r, nx_), b_x_.head(r));
   };
   const bool merge_tau = Reduced();
   for (int pass = 0; pass < 2; ++pass) {
@@ -176,12 +193,10 @@ void WholeBodyController<Model, kMaxContactsT>::BuildCost(int level) {
       const bool reg = IsRegularization(t.type);
       if (level >= 0 && !reg && t.level != level) continue;
       if (merge_tau && is_tau(t.type)) continue;
-      const bool diagonal = (reg && t.type != TaskType::kWrenchChange) || t.type == TaskType::kPosture;
+      const bool diagonal = (reg && t.type != TaskType::kWrenchChange && t.type != TaskType::kFrictionUse) ||
+                            t.type == TaskType::kPosture;
       if ((pass == 0) != diagonal) continue;
-      const int r = TaskRowsX(i);
-      if (r > 0) {
-        qp::AddLeastSquaresTask(problem_, rows_x_.topLeftCorner(r, nx_), b_x_.head(r), t.weight, cost_rows_);
-      }
+      emit({CostTerm::kTask, i, t.weight}, TaskRowsX(i));
     }
   }
   if (merge_tau) {
@@ -201,7 +216,7 @@ void WholeBodyController<Model, kMaxContactsT>::BuildCost(int level) {
       const int r = BuildTaskRows(config_.tasks[fu], refs_[fu], ctx_, task_slot_[fu], rows_z_, b_z_, touches_tau);
       b_z_.head(kNj) = weighted_target / weight;
       RowsToX(r, touches_tau);
-      qp::AddLeastSquaresTask(problem_, rows_x_.topLeftCorner(r, nx_), b_x_.head(r), weight, cost_rows_);
+      emit({CostTerm::kMergedTorque, first, weight}, r);
     }
   }
   for (int c = 0; c < kMaxContacts; ++c) {
@@ -217,8 +232,7 @@ void WholeBodyController<Model, kMaxContactsT>::BuildCost(int level) {
       rows_x_.topLeftCorner(6, kNv) = f.J;
       b_x_.head(6) = -f.bias;
     }
-    qp::AddLeastSquaresTask(problem_, rows_x_.topLeftCorner(r, nx_), b_x_.head(r),
-                            config_.contacts[cu].no_acceleration_weight, cost_rows_);
+    emit({CostTerm::kContactNoAcceleration, c, config_.contacts[cu].no_acceleration_weight}, r);
   }
   // The relaxed solves: a joint whose bounds exclude q̈ = 0 (it is heading
   // into its limit faster than the horizon T allows) is pulled to the
@@ -231,11 +245,9 @@ void WholeBodyController<Model, kMaxContactsT>::BuildCost(int level) {
       rows_x_.topLeftCorner(1, nx_).setZero();
       rows_x_(0, kB + j) = 1.0;
       b_x_(0) = lo > 0.0 ? lo : hi;
-      qp::AddLeastSquaresTask(problem_, rows_x_.topLeftCorner(1, nx_), b_x_.head(1), config_.joint_limit_soft_weight,
-                              cost_rows_);
+      emit({CostTerm::kSoftJointLimit, j, config_.joint_limit_soft_weight}, 1);
     }
   }
-  qp::EndLeastSquaresCost(problem_, cost_rows_);
 }
 
 }  // namespace wbc::whole_body

@@ -5,6 +5,7 @@
 // the formulation's own X (X = Z for kFull; τ eliminated by Hopkins (18) for
 // kReduced), so one task object serves both formulations.
 #include <Eigen/Core>
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -45,6 +46,8 @@ struct TaskContext {
   /// The previous tick's contact wrenches in their sole frames (zero for a
   /// contact that was off).
   const std::array<model::Vector6<double>, kMaxContacts>* wrench_previous = nullptr;
+  /// Each contact's min_normal_force (N): the least load kFrictionUse divides by.
+  std::array<double, kMaxContacts> min_normal_force{};
   std::array<bool, kMaxContacts> active{};
   std::array<int, kMaxContacts> rho_column{};  ///< first column of the contact's ρ in Z
   std::array<int, kMaxContacts> num_vars{};
@@ -256,6 +259,18 @@ int BuildTaskRows(const TaskConfig& task, const TaskReference<Model>& ref,
         r += 6;
       }
       return r;
+    case TaskType::kFrictionUse:
+      for (int c = 0; c < kMaxContacts; ++c) {
+        const auto cu = static_cast<std::size_t>(c);
+        if (!ctx.active[cu]) continue;
+        const int n = ctx.num_vars[cu];
+        const double load = std::max({(*ctx.wrench_previous)[cu](2), ctx.min_normal_force[cu], 1.0});
+        rows.block(r, 0, 2, nz).setZero();
+        rows.block(r, ctx.rho_column[cu], 2, n) = ctx.L[cu].topRows(2).leftCols(n) / std::sqrt(load);
+        b.segment(r, 2).setZero();
+        r += 2;
+      }
+      return r;
     case TaskType::kRegularizeForce:
       if (ctx.num_rho == 0) return 0;
       zero_rows(ctx.num_rho);
@@ -268,7 +283,8 @@ int BuildTaskRows(const TaskConfig& task, const TaskReference<Model>& ref,
 
 constexpr bool IsRegularization(TaskType t) {
   return t == TaskType::kRegularizeAcceleration || t == TaskType::kRegularizeTorque ||
-         t == TaskType::kRegularizeForce || t == TaskType::kTorqueChange || t == TaskType::kWrenchChange;
+         t == TaskType::kRegularizeForce || t == TaskType::kTorqueChange || t == TaskType::kWrenchChange ||
+         t == TaskType::kFrictionUse;
 }
 
 constexpr bool IsFrameTask(TaskType t) {

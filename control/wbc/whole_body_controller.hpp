@@ -81,6 +81,7 @@ template <class Model, int kMaxContactsT = 2>
 class WholeBodyController {
  public:
   static_assert(Model::kFloatingBase, "the whole-body controller needs a floating base");
+  using ModelType = Model;
   static constexpr int kMaxContacts = kMaxContactsT;
   static_assert(kMaxContacts >= 1 && kMaxContacts <= kMaxConfigContacts, "1..4 contacts");
   static constexpr int kNv = Model::kNv;
@@ -341,7 +342,38 @@ class WholeBodyController {
   /// Builds and solves the QP (the cascade in strict mode); false on failure.
   bool SolveProblem();
 
-  // --- introspection (tests, benchmark) ---
+  // --- introspection (tests, benchmark, the simulator's QP report) ---
+  /// One weighted least-squares term of the cost, w |A x - b|^2.
+  struct CostTerm {
+    enum Kind {
+      kTask,                   ///< index: the task
+      kMergedTorque,           ///< kReduced: the τ tasks folded as one (index: the first of them)
+      kContactNoAcceleration,  ///< a soft contact's no-acceleration rows (index: the contact)
+      kSoftJointLimit,         ///< a relaxed solve's pull to a joint's bound (index: the joint)
+    };
+    Kind kind;
+    int index;
+    double weight;
+  };
+  /// Calls visit(term, A, b) for every term of the cost the last tick built,
+  /// in its fold order, A over X (NumVariables() columns). These are the very
+  /// rows the tick folded (BuildCost goes through the same walk), so the
+  /// terms' w |A x - b|^2 add up to the solver's objective plus a constant.
+  /// Between ticks only: it writes the controller's row scratch.
+  template <class Visitor>
+  void ForEachCostTerm(Visitor&& visit) {
+    VisitCostTerms(cost_level_, visit);
+  }
+  /// Where a contact's rows and variables sit in the last tick's problem, -1
+  /// where it had none: its first row of C (ContactNumRows rows, in
+  /// WriteContactConstraints' order), its first A_eq row (hard contacts), its
+  /// first column of X (ρ, in the contact model's variable order).
+  int ContactFirstInequalityRow(int contact) const { return ContactLayoutOf(contact_ineq_row_, contact); }
+  int ContactFirstEqualityRow(int contact) const { return ContactLayoutOf(contact_eq_row_, contact); }
+  int ContactFirstColumn(int contact) const {
+    if (contact < 0 || contact >= kMaxContacts || !ctx_.active[static_cast<std::size_t>(contact)]) return -1;
+    return ctx_.rho_column[static_cast<std::size_t>(contact)] - kNv - kNj + (Reduced() ? kNv : kNv + kNj);
+  }
   const qp::Problem<Cap>& problem() const { return problem_; }
   const qp::Solution<Cap>& solution() const { return solution_; }
   const ModelTerms<Model, kSlots>& terms() const { return terms_; }
@@ -369,6 +401,14 @@ class WholeBodyController {
     return false;
   }
   bool Reduced() const { return config_.formulation == Formulation::kReduced; }
+  static constexpr std::array<int, kMaxContacts> NoRows() {
+    std::array<int, kMaxContacts> rows{};
+    rows.fill(-1);
+    return rows;
+  }
+  static int ContactLayoutOf(const std::array<int, kMaxContacts>& rows, int contact) {
+    return contact >= 0 && contact < kMaxContacts ? rows[static_cast<std::size_t>(contact)] : -1;
+  }
 
   void SetError(const char* message) {
     config_ok_ = false;
@@ -409,6 +449,10 @@ class WholeBodyController {
   /// rows of non-hard contacts are part of every cost. Regularisation first:
   /// its unit rows fold into the empty factor in O(n) each.
   void BuildCost(int level);
+  /// The walk of BuildCost over the cost's terms: fold(term, A, b) for each
+  /// (A, b: blocks of rows_x_, b_x_).
+  template <class Fold>
+  void VisitCostTerms(int level, Fold&& fold);
 
   // The strict cascade (priority_cascade.hpp).
   /// One build and solve (the cascade in strict mode) at the relaxation
@@ -451,6 +495,8 @@ class WholeBodyController {
   // zeroes only these (the rest were never written and are still zero).
   int eq_rows_written_ = 0;
   int ineq_rows_written_ = 0;
+  int cost_level_ = -1;  ///< the level of the last BuildCost (-1: every task)
+  std::array<int, kMaxContacts> contact_ineq_row_ = NoRows(), contact_eq_row_ = NoRows();  ///< -1: no rows (ContactFirst*Row)
 
   model::Data<Model, double> data_;
   ModelTerms<Model, kSlots> terms_;
@@ -470,8 +516,10 @@ class WholeBodyController {
   JointVector tau_work_ = JointVector::Zero();
   TangentVector qdd_work_ = TangentVector::Zero();
   Eigen::Matrix<double, kMaxRho, 1> rho_work_ = Eigen::Matrix<double, kMaxRho, 1>::Zero();
-  JointVector tau_previous_ = JointVector::Zero();
-  std::array<Vector6, kMaxContacts> wrench_local_previous_{};  // kWrenchChange's targets
+  JointVector tau_previous_ = JointVector::Zero();                // kTorqueChange's target, this tick
+  std::array<Vector6, kMaxContacts> wrench_local_previous_{};     // kWrenchChange's targets, kFrictionUse's loads
+  JointVector tau_solved_ = JointVector::Zero();                  // the last solved tick's: the next one's previous
+  std::array<Vector6, kMaxContacts> wrench_local_solved_{};
   JointVector last_good_tau_ = JointVector::Zero();
   std::array<Vector6, kMaxContacts> last_good_wrench_W_{}, last_good_wrench_local_{};
   std::array<Eigen::Vector2d, kMaxContacts> last_good_cop_{};

@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
+#include <set>
 #include <sstream>
 #include <vector>
 
@@ -164,6 +165,54 @@ TEST(SimWholeBody, RunsAreByteIdentical) {
   }
   ASSERT_GT(logs[0].size(), 1000u);
   EXPECT_TRUE(logs[0] == logs[1]);
+}
+
+// wbc-sim --qp-report: the tick's QP laid open. The terms it lists are the
+// cost the solver minimised (their sum less its constant is the objective),
+// the active set holds the whole gradient, and each active constraint's
+// multiplier is the sum of its terms' shares. 4.85 s is 50 ms after the
+// walk's first left landing, the sole still ramping in.
+TEST(SimWholeBody, TheQpReportLaysOpenTheTicksProblem) {
+  const auto& in = DefaultRobot();
+  const std::string dir = ::testing::TempDir() + "/wbc_sim_qp_report";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  SimulationOptions options;
+  options.out_dir = dir;
+  options.capture = false;
+  options.qp_report_times_s = {2.0, 4.85};
+  UseWholeBodyController(options, kRobotDir + "controller.yaml");
+  Simulation sim(in.model, in.can, in.settings, NamedScenario("walk", 4.9), options);
+  sim.Run();
+  sim.Finish();
+  int constraints = 0;
+  for (const char* name : {"/qp_report_2.000.txt", "/qp_report_4.850.txt"}) {
+    const std::string text = ReadFile(dir + name);
+    ASSERT_FALSE(text.empty()) << name;
+    double objective = 0.0, terms = 1e9, unheld = 1e9;
+    std::stringstream lines(text);
+    std::set<std::string> names;
+    bool in_terms = false;
+    for (std::string line; std::getline(lines, line);) {
+      std::sscanf(line.c_str(), "objective %lf; the terms' sum less their constant %lf", &objective, &terms);
+      std::sscanf(line.c_str(), "gradient left unheld by the active set (stationarity of the split) %lf", &unheld);
+      if (line.rfind("## ", 0) == 0) in_terms = line.find("cost terms") != std::string::npos;
+      if (in_terms && !line.empty() && line[0] != '#') names.insert(line.substr(0, line.find(' ')));
+      double multiplier = 0.0, sum = 0.0;
+      const std::size_t at = line.find(" multiplier ");
+      if (at != std::string::npos &&
+          std::sscanf(line.c_str() + at, " multiplier %lf (split's sum %lf)", &multiplier, &sum) == 2) {
+        EXPECT_NEAR(sum, multiplier, 1e-6 * std::max(1.0, std::abs(multiplier))) << name << ": " << line;
+        ++constraints;
+      }
+    }
+    EXPECT_NEAR(terms, objective, 1e-6 * std::max(1.0, std::abs(objective))) << name;
+    EXPECT_LT(unheld, 1e-6) << name;
+    for (const char* task : {"com", "torso", "posture", "reg_qdd", "reg_force"}) EXPECT_TRUE(names.count(task)) << name << " " << task;
+    EXPECT_NE(text.find("l_sole: fx"), std::string::npos) << name;
+    EXPECT_NE(text.find("r_sole: fx"), std::string::npos) << name;
+  }
+  EXPECT_GT(constraints, 0);  // a landing sole holds some of its bounds
 }
 
 // controller.csv at 1 kHz: its first row comes before the QP holds any

@@ -9,3 +9,7 @@ if(NOT WBC_BAREMETAL)
   wbc_add_gtest(control_qp_allocation_test SOURCES allocation_test.cpp
                 LIBS wbc::control_qp_instances wbc::allocation_counter)
 endif()
+if(NOT WBC_BAREMETAL)
+  wbc_add_gtest(control_qp_multiplier_attribution_test SOURCES multiplier_attribution_test.cpp
+                LIBS wbc::control_qp_instances)
+endif()

@@ -1,5 +1,5 @@
 wbc_add_gtest(wbc_controller_test SOURCES controller_test.cpp controller_contact_limits_test.cpp joint_limits_test.cpp contact_model_test.cpp
-              pivot_line_test.cpp
+              pivot_line_test.cpp cost_terms_test.cpp
               LIBS wbc::control_wbc_default_robot)
 if(TARGET wbc::control_wbc_yaml)
   wbc_add_gtest(wbc_config_yaml_test SOURCES config_yaml_test.cpp

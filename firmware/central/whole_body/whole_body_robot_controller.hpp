@@ -213,6 +213,8 @@ class WholeBodyRobotController final : public RobotController {
   const typename Wbc::Outputs& LastOutputs() const { return wbc_->outputs(); }
   /// The whole-body controller itself (its model terms, references: traces and tests).
   const Wbc& WholeBody() const { return *wbc_; }
+  /// The same, for diagnostics between ticks that use its scratch (Wbc::ForEachCostTerm).
+  Wbc& WholeBodyForDiagnostics() { return *wbc_; }
   const WholeBodyRobotStatistics& Statistics() const { return stats_; }
   const Estimator& BaseEstimator() const { return *estimator_; }
   /// The q, v the last QP tick used.

@@ -1,0 +1,190 @@
+#pragma once
+// The simulator's QP report (wbc-sim --qp-report T): one tick's whole-body
+// QP laid open. Its cost terms at the solution, the contact wrenches, and
+// every active inequality and bound with its multiplier split among the cost
+// terms (control/qp/multiplier_attribution.hpp): which task holds a sole's
+// CoP in its corner, or a torque at its limit. Host only; allocates.
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "control/qp/multiplier_attribution.hpp"
+#include "control/wbc/contact_model.hpp"
+#include "control/wbc/whole_body_controller.hpp"
+
+namespace wbc::sim {
+
+/// Names of X's variables: q̈ (base, joints), τ (kFull), each contact's ρ.
+template <class Wbc>
+std::vector<std::string> QpVariableNames(const Wbc& wbc) {
+  using Model = typename Wbc::ModelType;
+  constexpr int kNv = Model::kNv, kNj = Model::kNumJoints, kB = kNv - kNj;
+  const int n = wbc.NumVariables();
+  std::vector<std::string> names(static_cast<std::size_t>(n));
+  const char* base[6] = {"vx", "vy", "vz", "wx", "wy", "wz"};
+  for (int k = 0; k < kB && k < n; ++k) names[static_cast<std::size_t>(k)] = std::string("qdd base ") + base[k % 6];
+  const bool full = wbc.config().formulation == whole_body::Formulation::kFull;
+  for (int j = 0; j < kNj; ++j) {
+    const std::string joint = Model::kJoints[static_cast<std::size_t>(j)].name;
+    if (kB + j < n) names[static_cast<std::size_t>(kB + j)] = "qdd " + joint;
+    if (full && kNv + j < n) names[static_cast<std::size_t>(kNv + j)] = "tau " + joint;
+  }
+  const char* wrench[6] = {"fx", "fy", "fz", "mx", "my", "mz"};
+  for (int c = 0; c < wbc.config().num_contacts; ++c) {
+    const int col = wbc.ContactFirstColumn(c);
+    if (col < 0) continue;
+    const whole_body::ContactConfig& k = wbc.config().contacts[static_cast<std::size_t>(c)];
+    const int vars = whole_body::ContactNumVars(k);
+    for (int v = 0; v < vars && col + v < n; ++v) {
+      std::string what;
+      if (k.model == whole_body::ContactModel::kSurface) what = wrench[v];
+      else if (k.model == whole_body::ContactModel::kPoints) what = "corner " + std::to_string(v / 3) + " " + wrench[v % 3];
+      else what = "rho " + std::to_string(v);
+      names[static_cast<std::size_t>(col + v)] = std::string(k.name) + " " + what;
+    }
+  }
+  for (int v = 0; v < n; ++v) {
+    if (names[static_cast<std::size_t>(v)].empty()) names[static_cast<std::size_t>(v)] = "x" + std::to_string(v);
+  }
+  return names;
+}
+
+/// The name of row `row` of C.
+template <class Wbc>
+std::string QpInequalityRowName(const Wbc& wbc, int row) {
+  using Model = typename Wbc::ModelType;
+  for (int c = 0; c < wbc.config().num_contacts; ++c) {
+    const whole_body::ContactConfig& k = wbc.config().contacts[static_cast<std::size_t>(c)];
+    const int first = wbc.ContactFirstInequalityRow(c);
+    if (first < 0 || row < first || row >= first + whole_body::ContactNumRows(k)) continue;
+    const int i = row - first;
+    if (k.model == whole_body::ContactModel::kSurface) return std::string(k.name) + " " + whole_body::kSurfaceContactRowNames[i];
+    if (k.model == whole_body::ContactModel::kPoints && i < 4 * k.num_corners) {
+      return std::string(k.name) + " corner " + std::to_string(i / 4) + " friction " + std::to_string(i % 4);
+    }
+    return std::string(k.name) + " total normal force";
+  }
+  // kReduced: the torque rows come first, one per joint with a limit (qp_assembly.hpp).
+  const whole_body::ControllerConfig& config = wbc.config();
+  if (config.formulation == whole_body::Formulation::kReduced && config.torque_limits) {
+    int r = 0;
+    for (const model::JointData& joint : Model::kJoints) {
+      if (!(joint.torque_limit * config.torque_limit_scale > 0.0)) continue;
+      if (r++ == row) return std::string("tau ") + joint.name + " limit";
+    }
+  }
+  return "inequality " + std::to_string(row);
+}
+
+/// The name of one cost term (Wbc::CostTerm).
+template <class Wbc>
+std::string CostTermName(const Wbc& wbc, const typename Wbc::CostTerm& term) {
+  using Model = typename Wbc::ModelType;
+  using Term = typename Wbc::CostTerm;
+  const auto i = static_cast<std::size_t>(term.index);
+  switch (term.kind) {
+    case Term::kTask: return wbc.config().tasks[i].name;
+    case Term::kMergedTorque: return "torque tasks (merged)";
+    case Term::kContactNoAcceleration: return std::string(wbc.config().contacts[i].name) + " no-acceleration";
+    case Term::kSoftJointLimit: return std::string("soft limit ") + Model::kJoints[i].name;
+  }
+  return "term";
+}
+
+/// Writes the report of the controller's last tick to `out`. `min_share`: a
+/// term's share of a multiplier is listed when at least this fraction of the
+/// largest share of that constraint.
+template <class Wbc>
+void WriteQpReport(Wbc& wbc, double t_s, std::FILE* out, double min_share = 0.01) {
+  const auto& p = wbc.problem();
+  const auto& s = wbc.solution();
+  const int n = p.num_vars;
+  const Eigen::VectorXd x = s.x.head(n);
+
+  // The cost, term by term, as the tick folded it.
+  struct Row {
+    std::string name;
+    double weight;
+    int rows;
+    double cost, residual;
+  };
+  std::vector<Row> terms;
+  std::vector<Eigen::VectorXd> gradients;
+  double constant = 0.0;
+  wbc.ForEachCostTerm([&](const typename Wbc::CostTerm& term, const auto& A, const auto& b) {
+    const Eigen::MatrixXd Ad = A;
+    const Eigen::VectorXd bd = b;
+    const Eigen::VectorXd e = Ad * x - bd;
+    terms.push_back({CostTermName(wbc, term), term.weight, static_cast<int>(Ad.rows()), term.weight * e.squaredNorm(),
+                     e.norm()});
+    gradients.push_back(qp::LeastSquaresGradient(term.weight, Ad, bd, x));
+    constant += term.weight * bd.squaredNorm();
+  });
+  Eigen::MatrixXd G(n, static_cast<Eigen::Index>(gradients.size()));
+  for (std::size_t i = 0; i < gradients.size(); ++i) G.col(static_cast<Eigen::Index>(i)) = gradients[i];
+
+  const std::vector<qp::ActiveConstraint> active = qp::ActiveConstraintsOf(p, s);
+  const qp::MultiplierAttribution a = qp::AttributeMultipliers(qp::ActiveNormals(p, active), G);
+  double total_cost = 0.0;
+  for (const Row& r : terms) total_cost += r.cost;
+
+  std::fprintf(out, "# QP report at t = %.4f s (wbc-sim --qp-report): the last tick's whole-body QP\n", t_s);
+  std::fprintf(out, "status %d (0 optimal), iterations %d, variables %d, equalities %d, rows of C %d\n",
+               static_cast<int>(s.status), s.iterations, n, p.num_eq, p.num_ineq);
+  std::fprintf(out, "objective %.9g; the terms' sum less their constant %.9g (the two agree when the terms are the cost)\n",
+               s.objective, total_cost - constant);
+  std::fprintf(out, "gradient left unheld by the active set (stationarity of the split) %.3g\n", a.stationarity);
+
+  std::fprintf(out, "\n## cost terms at the solution: w |A x - b|^2\n");
+  std::fprintf(out, "%-28s %10s %5s %14s %7s %14s\n", "term", "weight", "rows", "cost", "share", "|A x - b|");
+  for (const Row& r : terms) {
+    std::fprintf(out, "%-28s %10.3g %5d %14.6g %6.1f%% %14.6g\n", r.name.c_str(), r.weight, r.rows, r.cost,
+                 total_cost > 0.0 ? 100.0 * r.cost / total_cost : 0.0, r.residual);
+  }
+
+  const std::vector<std::string> vars = QpVariableNames(wbc);
+  std::fprintf(out, "\n## contacts (the solution's variables, contact axes)\n");
+  for (int c = 0; c < wbc.config().num_contacts; ++c) {
+    const int col = wbc.ContactFirstColumn(c);
+    if (col < 0) continue;
+    const whole_body::ContactConfig& k = wbc.config().contacts[static_cast<std::size_t>(c)];
+    const int nv = whole_body::ContactNumVars(k);
+    std::fprintf(out, "%s:", k.name);
+    for (int v = 0; v < nv; ++v) std::fprintf(out, " %s %.4g", vars[static_cast<std::size_t>(col + v)].c_str() + std::string(k.name).size() + 1, x(col + v));
+    if (k.model == whole_body::ContactModel::kSurface && std::abs(x(col + 2)) > 0.0) {
+      std::fprintf(out, "; cop (%.1f, %.1f) mm", -1e3 * x(col + 4) / x(col + 2), 1e3 * x(col + 3) / x(col + 2));
+    }
+    std::fprintf(out, "; fz in [%.4g, %.4g]\n", p.x_lower(col + 2), p.x_upper(col + 2));
+  }
+
+  std::fprintf(out, "\n## active inequalities and bounds: the multiplier (> 0 at a lower side) split by term\n");
+  std::fprintf(out, "# a share of the multiplier's sign pushes x onto the constraint; the opposite sign pulls it off\n");
+  for (std::size_t k = 0; k < active.size(); ++k) {
+    const qp::ActiveConstraint& c = active[k];
+    if (c.kind == qp::ActiveConstraint::kEquality) continue;
+    const std::string name = c.kind == qp::ActiveConstraint::kBound
+                                 ? vars[static_cast<std::size_t>(c.index)] + (c.side > 0 ? " >= lower" : " <= upper")
+                                 : QpInequalityRowName(wbc, c.index);
+    const auto row = static_cast<Eigen::Index>(k);
+    std::fprintf(out, "%-34s value %11.5g  multiplier %11.4g (split's sum %11.4g):", name.c_str(), c.value,
+                 c.multiplier, a.multiplier(row));
+    std::vector<std::pair<double, std::size_t>> order;
+    double largest = 0.0;
+    for (std::size_t i = 0; i < terms.size(); ++i) {
+      const double v = a.share(row, static_cast<Eigen::Index>(i));
+      order.push_back({v, i});
+      largest = std::max(largest, std::abs(v));
+    }
+    std::sort(order.begin(), order.end(), [](const auto& l, const auto& r) { return std::abs(l.first) > std::abs(r.first); });
+    for (const auto& [v, i] : order) {
+      if (std::abs(v) < min_share * largest || v == 0.0) break;
+      std::fprintf(out, " %s %+.4g", terms[i].name.c_str(), v);
+    }
+    std::fprintf(out, "\n");
+  }
+}
+
+}  // namespace wbc::sim
