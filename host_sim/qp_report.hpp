@@ -25,7 +25,8 @@ std::vector<std::string> QpVariableNames(const Wbc& wbc) {
   const int n = wbc.NumVariables();
   std::vector<std::string> names(static_cast<std::size_t>(n));
   const char* base[6] = {"vx", "vy", "vz", "wx", "wy", "wz"};
-  for (int k = 0; k < kB && k < n; ++k) names[static_cast<std::size_t>(k)] = std::string("qdd base ") + base[k % 6];
+  // The base's q̈ is [v̇_B; ω̇_B] in the base frame (codegen/CONVENTIONS.md).
+  for (int k = 0; k < kB && k < n; ++k) names[static_cast<std::size_t>(k)] = std::string("qdd base_B ") + base[k % 6];
   const bool full = wbc.config().formulation == whole_body::Formulation::kFull;
   for (int j = 0; j < kNj; ++j) {
     const std::string joint = Model::kJoints[static_cast<std::size_t>(j)].name;
@@ -61,7 +62,11 @@ std::string QpInequalityRowName(const Wbc& wbc, int row) {
     const int first = wbc.ContactFirstInequalityRow(c);
     if (first < 0 || row < first || row >= first + whole_body::ContactNumRows(k)) continue;
     const int i = row - first;
-    if (k.model == whole_body::ContactModel::kSurface) return std::string(k.name) + " " + whole_body::kSurfaceContactRowNames[i];
+    if (k.model == whole_body::ContactModel::kSurface) {
+      const bool pivoting = wbc.outputs().pivoting[static_cast<std::size_t>(c)];
+      return std::string(k.name) + " " +
+             (pivoting ? whole_body::kPivotingContactRowNames : whole_body::kSurfaceContactRowNames)[i];
+    }
     if (k.model == whole_body::ContactModel::kPoints && i < 4 * k.num_corners) {
       return std::string(k.name) + " corner " + std::to_string(i / 4) + " friction " + std::to_string(i % 4);
     }
@@ -99,6 +104,11 @@ std::string CostTermName(const Wbc& wbc, const typename Wbc::CostTerm& term) {
 /// largest share of that constraint.
 template <class Wbc>
 void WriteQpReport(Wbc& wbc, double t_s, std::FILE* out, double min_share = 0.01) {
+  std::fprintf(out, "# QP report at t = %.4f s (wbc-sim --qp-report): the last tick's whole-body QP\n", t_s);
+  if (!wbc.CostBuilt()) {
+    std::fprintf(out, "no QP built yet (the controller has not run a tick with its state)\n");
+    return;
+  }
   const auto& p = wbc.problem();
   const auto& s = wbc.solution();
   const int n = p.num_vars;
@@ -131,10 +141,11 @@ void WriteQpReport(Wbc& wbc, double t_s, std::FILE* out, double min_share = 0.01
   double total_cost = 0.0;
   for (const Row& r : terms) total_cost += r.cost;
 
-  std::fprintf(out, "# QP report at t = %.4f s (wbc-sim --qp-report): the last tick's whole-body QP\n", t_s);
-  std::fprintf(out, "status %d (0 optimal), iterations %d, variables %d, equalities %d, rows of C %d\n",
-               static_cast<int>(s.status), s.iterations, n, p.num_eq, p.num_ineq);
-  std::fprintf(out, "objective %.9g; the terms' sum less their constant %.9g (the two agree when the terms are the cost)\n",
+  const auto& o = wbc.outputs();
+  std::fprintf(out, "tick %s, solver %s, iterations %d, variables %d, equalities %d, rows of C %d%s\n",
+               whole_body::ToString(o.status), qp::ToString(s.status), s.iterations, n, p.num_eq, p.num_ineq,
+               o.joint_limits_relaxed ? ", joint limits relaxed" : "");
+  std::fprintf(out, "objective %.9g; the terms' sum less their constant %.9g (equal when the terms are the cost)\n",
                s.objective, total_cost - constant);
   std::fprintf(out, "gradient left unheld by the active set (stationarity of the split) %.3g\n", a.stationarity);
 
@@ -146,28 +157,36 @@ void WriteQpReport(Wbc& wbc, double t_s, std::FILE* out, double min_share = 0.01
   }
 
   const std::vector<std::string> vars = QpVariableNames(wbc);
-  std::fprintf(out, "\n## contacts (the solution's variables, contact axes)\n");
+  std::fprintf(out, "\n## contacts: the tick's wrench in the contact's axes [fx fy fz mx my mz], its CoP, its normal-force bounds\n");
   for (int c = 0; c < wbc.config().num_contacts; ++c) {
     const int col = wbc.ContactFirstColumn(c);
     if (col < 0) continue;
-    const whole_body::ContactConfig& k = wbc.config().contacts[static_cast<std::size_t>(c)];
-    const int nv = whole_body::ContactNumVars(k);
-    std::fprintf(out, "%s:", k.name);
-    for (int v = 0; v < nv; ++v) std::fprintf(out, " %s %.4g", vars[static_cast<std::size_t>(col + v)].c_str() + std::string(k.name).size() + 1, x(col + v));
-    if (k.model == whole_body::ContactModel::kSurface && std::abs(x(col + 2)) > 0.0) {
-      std::fprintf(out, "; cop (%.1f, %.1f) mm", -1e3 * x(col + 4) / x(col + 2), 1e3 * x(col + 3) / x(col + 2));
-    }
-    std::fprintf(out, "; fz in [%.4g, %.4g]\n", p.x_lower(col + 2), p.x_upper(col + 2));
+    const auto cu = static_cast<std::size_t>(c);
+    const whole_body::ContactConfig& k = wbc.config().contacts[cu];
+    const auto& w = o.wrench_local[cu];
+    std::fprintf(out, "%s: fx %.4g fy %.4g fz %.4g mx %.4g my %.4g mz %.4g", k.name, w(0), w(1), w(2), w(3), w(4), w(5));
+    if (w(2) > 1e-6) std::fprintf(out, "; cop (%.1f, %.1f) mm", 1e3 * o.cop[cu].x(), 1e3 * o.cop[cu].y());
+    // A surface contact's fz is its own variable, bounded; the other models
+    // bound their total normal force on their last row of C.
+    const int last_row = wbc.ContactFirstInequalityRow(c) + whole_body::ContactNumRows(k) - 1;
+    const bool surface = k.model == whole_body::ContactModel::kSurface;
+    std::fprintf(out, "; fz in [%.4g, %.4g]%s\n", surface ? p.x_lower(col + 2) : p.c_lower(last_row),
+                 surface ? p.x_upper(col + 2) : p.c_upper(last_row), o.pivoting[cu] ? "; pivoting about its line" : "");
   }
 
   std::fprintf(out, "\n## active inequalities and bounds: the multiplier (> 0 at a lower side) split by term\n");
-  std::fprintf(out, "# a share of the multiplier's sign pushes x onto the constraint; the opposite sign pulls it off\n");
+  std::fprintf(out, "# a share of the multiplier's sign pushes x onto the constraint, the opposite sign pulls it off;\n");
+  std::fprintf(out, "# the shares depend on the variables' units (multiplier_attribution.hpp), their sum does not\n");
   for (std::size_t k = 0; k < active.size(); ++k) {
     const qp::ActiveConstraint& c = active[k];
     if (c.kind == qp::ActiveConstraint::kEquality) continue;
+    // A one-sided row's name says its sense; a two-sided one's needs the side.
+    const bool two_sided = c.kind == qp::ActiveConstraint::kInequality && std::isfinite(p.c_lower(c.index)) &&
+                           std::isfinite(p.c_upper(c.index)) && p.c_lower(c.index) != p.c_upper(c.index);
+    const char* side = !two_sided ? "" : c.side > 0 ? " (at its lower side)" : " (at its upper side)";
     const std::string name = c.kind == qp::ActiveConstraint::kBound
                                  ? vars[static_cast<std::size_t>(c.index)] + (c.side > 0 ? " >= lower" : " <= upper")
-                                 : QpInequalityRowName(wbc, c.index);
+                                 : QpInequalityRowName(wbc, c.index) + side;
     const auto row = static_cast<Eigen::Index>(k);
     std::fprintf(out, "%-34s value %11.5g  multiplier %11.4g (split's sum %11.4g):", name.c_str(), c.value,
                  c.multiplier, a.multiplier(row));

@@ -3,6 +3,7 @@
 // summary (summary.json, plots).
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 
@@ -210,6 +211,11 @@ const SimulationSummary& Simulation::Finish() {
   if (finished_) return summary_;
   finished_ = true;
   summary_.simulated_s = TimeS();
+  if (qp_reports_written_ < options_.qp_report_times_s.size()) {
+    std::fprintf(stderr, "wbc-sim: %zu QP report time(s) from %.3f s on are past the run's end (%.3f s): not written\n",
+                 options_.qp_report_times_s.size() - qp_reports_written_,
+                 options_.qp_report_times_s[qp_reports_written_], TimeS());
+  }
   summary_.com_error_rms_m = com_samples_ > 0 ? std::sqrt(com_err_sq_ / static_cast<double>(com_samples_)) : 0.0;
   summary_.dcm_error_rms_m = com_samples_ > 0 ? std::sqrt(dcm_err_sq_ / static_cast<double>(com_samples_)) : 0.0;
   summary_.cop_error_rms_m = cop_samples_ > 0 ? std::sqrt(cop_err_sq_ / static_cast<double>(cop_samples_)) : 0.0;

@@ -16,6 +16,15 @@
 // constraints the split among them is the smallest one, which need not be
 // the solver's; the report says how far the two are apart.
 //
+// Only the sum of the gradients lies in the range of N; each term's own
+// gradient has a part outside it (what the term would move along the active
+// set, held by the other terms), which the Euclidean projection drops. So a
+// term's share depends on the units of X's variables (q̈ in rad/s², τ in N m,
+// forces in N): scale one and the shares move, their sum does not. Read the
+// shares as which terms lean on a constraint and with what sign, not as exact
+// fractions. (A split in the metric of the reduced Hessian would be free of
+// units, and dearer.)
+//
 // Host-side diagnostics (the simulator's QP report, tests): run-time sized
 // Eigen, allocates. Never in a tick.
 #include <Eigen/Dense>
@@ -84,10 +93,10 @@ struct MultiplierAttribution {
 /// gradients: n x terms, column i the gradient of term i at the solution.
 inline MultiplierAttribution AttributeMultipliers(const Eigen::MatrixXd& normals, const Eigen::MatrixXd& gradients) {
   MultiplierAttribution out;
-  if (normals.cols() == 0) {
-    out.share.resize(0, gradients.cols());
-    out.multiplier.resize(0);
-    out.stationarity = gradients.rowwise().sum().cwiseAbs().maxCoeff();
+  if (normals.cols() == 0 || normals.rows() == 0) {
+    out.share = Eigen::MatrixXd::Zero(normals.cols(), gradients.cols());
+    out.multiplier = Eigen::VectorXd::Zero(normals.cols());
+    out.stationarity = gradients.size() == 0 ? 0.0 : gradients.rowwise().sum().cwiseAbs().maxCoeff();
     return out;
   }
   const Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(normals);

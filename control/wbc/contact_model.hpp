@@ -152,12 +152,18 @@ inline WrenchRow YawMomentRow(const SoleRectangle& box, double mu, int k) {
 }
 
 /// What each of a kSurface contact's rows bounds, in WriteContactConstraints'
-/// order (reports; a pivoting contact's rows are in its line's frame).
+/// order (reports), on the sole's CoP box and when pivoting (the rows of the
+/// line's segment, in the line's axes: x across the line, y along it).
 inline constexpr const char* kSurfaceContactRowNames[16] = {
     "fx <= mu fz",     "fx >= -mu fz",    "fy <= mu fz",     "fy >= -mu fz",
     "cop x <= x_max",  "cop x >= x_min",  "cop y <= y_max",  "cop y >= y_min",
     "yaw moment cone 0", "yaw moment cone 1", "yaw moment cone 2", "yaw moment cone 3",
     "yaw moment cone 4", "yaw moment cone 5", "yaw moment cone 6", "yaw moment cone 7"};
+inline constexpr const char* kPivotingContactRowNames[16] = {
+    "line: fx <= mu fz", "line: fx >= -mu fz", "line: fy <= mu fz", "line: fy >= -mu fz",
+    "line: cop on the line (my = 0)", "line: unused row", "line: cop y <= segment end", "line: cop y >= segment start",
+    "line: yaw moment cone 0", "line: yaw moment cone 1", "line: yaw moment cone 2", "line: yaw moment cone 3",
+    "line: yaw moment cone 4", "line: yaw moment cone 5", "line: yaw moment cone 6", "line: yaw moment cone 7"};
 
 /// Writes the contact's inequality rows into C (rows row.., columns col..)
 /// with their sides, and its variable bounds into x_lower/x_upper (from

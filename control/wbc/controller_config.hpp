@@ -60,10 +60,12 @@ enum class TaskType : std::uint8_t {
   /// force split may move, which the joint boards' force loops follow with a lag.
   kWrenchChange,
   /// Every active contact's tangential force over the root of its normal
-  /// force of the previous tick (at least its min_normal_force):
-  /// w Σ_c (fx_c² + fy_c²) / fz_c. Friction is dear where a sole carries
-  /// little, so a landing sole is not given the pyramid's bound when the
-  /// loaded sole can push instead (docs/unmodelled-terrain.md, session 17).
+  /// force of the previous tick, at least its min_normal_force and 1 N (no
+  /// division by a zero floor): w Σ_c (fx_c² + fy_c²) / fz_c. At its minimum
+  /// every contact uses the same friction ratio, so a landing sole is not
+  /// driven to its friction bound while the loaded sole could push instead.
+  /// Tried on the terrain sweeps and left off in controller.yaml: more runs
+  /// fell (docs/unmodelled-terrain.md, session 17).
   kFrictionUse,
 };
 
@@ -89,7 +91,7 @@ struct TaskConfig {
   bool enabled = true;
   double weight = 1.0;
   /// Strict priorities: 0 is the most important level. Regularisation tasks
-  /// (kRegularize*, kTorqueChange, kWrenchChange) enter every level's cost whatever their level,
+  /// (kRegularize*, kTorqueChange, kWrenchChange, kFrictionUse) enter every level's cost whatever their level,
   /// so that each QP of the cascade is strictly convex.
   int level = 0;
   int frame = -1;       ///< frame tasks: Model::kFrame_<name>

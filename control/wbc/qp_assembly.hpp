@@ -169,8 +169,10 @@ void WholeBodyController<Model, kMaxContactsT>::BuildConstraints() {
 template <class Model, int kMaxContactsT>
 void WholeBodyController<Model, kMaxContactsT>::BuildCost(int level) {
   qp::BeginLeastSquaresCost(problem_, cost_rows_);
+  cost_built_ = true;
   cost_level_ = level;
-  VisitCostTerms(level, [this](const CostTerm& term, const auto& A, const auto& b) {
+  cost_relaxation_ = joint_limit_relaxation_;
+  VisitCostTerms(level, joint_limit_relaxation_, [this](const CostTerm& term, const auto& A, const auto& b) {
     qp::AddLeastSquaresTask(problem_, A, b, term.weight, cost_rows_);
   });
   qp::EndLeastSquaresCost(problem_, cost_rows_);
@@ -178,7 +180,7 @@ void WholeBodyController<Model, kMaxContactsT>::BuildCost(int level) {
 
 template <class Model, int kMaxContactsT>
 template <class Fold>
-void WholeBodyController<Model, kMaxContactsT>::VisitCostTerms(int level, Fold&& fold) {
+void WholeBodyController<Model, kMaxContactsT>::VisitCostTerms(int level, int joint_limit_relaxation, Fold&& fold) {
   const auto is_tau = [](TaskType type) {
     return type == TaskType::kRegularizeTorque || type == TaskType::kTorqueChange;
   };
@@ -238,7 +240,7 @@ void WholeBodyController<Model, kMaxContactsT>::VisitCostTerms(int level, Fold&&
   // into its limit faster than the horizon T allows) is pulled to the
   // nearest bound by a soft row, so it still decelerates as hard as the
   // contacts let it.
-  if (joint_limit_relaxation_ > 0) {
+  if (joint_limit_relaxation > 0) {
     for (int j = 0; j < kNj; ++j) {
       const double lo = joint_qdd_lower_(j), hi = joint_qdd_upper_(j);
       if (!(lo > 0.0) && !(hi < 0.0)) continue;

@@ -359,11 +359,17 @@ class WholeBodyController {
   /// in its fold order, A over X (NumVariables() columns). These are the very
   /// rows the tick folded (BuildCost goes through the same walk), so the
   /// terms' w |A x - b|^2 add up to the solver's objective plus a constant.
-  /// Between ticks only: it writes the controller's row scratch.
+  /// Call it straight after the tick: the rows are rebuilt from the
+  /// references, weights and contact lines as they are now, so a Set* call
+  /// in between changes what it sees. It writes the row scratch only, which
+  /// every tick rewrites before use. Nothing is visited before the first
+  /// tick that built a QP (CostBuilt()).
   template <class Visitor>
   void ForEachCostTerm(Visitor&& visit) {
-    VisitCostTerms(cost_level_, visit);
+    if (!cost_built_) return;
+    VisitCostTerms(cost_level_, cost_relaxation_, visit);
   }
+  bool CostBuilt() const { return cost_built_; }
   /// Where a contact's rows and variables sit in the last tick's problem, -1
   /// where it had none: its first row of C (ContactNumRows rows, in
   /// WriteContactConstraints' order), its first A_eq row (hard contacts), its
@@ -452,7 +458,7 @@ class WholeBodyController {
   /// The walk of BuildCost over the cost's terms: fold(term, A, b) for each
   /// (A, b: blocks of rows_x_, b_x_).
   template <class Fold>
-  void VisitCostTerms(int level, Fold&& fold);
+  void VisitCostTerms(int level, int joint_limit_relaxation, Fold&& fold);
 
   // The strict cascade (priority_cascade.hpp).
   /// One build and solve (the cascade in strict mode) at the relaxation
@@ -495,7 +501,11 @@ class WholeBodyController {
   // zeroes only these (the rest were never written and are still zero).
   int eq_rows_written_ = 0;
   int ineq_rows_written_ = 0;
-  int cost_level_ = -1;  ///< the level of the last BuildCost (-1: every task)
+  // The last BuildCost's level (-1: every task) and joint-limit relaxation:
+  // SolveProblem resets joint_limit_relaxation_ before it returns.
+  bool cost_built_ = false;
+  int cost_level_ = -1;
+  int cost_relaxation_ = 0;
   std::array<int, kMaxContacts> contact_ineq_row_ = NoRows(), contact_eq_row_ = NoRows();  ///< -1: no rows (ContactFirst*Row)
 
   model::Data<Model, double> data_;

@@ -170,8 +170,9 @@ TEST(SimWholeBody, RunsAreByteIdentical) {
 // wbc-sim --qp-report: the tick's QP laid open. The terms it lists are the
 // cost the solver minimised (their sum less its constant is the objective),
 // the active set holds the whole gradient, and each active constraint's
-// multiplier is the sum of its terms' shares. 4.85 s is 50 ms after the
-// walk's first left landing, the sole still ramping in.
+// multiplier is the sum of its terms' shares; and the run is the same with
+// and without it. 4.85 s is 50 ms after the walk's first left landing, the
+// sole still ramping in.
 TEST(SimWholeBody, TheQpReportLaysOpenTheTicksProblem) {
   const auto& in = DefaultRobot();
   const std::string dir = ::testing::TempDir() + "/wbc_sim_qp_report";
@@ -180,11 +181,13 @@ TEST(SimWholeBody, TheQpReportLaysOpenTheTicksProblem) {
   SimulationOptions options;
   options.out_dir = dir;
   options.capture = false;
-  options.qp_report_times_s = {2.0, 4.85};
+  options.qp_report_times_s = {0.0, 2.0, 4.85};
   UseWholeBodyController(options, kRobotDir + "controller.yaml");
   Simulation sim(in.model, in.can, in.settings, NamedScenario("walk", 4.9), options);
   sim.Run();
   sim.Finish();
+  // The first central cycle has heard no joint yet: no QP to report.
+  EXPECT_NE(ReadFile(dir + "/qp_report_0.000.txt").find("no QP built yet"), std::string::npos);
   int constraints = 0;
   for (const char* name : {"/qp_report_2.000.txt", "/qp_report_4.850.txt"}) {
     const std::string text = ReadFile(dir + name);
@@ -213,6 +216,20 @@ TEST(SimWholeBody, TheQpReportLaysOpenTheTicksProblem) {
     EXPECT_NE(text.find("r_sole: fx"), std::string::npos) << name;
   }
   EXPECT_GT(constraints, 0);  // a landing sole holds some of its bounds
+  // The report only reads the controller (and its row scratch, rewritten
+  // every tick): the run is the same without it, byte for byte.
+  const std::string plain = dir + "/plain";
+  std::filesystem::create_directories(plain);
+  SimulationOptions without = options;
+  without.out_dir = plain;
+  without.qp_report_times_s.clear();
+  Simulation again(in.model, in.can, in.settings, NamedScenario("walk", 4.9), without);
+  again.Run();
+  again.Finish();
+  const std::string log = ReadFile(dir + "/log.csv");
+  ASSERT_GT(log.size(), 1000u);
+  EXPECT_TRUE(log == ReadFile(plain + "/log.csv"));
+  EXPECT_TRUE(ReadFile(dir + "/controller.csv") == ReadFile(plain + "/controller.csv"));
 }
 
 // controller.csv at 1 kHz: its first row comes before the QP holds any

@@ -63,6 +63,17 @@ TEST(wbc_config_yaml, CopMarginKey) {
   EXPECT_NEAR(box.y_max, full.y_max - 0.015, 1e-12);
 }
 
+TEST(wbc_config_yaml, FrictionUseTaskType) {
+  ControllerConfig cfg;
+  std::string error;
+  ASSERT_TRUE(ParseControllerConfig("controller:\n  tasks:\n    - {name: fu, type: friction_use, weight: 0.1}\n",
+                                    "ok.yaml", ModelNamesOf<Model>(), cfg, error))
+      << error;
+  ASSERT_EQ(cfg.num_tasks, 1);
+  EXPECT_EQ(cfg.tasks[0].type, TaskType::kFrictionUse);
+  EXPECT_DOUBLE_EQ(cfg.tasks[0].weight, 0.1);
+}
+
 std::string Parse(const std::string& text) {
   ControllerConfig cfg;
   std::string error;

@@ -8,8 +8,8 @@
 #include <string>
 
 #include "boards/default_robot/generated/default_robot_model.hpp"
-#include "control/qp/kkt_residuals.hpp"
 #include "control/wbc/default_robot_controller.hpp"
+#include "control/wbc/test/cost_terms_check.hpp"
 #include "control/wbc/test/standing_setup.hpp"
 
 namespace wbc::whole_body {
@@ -17,10 +17,6 @@ namespace {
 
 using Model = wbc::robots::default_robot::Model;
 using Controller = WholeBodyController<Model, 2>;
-
-ControllerConfig DefaultConfig(ContactModel model, Formulation formulation) {
-  return testing::DefaultRobotStandingConfig<Model>(model, formulation);
-}
 
 void AddTask(ControllerConfig& cfg, const TaskConfig& t) { cfg.tasks[static_cast<std::size_t>(cfg.num_tasks++)] = t; }
 
@@ -36,7 +32,7 @@ struct Case {
 TEST(wbc_cost_terms, TheTermsAreTheCostTheSolverMinimised) {
   for (const Case c : {Case{ContactModel::kSurface, Formulation::kFull}, Case{ContactModel::kSurface, Formulation::kReduced},
                        Case{ContactModel::kPoints, Formulation::kFull}, Case{ContactModel::kPyramid, Formulation::kReduced}}) {
-    ControllerConfig cfg = DefaultConfig(c.model, c.formulation);
+    ControllerConfig cfg = testing::DefaultRobotStandingConfig<Model>(c.model, c.formulation);
     cfg.contacts[1].hard_no_acceleration = false;
     cfg.contacts[1].no_acceleration_weight = 1e3;
     AddTask(cfg, testing::MakeTask("friction_use", TaskType::kFrictionUse, 0.1));
@@ -54,56 +50,71 @@ TEST(wbc_cost_terms, TheTermsAreTheCostTheSolverMinimised) {
       ASSERT_TRUE(ctrl->SetComReference(ids.com, ctrl->terms().p_WCom + Eigen::Vector3d(0.02, -0.01, -0.005)));
       ASSERT_EQ(ctrl->Solve().status, SolveStatus::kOk);
     }
-    const auto& p = ctrl->problem();
-    const int n = p.num_vars;
-    const Eigen::VectorXd x = ctrl->solution().x.head(n);
-    double cost = 0.0, constant = 0.0;
-    Eigen::VectorXd gradient = Eigen::VectorXd::Zero(n);
-    std::set<int> kinds;
-    ctrl->ForEachCostTerm([&](const Controller::CostTerm& term, const auto& A, const auto& b) {
-      ASSERT_EQ(A.cols(), n);
-      const Eigen::VectorXd e = A * x - b;
-      cost += term.weight * e.squaredNorm();
-      constant += term.weight * b.squaredNorm();
-      gradient += 2.0 * term.weight * A.transpose() * e;
-      kinds.insert(static_cast<int>(term.kind));
-    });
-    const double objective = ctrl->solution().objective;
-    EXPECT_NEAR(cost - constant, objective, 1e-9 * std::max(1.0, std::abs(objective)));
-    Controller::Cap::VectorN Hx = Controller::Cap::VectorN::Zero();
-    qp::MultiplyHessian(p, ctrl->solution().x, Hx);
-    const Eigen::VectorXd expected = Hx.head(n) + p.g.head(n);
-    EXPECT_LT((gradient - expected).cwiseAbs().maxCoeff(), 1e-9 * std::max(1.0, expected.cwiseAbs().maxCoeff()));
+    const testing::CostTermsSum sum = testing::SumCostTerms(*ctrl);
+    EXPECT_EQ(sum.columns_wrong, 0);
+    EXPECT_NEAR(sum.terms_less_constant, sum.objective, 1e-9 * std::max(1.0, std::abs(sum.objective)));
+    EXPECT_LT(sum.gradient_gap, 1e-9 * sum.gradient_scale);
+    const std::set<int>& kinds = sum.kinds;
     EXPECT_TRUE(kinds.count(Controller::CostTerm::kTask));
     EXPECT_TRUE(kinds.count(Controller::CostTerm::kContactNoAcceleration));
     EXPECT_EQ(kinds.count(Controller::CostTerm::kMergedTorque), c.formulation == Formulation::kReduced ? 1u : 0u);
   }
 }
 
+// Nothing to walk before the first tick that built a QP.
+TEST(wbc_cost_terms, NoTermsBeforeTheFirstTick) {
+  auto ctrl = std::make_unique<Controller>(testing::DefaultRobotStandingConfig<Model>(ContactModel::kSurface, Formulation::kFull));
+  int visited = 0;
+  ctrl->ForEachCostTerm([&](const Controller::CostTerm&, const auto&, const auto&) { ++visited; });
+  EXPECT_FALSE(ctrl->CostBuilt());
+  EXPECT_EQ(visited, 0);
+  ctrl->Solve();  // no state yet: no QP either
+  EXPECT_FALSE(ctrl->CostBuilt());
+}
+
 // The contact layout the report names rows and columns by: each sole's rows
-// of C, its first column in X, its rows of A_eq (hard contacts only).
+// of C (read back here from their coefficients), its first column in X, its
+// rows of A_eq (hard contacts only), in both formulations.
 TEST(wbc_cost_terms, TheContactLayoutIsWhereTheWriterPutTheRows) {
-  ControllerConfig cfg = DefaultConfig(ContactModel::kSurface, Formulation::kFull);
-  cfg.contacts[1].hard_no_acceleration = false;
-  auto ctrl = std::make_unique<Controller>(cfg);
-  ctrl->SetState(testing::DefaultRobotStandingQ<Model>(), model::TangentVector<Model, double>::Zero());
-  ASSERT_EQ(ctrl->Solve().status, SolveStatus::kOk);
   constexpr int kNv = Model::kNv, kNj = Model::kNumJoints;
-  EXPECT_EQ(ctrl->ContactFirstColumn(0), kNv + kNj);
-  EXPECT_EQ(ctrl->ContactFirstColumn(1), kNv + kNj + 6);
-  EXPECT_EQ(ctrl->ContactFirstEqualityRow(0), kNv);  // after the equations of motion
-  EXPECT_EQ(ctrl->ContactFirstEqualityRow(1), -1);  // soft: no rows
-  const int r0 = ctrl->ContactFirstInequalityRow(0), r1 = ctrl->ContactFirstInequalityRow(1);
-  ASSERT_GE(r0, 0);
-  EXPECT_EQ(r1, r0 + ContactNumRows(cfg.contacts[0]));
-  // Row "fx <= mu fz" of the right sole: fx - μ fz, on the right sole's columns.
-  const auto& C = ctrl->problem().C;
-  const int col = ctrl->ContactFirstColumn(1);
-  EXPECT_EQ(C(r1, col), 1.0);
-  EXPECT_DOUBLE_EQ(C(r1, col + 2), -cfg.contacts[1].friction);
-  EXPECT_EQ(std::string(kSurfaceContactRowNames[0]), "fx <= mu fz");
-  EXPECT_EQ(ctrl->ContactFirstColumn(5), -1);
-  EXPECT_EQ(ctrl->ContactFirstInequalityRow(-1), -1);
+  for (Formulation f : {Formulation::kFull, Formulation::kReduced}) {
+    SCOPED_TRACE(f == Formulation::kFull ? "full" : "reduced");
+    ControllerConfig cfg = testing::DefaultRobotStandingConfig<Model>(ContactModel::kSurface, f);
+    cfg.contacts[1].hard_no_acceleration = false;
+    auto ctrl = std::make_unique<Controller>(cfg);
+    ctrl->SetState(testing::DefaultRobotStandingQ<Model>(), model::TangentVector<Model, double>::Zero());
+    ASSERT_EQ(ctrl->Solve().status, SolveStatus::kOk);
+    const int rho = f == Formulation::kFull ? kNv + kNj : kNv;  // X = [q̈, τ, ρ] or [q̈, ρ]
+    EXPECT_EQ(ctrl->ContactFirstColumn(0), rho);
+    EXPECT_EQ(ctrl->ContactFirstColumn(1), rho + 6);
+    // After the equations of motion (kFull) or the centroidal rows (kReduced).
+    EXPECT_EQ(ctrl->ContactFirstEqualityRow(0), f == Formulation::kFull ? kNv : 6);
+    EXPECT_EQ(ctrl->ContactFirstEqualityRow(1), -1);  // soft: no rows
+    const int r0 = ctrl->ContactFirstInequalityRow(0), r1 = ctrl->ContactFirstInequalityRow(1);
+    ASSERT_GE(r0, 0);
+    EXPECT_EQ(r1, r0 + ContactNumRows(cfg.contacts[0]));
+    // The right sole's rows, as kSurfaceContactRowNames names them, on its columns.
+    const auto& C = ctrl->problem().C;
+    const int col = ctrl->ContactFirstColumn(1);
+    const double mu = cfg.contacts[1].friction;
+    const SoleRectangle box = CopRectangleOf(cfg.contacts[1]);
+    EXPECT_EQ(std::string(kSurfaceContactRowNames[0]), "fx <= mu fz");
+    EXPECT_EQ(C(r1 + 0, col + 0), 1.0);
+    EXPECT_DOUBLE_EQ(C(r1 + 0, col + 2), -mu);
+    EXPECT_EQ(std::string(kSurfaceContactRowNames[3]), "fy >= -mu fz");
+    EXPECT_EQ(C(r1 + 3, col + 1), 1.0);
+    EXPECT_DOUBLE_EQ(C(r1 + 3, col + 2), mu);
+    EXPECT_EQ(std::string(kSurfaceContactRowNames[4]), "cop x <= x_max");  // -my - x_max fz <= 0
+    EXPECT_EQ(C(r1 + 4, col + 4), -1.0);
+    EXPECT_DOUBLE_EQ(C(r1 + 4, col + 2), -box.x_max);
+    EXPECT_EQ(ctrl->problem().c_upper(r1 + 4), 0.0);
+    EXPECT_EQ(std::string(kSurfaceContactRowNames[7]), "cop y >= y_min");  // mx - y_min fz >= 0
+    EXPECT_EQ(C(r1 + 7, col + 3), 1.0);
+    EXPECT_DOUBLE_EQ(C(r1 + 7, col + 2), -box.y_min);
+    EXPECT_EQ(ctrl->problem().c_lower(r1 + 7), 0.0);
+    EXPECT_EQ(ctrl->ContactFirstColumn(5), -1);
+    EXPECT_EQ(ctrl->ContactFirstInequalityRow(-1), -1);
+  }
 }
 
 // Min Σ_c |f_t,c|² / fz_c with Σ_c f_t,c fixed gives f_t,c ∝ fz_c: every
@@ -115,7 +126,7 @@ TEST(wbc_cost_terms, FrictionUseSharesTheTangentialForceByLoad) {
   for (Formulation f : {Formulation::kFull, Formulation::kReduced}) {
     double ratio_light_over_loaded[2] = {0.0, 0.0};
     for (int with = 0; with < 2; ++with) {
-      ControllerConfig cfg = DefaultConfig(ContactModel::kSurface, f);
+      ControllerConfig cfg = testing::DefaultRobotStandingConfig<Model>(ContactModel::kSurface, f);
       for (int i = 0; i < cfg.num_tasks; ++i) {
         TaskConfig& t = cfg.tasks[static_cast<std::size_t>(i)];
         if (t.type == TaskType::kRegularizeForce) t.weight = 1e-6;

@@ -16,6 +16,7 @@
 
 #include "boards/default_robot/generated/default_robot_model.hpp"
 #include "control/wbc/default_robot_controller.hpp"
+#include "control/wbc/test/cost_terms_check.hpp"
 #include "control/wbc/test/standing_setup.hpp"
 
 namespace wbc::whole_body {
@@ -127,6 +128,12 @@ TEST(wbc_joint_limits, KneeIntoItsLimitWithBothSolesHeldIsSolvedWithSoftBoundsAn
         EXPECT_EQ(o.joint_limit_relaxations, tick);
       }
       const auto& o = ctrl->outputs();
+      // The relaxed solve's soft rows are terms of the cost the walk between
+      // ticks sees (the QP report's), though SolveProblem has reset its level.
+      const testing::CostTermsSum sum = testing::SumCostTerms(*ctrl);
+      EXPECT_TRUE(sum.kinds.count(Controller::CostTerm::kSoftJointLimit));
+      EXPECT_NEAR(sum.terms_less_constant, sum.objective, 1e-8 * std::max(1.0, std::abs(sum.objective)));
+      EXPECT_LT(sum.gradient_gap, 1e-8 * sum.gradient_scale);
       const Residuals r = Check(*ctrl, q, v);
       EXPECT_LT(r.eom, 1e-7);
       EXPECT_LT(r.contact_acceleration, 1e-7);  // the soles stay held
