@@ -99,6 +99,29 @@ std::string CostTermName(const Wbc& wbc, const typename Wbc::CostTerm& term) {
   return "term";
 }
 
+/// The name of row r of a cost term: a joint for the posture and the torque
+/// regularisation, a variable of X for the other regularisations, else the
+/// row's index (a frame, CoM or momentum task's selected axes in order, x y z
+/// in the world frame when all are).
+template <class Wbc>
+std::string CostRowName(const Wbc& wbc, const typename Wbc::CostTerm& term, const std::vector<std::string>& vars,
+                        int r) {
+  using Model = typename Wbc::ModelType;
+  constexpr int kNv = Model::kNv, kNj = Model::kNumJoints;
+  const std::string index = "[" + std::to_string(r) + "]";
+  if (term.kind != Wbc::CostTerm::kTask) return index;
+  const whole_body::TaskType type = wbc.config().tasks[static_cast<std::size_t>(term.index)].type;
+  const bool full = wbc.config().formulation == whole_body::Formulation::kFull;
+  int var = -1;
+  if ((type == whole_body::TaskType::kPosture || type == whole_body::TaskType::kRegularizeTorque) && r < kNj) {
+    return std::string("[") + Model::kJoints[static_cast<std::size_t>(r)].name + "]";
+  }
+  if (type == whole_body::TaskType::kRegularizeAcceleration) var = r;
+  if (type == whole_body::TaskType::kRegularizeForce) var = (full ? kNv + kNj : kNv) + r;
+  if (var >= 0 && var < static_cast<int>(vars.size())) return "[" + vars[static_cast<std::size_t>(var)] + "]";
+  return index;
+}
+
 /// Writes the report of the controller's last tick to `out`. `min_share`: a
 /// term's share of a multiplier is listed when at least this fraction of the
 /// largest share of that constraint.
@@ -114,6 +137,7 @@ void WriteQpReport(Wbc& wbc, double t_s, std::FILE* out, double min_share = 0.01
   const int n = p.num_vars;
   const Eigen::VectorXd x = s.x.head(n);
 
+  const std::vector<std::string> vars = QpVariableNames(wbc);
   // The cost, term by term, as the tick folded it.
   struct Row {
     std::string name;
@@ -123,21 +147,33 @@ void WriteQpReport(Wbc& wbc, double t_s, std::FILE* out, double min_share = 0.01
   };
   std::vector<Row> terms;
   std::vector<Eigen::VectorXd> gradients;
+  // The same split by row: a term's share is the sum of its rows' (the map
+  // is linear), and a row says which axis of a task leans on a bound.
+  std::vector<std::string> row_names;
+  std::vector<Eigen::VectorXd> row_gradients;
   double constant = 0.0;
   wbc.ForEachCostTerm([&](const typename Wbc::CostTerm& term, const auto& A, const auto& b) {
     const Eigen::MatrixXd Ad = A;
     const Eigen::VectorXd bd = b;
     const Eigen::VectorXd e = Ad * x - bd;
-    terms.push_back({CostTermName(wbc, term), term.weight, static_cast<int>(Ad.rows()), term.weight * e.squaredNorm(),
-                     e.norm()});
+    const std::string name = CostTermName(wbc, term);
+    terms.push_back({name, term.weight, static_cast<int>(Ad.rows()), term.weight * e.squaredNorm(), e.norm()});
     gradients.push_back(qp::LeastSquaresGradient(term.weight, Ad, bd, x));
+    for (Eigen::Index r = 0; r < Ad.rows(); ++r) {
+      row_names.push_back(name + CostRowName(wbc, term, vars, static_cast<int>(r)));
+      row_gradients.push_back(2.0 * term.weight * e(r) * Ad.row(r).transpose());
+    }
     constant += term.weight * bd.squaredNorm();
   });
-  Eigen::MatrixXd G(n, static_cast<Eigen::Index>(gradients.size()));
-  for (std::size_t i = 0; i < gradients.size(); ++i) G.col(static_cast<Eigen::Index>(i)) = gradients[i];
-
+  const auto columns = [n](const std::vector<Eigen::VectorXd>& g) {
+    Eigen::MatrixXd M(n, static_cast<Eigen::Index>(g.size()));
+    for (std::size_t i = 0; i < g.size(); ++i) M.col(static_cast<Eigen::Index>(i)) = g[i];
+    return M;
+  };
   const std::vector<qp::ActiveConstraint> active = qp::ActiveConstraintsOf(p, s);
-  const qp::MultiplierAttribution a = qp::AttributeMultipliers(qp::ActiveNormals(p, active), G);
+  const Eigen::MatrixXd N = qp::ActiveNormals(p, active);
+  const qp::MultiplierAttribution a = qp::AttributeMultipliers(N, columns(gradients));
+  const qp::MultiplierAttribution by_row = qp::AttributeMultipliers(N, columns(row_gradients));
   double total_cost = 0.0;
   for (const Row& r : terms) total_cost += r.cost;
 
@@ -156,7 +192,6 @@ void WriteQpReport(Wbc& wbc, double t_s, std::FILE* out, double min_share = 0.01
                  total_cost > 0.0 ? 100.0 * r.cost / total_cost : 0.0, r.residual);
   }
 
-  const std::vector<std::string> vars = QpVariableNames(wbc);
   std::fprintf(out, "\n## contacts: the tick's wrench in the contact's axes [fx fy fz mx my mz], its CoP, its normal-force bounds\n");
   for (int c = 0; c < wbc.config().num_contacts; ++c) {
     const int col = wbc.ContactFirstColumn(c);
@@ -190,19 +225,25 @@ void WriteQpReport(Wbc& wbc, double t_s, std::FILE* out, double min_share = 0.01
     const auto row = static_cast<Eigen::Index>(k);
     std::fprintf(out, "%-34s value %11.5g  multiplier %11.4g (split's sum %11.4g):", name.c_str(), c.value,
                  c.multiplier, a.multiplier(row));
-    std::vector<std::pair<double, std::size_t>> order;
-    double largest = 0.0;
-    for (std::size_t i = 0; i < terms.size(); ++i) {
-      const double v = a.share(row, static_cast<Eigen::Index>(i));
-      order.push_back({v, i});
-      largest = std::max(largest, std::abs(v));
-    }
-    std::sort(order.begin(), order.end(), [](const auto& l, const auto& r) { return std::abs(l.first) > std::abs(r.first); });
-    for (const auto& [v, i] : order) {
-      if (std::abs(v) < min_share * largest || v == 0.0) break;
-      std::fprintf(out, " %s %+.4g", terms[i].name.c_str(), v);
-    }
-    std::fprintf(out, "\n");
+    // The largest shares first, down to min_share of the largest, at most `limit`.
+    const auto print_shares = [&](const Eigen::MatrixXd& share, const auto& name_of, std::size_t limit) {
+      std::vector<std::pair<double, Eigen::Index>> order;
+      double largest = 0.0;
+      for (Eigen::Index i = 0; i < share.cols(); ++i) {
+        order.push_back({share(row, i), i});
+        largest = std::max(largest, std::abs(share(row, i)));
+      }
+      std::sort(order.begin(), order.end(), [](const auto& l, const auto& r) { return std::abs(l.first) > std::abs(r.first); });
+      for (std::size_t rank = 0; rank < order.size() && rank < limit; ++rank) {
+        const auto& [v, i] = order[rank];
+        if (std::abs(v) < min_share * largest || v == 0.0) break;
+        std::fprintf(out, " %s %+.4g", name_of(i).c_str(), v);
+      }
+      std::fprintf(out, "\n");
+    };
+    print_shares(a.share, [&](Eigen::Index i) { return terms[static_cast<std::size_t>(i)].name; }, terms.size());
+    std::fprintf(out, "%-34s by row:", "");
+    print_shares(by_row.share, [&](Eigen::Index i) { return row_names[static_cast<std::size_t>(i)]; }, 8);
   }
 }
 

@@ -188,7 +188,7 @@ TEST(SimWholeBody, TheQpReportLaysOpenTheTicksProblem) {
   sim.Finish();
   // The first central cycle has heard no joint yet: no QP to report.
   EXPECT_NE(ReadFile(dir + "/qp_report_0.000.txt").find("no QP built yet"), std::string::npos);
-  int constraints = 0;
+  int constraints = 0, row_splits = 0;
   for (const char* name : {"/qp_report_2.000.txt", "/qp_report_4.850.txt"}) {
     const std::string text = ReadFile(dir + name);
     ASSERT_FALSE(text.empty()) << name;
@@ -208,6 +208,7 @@ TEST(SimWholeBody, TheQpReportLaysOpenTheTicksProblem) {
         EXPECT_NEAR(sum, multiplier, 1e-6 * std::max(1.0, std::abs(multiplier))) << name << ": " << line;
         ++constraints;
       }
+      if (line.find(" by row: ") != std::string::npos) ++row_splits;
     }
     EXPECT_NEAR(terms, objective, 1e-6 * std::max(1.0, std::abs(objective))) << name;
     EXPECT_LT(unheld, 1e-6) << name;
@@ -216,6 +217,7 @@ TEST(SimWholeBody, TheQpReportLaysOpenTheTicksProblem) {
     EXPECT_NE(text.find("r_sole: fx"), std::string::npos) << name;
   }
   EXPECT_GT(constraints, 0);  // a landing sole holds some of its bounds
+  EXPECT_EQ(row_splits, constraints);  // each split by term comes with its split by row
   // The report only reads the controller (and its row scratch, rewritten
   // every tick): the run is the same without it, byte for byte.
   const std::string plain = dir + "/plain";
