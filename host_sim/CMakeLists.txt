@@ -82,7 +82,20 @@ if(WBC_BUILD_TESTS)
     add_test(NAME sim_cli_walk_fast_1s
              COMMAND wbc-sim --scenario walk_fast_1s --no-capture --out ${CMAKE_BINARY_DIR}/sim_cli_walk_fast_1s)
     set_tests_properties(sim_cli_walk_fast_1s PROPERTIES LABELS "unit" TIMEOUT 300
-                         PASS_REGULAR_EXPRESSION "walks_finished: 1\n.*\n.*\n.*walk_heel_strikes: 6\n(.*\n)*.*stood: did not fall")
+                         PASS_REGULAR_EXPRESSION "walks_finished: 1\n.*\n.*\n.*walk_heel_strikes: 6\n(.*\n)*.*stood: did not fall"
+                         FIXTURES_SETUP walk_fast_1s_output)
+    # host_sim/landing_friction.py on that walk's output: it still reads the
+    # controller.csv the simulator writes and finds the landings (a sole's
+    # contact ramp leaving 0; 8 in this walk).
+    find_package(Python3 COMPONENTS Interpreter)
+    if(Python3_FOUND)
+      add_test(NAME sim_landing_friction_tool
+               COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/landing_friction.py"
+                       "${CMAKE_BINARY_DIR}/sim_cli_walk_fast_1s")
+      set_tests_properties(sim_landing_friction_tool PROPERTIES LABELS "unit" TIMEOUT 60
+                           FIXTURES_REQUIRED walk_fast_1s_output
+                           PASS_REGULAR_EXPRESSION "runs that stood: 1, landings [1-9]")
+    endif()
     # A push while walking (walk_push: 195 N x 0.1 s at the torso 0.8 s into
     # the third swing of THOR's gait): the recovery step cuts the swing short
     # and the walk finishes; without it the robot falls at 11.65 s
