@@ -146,34 +146,34 @@ void WriteQpReport(Wbc& wbc, double t_s, std::FILE* out, double min_share = 0.01
     double cost, residual;
   };
   std::vector<Row> terms;
-  std::vector<Eigen::VectorXd> gradients;
-  // The same split by row: a term's share is the sum of its rows' (the map
-  // is linear), and a row says which axis of a task leans on a bound.
+  // The multipliers are split by row, and a term's share is the sum of its
+  // rows' (the split is linear in the gradient): a row says which axis of a
+  // task leans on a bound.
   std::vector<std::string> row_names;
+  std::vector<std::size_t> row_term;  // the term each row belongs to
   std::vector<Eigen::VectorXd> row_gradients;
   double constant = 0.0;
   wbc.ForEachCostTerm([&](const typename Wbc::CostTerm& term, const auto& A, const auto& b) {
     const Eigen::MatrixXd Ad = A;
     const Eigen::VectorXd bd = b;
-    const Eigen::VectorXd e = Ad * x - bd;
+    const Eigen::VectorXd e = Ad * x - bd;  // the term's residual, for its cost
     const std::string name = CostTermName(wbc, term);
-    terms.push_back({name, term.weight, static_cast<int>(Ad.rows()), term.weight * e.squaredNorm(), e.norm()});
-    gradients.push_back(qp::LeastSquaresGradient(term.weight, Ad, bd, x));
     for (Eigen::Index r = 0; r < Ad.rows(); ++r) {
       row_names.push_back(name + CostRowName(wbc, term, vars, static_cast<int>(r)));
-      row_gradients.push_back(2.0 * term.weight * e(r) * Ad.row(r).transpose());
+      row_term.push_back(terms.size());
+      row_gradients.push_back(qp::LeastSquaresGradient(term.weight, Ad.row(r), bd.segment(r, 1), x));
     }
+    terms.push_back({name, term.weight, static_cast<int>(Ad.rows()), term.weight * e.squaredNorm(), e.norm()});
     constant += term.weight * bd.squaredNorm();
   });
-  const auto columns = [n](const std::vector<Eigen::VectorXd>& g) {
-    Eigen::MatrixXd M(n, static_cast<Eigen::Index>(g.size()));
-    for (std::size_t i = 0; i < g.size(); ++i) M.col(static_cast<Eigen::Index>(i)) = g[i];
-    return M;
-  };
+  Eigen::MatrixXd G(n, static_cast<Eigen::Index>(row_gradients.size()));
+  for (std::size_t i = 0; i < row_gradients.size(); ++i) G.col(static_cast<Eigen::Index>(i)) = row_gradients[i];
   const std::vector<qp::ActiveConstraint> active = qp::ActiveConstraintsOf(p, s);
-  const Eigen::MatrixXd N = qp::ActiveNormals(p, active);
-  const qp::MultiplierAttribution a = qp::AttributeMultipliers(N, columns(gradients));
-  const qp::MultiplierAttribution by_row = qp::AttributeMultipliers(N, columns(row_gradients));
+  const qp::MultiplierAttribution by_row = qp::AttributeMultipliers(qp::ActiveNormals(p, active), G);
+  Eigen::MatrixXd term_share = Eigen::MatrixXd::Zero(by_row.share.rows(), static_cast<Eigen::Index>(terms.size()));
+  for (std::size_t i = 0; i < row_term.size(); ++i) {
+    term_share.col(static_cast<Eigen::Index>(row_term[i])) += by_row.share.col(static_cast<Eigen::Index>(i));
+  }
   double total_cost = 0.0;
   for (const Row& r : terms) total_cost += r.cost;
 
@@ -183,7 +183,7 @@ void WriteQpReport(Wbc& wbc, double t_s, std::FILE* out, double min_share = 0.01
                o.joint_limits_relaxed ? ", joint limits relaxed" : "");
   std::fprintf(out, "objective %.9g; the terms' sum less their constant %.9g (equal when the terms are the cost)\n",
                s.objective, total_cost - constant);
-  std::fprintf(out, "gradient left unheld by the active set (stationarity of the split) %.3g\n", a.stationarity);
+  std::fprintf(out, "gradient left unheld by the active set (stationarity of the split) %.3g\n", by_row.stationarity);
 
   std::fprintf(out, "\n## cost terms at the solution: w |A x - b|^2\n");
   std::fprintf(out, "%-28s %10s %5s %14s %7s %14s\n", "term", "weight", "rows", "cost", "share", "|A x - b|");
@@ -224,7 +224,7 @@ void WriteQpReport(Wbc& wbc, double t_s, std::FILE* out, double min_share = 0.01
                                  : QpInequalityRowName(wbc, c.index) + side;
     const auto row = static_cast<Eigen::Index>(k);
     std::fprintf(out, "%-34s value %11.5g  multiplier %11.4g (split's sum %11.4g):", name.c_str(), c.value,
-                 c.multiplier, a.multiplier(row));
+                 c.multiplier, by_row.multiplier(row));
     // The largest shares first, down to min_share of the largest, at most `limit`.
     const auto print_shares = [&](const Eigen::MatrixXd& share, const auto& name_of, std::size_t limit) {
       std::vector<std::pair<double, Eigen::Index>> order;
@@ -241,7 +241,7 @@ void WriteQpReport(Wbc& wbc, double t_s, std::FILE* out, double min_share = 0.01
       }
       std::fprintf(out, "\n");
     };
-    print_shares(a.share, [&](Eigen::Index i) { return terms[static_cast<std::size_t>(i)].name; }, terms.size());
+    print_shares(term_share, [&](Eigen::Index i) { return terms[static_cast<std::size_t>(i)].name; }, terms.size());
     std::fprintf(out, "%-34s by row:", "");
     print_shares(by_row.share, [&](Eigen::Index i) { return row_names[static_cast<std::size_t>(i)]; }, 8);
   }

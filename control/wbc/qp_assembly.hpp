@@ -146,7 +146,7 @@ void WholeBodyController<Model, kMaxContactsT>::BuildConstraints() {
     const ContactConfig& k = config_.contacts[cu];
     const double fz_max = ramp_[cu] * k.max_normal_force;
     const double fz_min = std::min(k.min_normal_force, fz_max);
-    const int col = ctx_.rho_column[cu] - kNv - kNj + rho_x;
+    const int col = RhoColumnInX(cu);
     contact_ineq_row_[cu] = ineq;
     ineq += WriteContactConstraints(k, fz_min, fz_max, col, ineq, problem_.C, problem_.c_lower,
                                     problem_.c_upper, problem_.x_lower, problem_.x_upper,

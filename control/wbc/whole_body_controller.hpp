@@ -378,7 +378,7 @@ class WholeBodyController {
   int ContactFirstEqualityRow(int contact) const { return ContactLayoutOf(contact_eq_row_, contact); }
   int ContactFirstColumn(int contact) const {
     if (contact < 0 || contact >= kMaxContacts || !ctx_.active[static_cast<std::size_t>(contact)]) return -1;
-    return ctx_.rho_column[static_cast<std::size_t>(contact)] - kNv - kNj + (Reduced() ? kNv : kNv + kNj);
+    return RhoColumnInX(static_cast<std::size_t>(contact));
   }
   const qp::Problem<Cap>& problem() const { return problem_; }
   const qp::Solution<Cap>& solution() const { return solution_; }
@@ -407,6 +407,8 @@ class WholeBodyController {
     return false;
   }
   bool Reduced() const { return config_.formulation == Formulation::kReduced; }
+  /// The first column of contact c's ρ in X (ctx_.rho_column is in Z = [q̈, τ, ρ]).
+  int RhoColumnInX(std::size_t c) const { return ctx_.rho_column[c] - kNv - kNj + (Reduced() ? kNv : kNv + kNj); }
   static constexpr std::array<int, kMaxContacts> NoRows() {
     std::array<int, kMaxContacts> rows{};
     rows.fill(-1);
@@ -528,8 +530,6 @@ class WholeBodyController {
   Eigen::Matrix<double, kMaxRho, 1> rho_work_ = Eigen::Matrix<double, kMaxRho, 1>::Zero();
   JointVector tau_previous_ = JointVector::Zero();                // kTorqueChange's target, this tick
   std::array<Vector6, kMaxContacts> wrench_local_previous_{};     // kWrenchChange's targets, kFrictionUse's loads
-  JointVector tau_solved_ = JointVector::Zero();                  // the last solved tick's: the next one's previous
-  std::array<Vector6, kMaxContacts> wrench_local_solved_{};
   JointVector last_good_tau_ = JointVector::Zero();
   std::array<Vector6, kMaxContacts> last_good_wrench_W_{}, last_good_wrench_local_{};
   std::array<Eigen::Vector2d, kMaxContacts> last_good_cop_{};

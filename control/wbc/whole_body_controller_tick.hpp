@@ -17,6 +17,7 @@ WholeBodyController<Model, kMaxContactsT>::WholeBodyController(const ControllerC
     contact_target_[cu] = config_.contacts[cu].active_at_start;
     ramp_[cu] = contact_target_[cu] ? 1.0 : 0.0;
     LocalWrenchMap(config_.contacts[cu], ctx_.L[cu]);
+    ctx_.min_normal_force[cu] = config_.contacts[cu].min_normal_force;
   }
   outputs_.status = config_ok_ ? SolveStatus::kNoState : SolveStatus::kConfigError;
 }
@@ -37,10 +38,11 @@ bool WholeBodyController<Model, kMaxContactsT>::PrepareTick() {
   solved_relaxation_ = 0;
   outputs_.iterations = 0;
   outputs_.levels = 0;
-  // This tick's "previous" τ and wrenches are the last solved tick's; they
-  // stay what this tick used until the next one starts (ForEachCostTerm).
-  tau_previous_ = tau_solved_;
-  wrench_local_previous_ = wrench_local_solved_;
+  // This tick's "previous" τ and wrenches are the last solved tick's (the
+  // last good output); they stay what this tick used until the next one
+  // starts (ForEachCostTerm).
+  tau_previous_ = last_good_tau_;
+  wrench_local_previous_ = last_good_wrench_local_;
   AdvanceRamps();
   if (!config_ok_) return Fail(SolveStatus::kConfigError);
   if (!has_state_) return Fail(SolveStatus::kNoState);
@@ -153,9 +155,6 @@ void WholeBodyController<Model, kMaxContactsT>::LayoutVariables() {
   ctx_.v = &v_;
   ctx_.tau_previous = &tau_previous_;
   ctx_.wrench_previous = &wrench_local_previous_;
-  for (int c = 0; c < kMaxContacts; ++c) {
-    ctx_.min_normal_force[static_cast<std::size_t>(c)] = config_.contacts[static_cast<std::size_t>(c)].min_normal_force;
-  }
   nx_ = Reduced() ? kNv + ctx_.num_rho : ctx_.Nz();
   // The solver's warm-start memory refers to constraint positions: a new
   // layout (contact set, formulation) starts cold.
@@ -271,8 +270,6 @@ void WholeBodyController<Model, kMaxContactsT>::Finish(bool ok) {
   }
   last_good_tau_ = tau_work_;
   last_good_scale_ = 1.0;
-  tau_solved_ = tau_work_;
-  wrench_local_solved_ = local;
 }
 
 }  // namespace wbc::whole_body

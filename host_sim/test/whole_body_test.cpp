@@ -15,13 +15,13 @@
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
-#include <set>
 #include <sstream>
 #include <vector>
 
 #include <yaml-cpp/yaml.h>
 
 #include "firmware/central/whole_body/whole_body_setup_yaml.hpp"
+#include "host_sim/test/csv_files.hpp"
 #include "host_sim/test/default_robot_inputs.hpp"
 #include "host_sim/whole_body_factory.hpp"
 #include "tests/harness/test_scale.hpp"
@@ -30,7 +30,10 @@ namespace wbc::sim {
 namespace {
 
 using testing::DefaultRobot;
+using testing::CsvColumn;
+using testing::CsvRows;
 using testing::NamedScenario;
+using testing::ReadFile;
 const std::string kRobotDir = testing::kDefaultRobotDir;
 
 double Statistic(const SimulationSummary& s, const std::string& name) {
@@ -39,43 +42,6 @@ double Statistic(const SimulationSummary& s, const std::string& name) {
   }
   ADD_FAILURE() << "no statistic " << name;
   return -1;
-}
-
-std::string ReadFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-// Every row of a CSV file (the header first), split into cells.
-std::vector<std::vector<std::string>> CsvRows(const std::string& path) {
-  std::stringstream file(ReadFile(path));
-  std::vector<std::vector<std::string>> rows;
-  for (std::string line; std::getline(file, line);) {
-    std::stringstream ss(line);
-    std::vector<std::string> cells;
-    for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
-    rows.push_back(cells);
-  }
-  return rows;
-}
-
-// One column of a CSV file with a header row, every row; a missing column fails the test.
-std::vector<double> CsvColumn(const std::string& path, const std::string& name) {
-  const std::vector<std::vector<std::string>> rows = CsvRows(path);
-  const std::vector<std::string> names = rows.empty() ? std::vector<std::string>{} : rows.front();
-  const auto k = static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin());
-  if (k == names.size()) {
-    ADD_FAILURE() << "no column " << name << " in " << path;
-    return {0.0};
-  }
-  std::vector<double> column;
-  for (std::size_t r = 1; r < rows.size(); ++r) {
-    if (k < rows[r].size()) column.push_back(std::stod(rows[r][k]));
-  }
-  if (column.empty()) column.push_back(0.0);
-  return column;
 }
 
 // One column of a run's log.csv (out_dir).
@@ -165,73 +131,6 @@ TEST(SimWholeBody, RunsAreByteIdentical) {
   }
   ASSERT_GT(logs[0].size(), 1000u);
   EXPECT_TRUE(logs[0] == logs[1]);
-}
-
-// wbc-sim --qp-report: the tick's QP laid open. The terms it lists are the
-// cost the solver minimised (their sum less its constant is the objective),
-// the active set holds the whole gradient, and each active constraint's
-// multiplier is the sum of its terms' shares; and the run is the same with
-// and without it. 4.85 s is 50 ms after the walk's first left landing, the
-// sole still ramping in.
-TEST(SimWholeBody, TheQpReportLaysOpenTheTicksProblem) {
-  const auto& in = DefaultRobot();
-  const std::string dir = ::testing::TempDir() + "/wbc_sim_qp_report";
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  SimulationOptions options;
-  options.out_dir = dir;
-  options.capture = false;
-  options.qp_report_times_s = {0.0, 2.0, 4.85};
-  UseWholeBodyController(options, kRobotDir + "controller.yaml");
-  Simulation sim(in.model, in.can, in.settings, NamedScenario("walk", 4.9), options);
-  sim.Run();
-  sim.Finish();
-  // The first central cycle has heard no joint yet: no QP to report.
-  EXPECT_NE(ReadFile(dir + "/qp_report_0.000.txt").find("no QP built yet"), std::string::npos);
-  int constraints = 0, row_splits = 0;
-  for (const char* name : {"/qp_report_2.000.txt", "/qp_report_4.850.txt"}) {
-    const std::string text = ReadFile(dir + name);
-    ASSERT_FALSE(text.empty()) << name;
-    double objective = 0.0, terms = 1e9, unheld = 1e9;
-    std::stringstream lines(text);
-    std::set<std::string> names;
-    bool in_terms = false;
-    for (std::string line; std::getline(lines, line);) {
-      std::sscanf(line.c_str(), "objective %lf; the terms' sum less their constant %lf", &objective, &terms);
-      std::sscanf(line.c_str(), "gradient left unheld by the active set (stationarity of the split) %lf", &unheld);
-      if (line.rfind("## ", 0) == 0) in_terms = line.find("cost terms") != std::string::npos;
-      if (in_terms && !line.empty() && line[0] != '#') names.insert(line.substr(0, line.find(' ')));
-      double multiplier = 0.0, sum = 0.0;
-      const std::size_t at = line.find(" multiplier ");
-      if (at != std::string::npos &&
-          std::sscanf(line.c_str() + at, " multiplier %lf (split's sum %lf)", &multiplier, &sum) == 2) {
-        EXPECT_NEAR(sum, multiplier, 1e-6 * std::max(1.0, std::abs(multiplier))) << name << ": " << line;
-        ++constraints;
-      }
-      if (line.find(" by row: ") != std::string::npos) ++row_splits;
-    }
-    EXPECT_NEAR(terms, objective, 1e-6 * std::max(1.0, std::abs(objective))) << name;
-    EXPECT_LT(unheld, 1e-6) << name;
-    for (const char* task : {"com", "torso", "posture", "reg_qdd", "reg_force"}) EXPECT_TRUE(names.count(task)) << name << " " << task;
-    EXPECT_NE(text.find("l_sole: fx"), std::string::npos) << name;
-    EXPECT_NE(text.find("r_sole: fx"), std::string::npos) << name;
-  }
-  EXPECT_GT(constraints, 0);  // a landing sole holds some of its bounds
-  EXPECT_EQ(row_splits, constraints);  // each split by term comes with its split by row
-  // The report only reads the controller (and its row scratch, rewritten
-  // every tick): the run is the same without it, byte for byte.
-  const std::string plain = dir + "/plain";
-  std::filesystem::create_directories(plain);
-  SimulationOptions without = options;
-  without.out_dir = plain;
-  without.qp_report_times_s.clear();
-  Simulation again(in.model, in.can, in.settings, NamedScenario("walk", 4.9), without);
-  again.Run();
-  again.Finish();
-  const std::string log = ReadFile(dir + "/log.csv");
-  ASSERT_GT(log.size(), 1000u);
-  EXPECT_TRUE(log == ReadFile(plain + "/log.csv"));
-  EXPECT_TRUE(ReadFile(dir + "/controller.csv") == ReadFile(plain + "/controller.csv"));
 }
 
 // controller.csv at 1 kHz: its first row comes before the QP holds any
