@@ -143,6 +143,19 @@ if(WBC_BUILD_TESTS)
                      --out ${CMAKE_BINARY_DIR}/sim_cli_walk_debris_box)
     set_tests_properties(sim_cli_walk_debris_box PROPERTIES LABELS "unit" TIMEOUT 300
                          PASS_REGULAR_EXPRESSION "walks_finished: 1\n.*\n.*\n.*walk_heel_strikes: 8\n(.*\n)*.*stood: did not fall")
+    # The same box 0.1 m closer (terrain/debris_box_at_0.30, seed 1): a sole
+    # lands across its far edge, 1.3 cm behind its centre, and tips 0.07 rad
+    # toe down once the CoP passes the edge. Until session 18 the footholds
+    # ahead took that tilt as the ground: the next foot went onto the flat
+    # floor toe first and the walk fell at 18.7 s (seeds 1 and 3 of 1-3).
+    # Now a sole that turned under load since its landing settled gives the
+    # level through its CoP (docs/unmodelled-terrain.md, "A sole that tips
+    # after it settled (session 18)").
+    add_test(NAME sim_cli_debris_box_at_0.30
+             COMMAND wbc-sim --scenario ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/terrain/debris_box_at_0.30.yaml --seed 1
+                     --no-capture --out ${CMAKE_BINARY_DIR}/sim_cli_debris_box_at_0.30)
+    set_tests_properties(sim_cli_debris_box_at_0.30 PROPERTIES LABELS "unit" TIMEOUT 300
+                         PASS_REGULAR_EXPRESSION "walks_finished: 1\n.*\n.*\n.*walk_heel_strikes: 8\n(.*\n)*.*stood: did not fall")
     # The 2 cm step (walk_step_up_2cm, seed 3): the sole across its edge
     # rocks onto the box whenever the commanded CoP passes the edge; the
     # partial foothold's pivot rule sees the sole turn and keeps the CoP

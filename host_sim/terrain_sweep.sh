@@ -10,6 +10,9 @@
 #   unseen  nine terrains the step family's rules were not chosen on (steps
 #           at 0.25 / 0.60 m, a step down, two steps up, three 1 cm boxes,
 #           static debris 5-15 mm high, a step at 1.0 s/step) on seeds 1-6: 54 runs
+#   boxes   walk_debris_box's 1 cm box (issue 8's debris box, 0.4 m long)
+#           moved: its near edge at x = 0.25, 0.30, ..., 0.70 m instead of
+#           0.40, each a copy in OUT, on seeds 1-3: 30 runs
 # FIRST_SEED LAST_SEED replace the family's seeds (fresh seeds: 7 9).
 # JOBS (environment, default 2) runs that many at once; OUT (default a
 # temporary directory, removed) keeps each run's output as OUT/<scenario>-s<seed>.
@@ -47,6 +50,7 @@ case $family in
                        "$terr/step_1cm_at_0.60.yaml" 1 6 "$terr/walk_debris.yaml" 1 6
                        "$terr/box_1cm_0.30_long.yaml" 1 6 "$scen/walk_debris_box.yaml" 1 6
                        "$terr/box_1cm_0.50_long.yaml" 1 6) ;;
+  boxes) ;;
   *) usage ;;
 esac
 out=${OUT:-}
@@ -55,6 +59,14 @@ if [[ -z $out ]]; then
   trap 'rm -rf "$out"' EXIT
 fi
 mkdir -p "$out"
+if [[ $family == boxes ]]; then
+  family_runs=()
+  for x in 0.25 0.30 0.35 0.40 0.45 0.50 0.55 0.60 0.65 0.70; do
+    grep -q 'start_x: 0.4}' "$scen/walk_debris_box.yaml" || { echo "$0: walk_debris_box.yaml has no start_x: 0.4" >&2; exit 2; }
+    sed "s/start_x: 0.4}/start_x: $x}/" "$scen/walk_debris_box.yaml" >"$out/debris_box_at_$x.yaml"
+    family_runs+=("$out/debris_box_at_$x.yaml" 1 3)
+  done
+fi
 # The runs as NUL-separated (file, seed) pairs, so that paths may hold spaces.
 runs_file=$out/runs.list
 : >"$runs_file"

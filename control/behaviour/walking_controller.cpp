@@ -77,6 +77,10 @@ WalkingStatus WalkingController::Start(const FootstepPlan& plan, const WalkingMe
   if (s != WalkingStatus::kOk) return status_ = s;
   started_ = true;
   swing_touched_ = false;
+  for (std::size_t f = 0; f < 2; ++f) {
+    settled_n_W_[f] = measured.sole[f].q_W.normalized() * Eigen::Vector3d::UnitZ();
+    settle_pending_[f] = false;
+  }
   return status_ = WalkingStatus::kOk;
 }
 
@@ -233,7 +237,15 @@ void WalkingController::AdaptFootholds(const WalkingMeasurement& measured, int s
   // step, rolled 0.19 rad, sent the next foothold 0.19 rad into roll, and
   // that foot landed on its side (session 13). The ground is then the level
   // through the point the sole rests on (its measured CoP).
-  if (!measured.sole_on_ground[stance]) {
+  // A sole that turned under load since it settled rocks on an edge too
+  // (across a step down's edge, the CoP passing over it tips the sole toe
+  // down by 4 deg; taken as ground, that sent the next foot onto flat floor
+  // toe first: session 18).
+  // (A sole lifting off before its ramp was full has no settled normal yet.)
+  const Eigen::Vector3d n_W = landed.q_W.normalized() * Eigen::Vector3d::UnitZ();
+  const bool rocked = !settle_pending_[stance] &&
+                      std::acos(std::clamp(n_W.dot(settled_n_W_[stance]), -1.0, 1.0)) > config_.terrain.tilt_deadband_rad;
+  if (!measured.sole_on_ground[stance] || rocked) {
     const Eigen::Vector2d& cop_S = measured.sole_cop_S[stance];
     if (!cop_S.allFinite() || !landed.q_W.coeffs().allFinite() || landed.q_W.norm() < 1e-6) return;
     landed.q_W.normalize();
@@ -248,6 +260,21 @@ void WalkingController::AdaptFootholds(const WalkingMeasurement& measured, int s
     const SolePose& now = plan[j].target;
     if (!(moved.p_W - now.p_W).isZero(1e-9) || !moved.q_W.isApprox(now.q_W, 1e-9)) {
       if (machine_.SetFoothold(j, moved)) ++footholds_adapted_;
+    }
+  }
+}
+
+void WalkingController::NoteSettledSoles(const WalkingMeasurement& measured, const StepMachineOutput& mo) {
+  // The foot that landed is loaded over its contact ramp; once the ramp is
+  // full the sole carries its share and has rolled flat onto what it hit.
+  if ((mo.events & kStepStart) != 0u && mo.step > 0) {
+    const Foot landed = machine_.Plan()[mo.step - 1].swing_foot;
+    settle_pending_[static_cast<std::size_t>(Index(landed))] = true;
+  }
+  for (std::size_t f = 0; f < 2; ++f) {
+    if (settle_pending_[f] && mo.contacts[f].ramp >= 1.0) {
+      settled_n_W_[f] = measured.sole[f].q_W.normalized() * Eigen::Vector3d::UnitZ();
+      settle_pending_[f] = false;
     }
   }
 }
@@ -365,6 +392,7 @@ bool WalkingController::Tick(const WalkingMeasurement& measured, double dt_s, Wa
     }
   }
   const FootstepPlan& plan = machine_.Plan();
+  NoteSettledSoles(measured, mo);
   if ((mo.events & kLiftOff) != 0u) {
     swing_touched_ = false;
     if (config_.terrain.enabled) AdaptFootholds(measured, mo.step);

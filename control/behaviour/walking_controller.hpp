@@ -205,6 +205,7 @@ class WalkingController {
   SwingParameters SwingParametersOf(const Footstep& step, double duration_s) const;
   bool MeasurementFinite(const WalkingMeasurement& m) const;
   void AdaptFootholds(const WalkingMeasurement& measured, int step);
+  void NoteSettledSoles(const WalkingMeasurement& measured, const StepMachineOutput& mo);
   /// t_swing_s: the time since the lift-off (0: at it). True when the step became a recovery step.
   bool DecideRecovery(const WalkingMeasurement& measured, int step, double t_swing_s);
   // The recovery swing's horizontal reference offset (retarget_in_swing), added to the swing trajectory.
@@ -238,6 +239,11 @@ class WalkingController {
   double swing_t0_s_ = 0.0;  // the swing trajectory's start, in the single support's time
   double mid_swing_failing_s_ = 0.0;  // how long the stance has failed the recovery test in this swing
   FootstepPlan planned_{};  // the plan as given (flat-ground footholds)
+  // Each sole's normal once its landing settled (its contact ramp full; the
+  // start's feet at Start): a stance sole whose normal has turned from it by
+  // lift-off rocked on an edge under it, and its tilt is no ground.
+  std::array<Eigen::Vector3d, 2> settled_n_W_ = {Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitZ()};
+  std::array<bool, 2> settle_pending_ = {false, false};
   Eigen::Vector2d initial_cop_shift_ = Eigen::Vector2d::Zero();
 };
 

@@ -67,6 +67,9 @@ struct Disturbance {
   double measured_sole_roll_rad = 0.0;  // every measured sole rolled by this (the plant's stay level)
   bool soles_on_ground = true;          // WalkingMeasurement::sole_on_ground, both soles
   Eigen::Vector2d sole_cop_S = Eigen::Vector2d::Zero();  // WalkingMeasurement::sole_cop_S, both soles
+  // The sole that landed measured pitched by this from 0.3 s into each later
+  // transfer on (its landing ramp long full): a sole tipping over an edge.
+  double rock_pitch_rad = 0.0;
 };
 
 WalkResult Walk(const FootstepPlan& plan, const StanceFeet& start, const char* name, bool count_allocations = false,
@@ -115,8 +118,14 @@ WalkResult Walk(const FootstepPlan& plan, const StanceFeet& start, const char* n
   if (count_allocations) counter = std::make_unique<wbc::testing::AllocationCounter>();
   const int max_ticks = static_cast<int>((r.nominal_time_s + 5.0) / kDt);
   Eigen::Vector2d last_vrp = Eigen::Vector2d::Constant(std::nan(""));
+  double transfer_time_s = 0.0;
   for (int k = 0; k < max_ticks; ++k) {
     measure();
+    if (disturbance.rock_pitch_rad != 0.0 && ref.phase == StepPhase::kDoubleSupport && ref.step >= 1 &&
+        ref.step < plan.num_steps && transfer_time_s > 0.3) {
+      Eigen::Quaterniond& q = m.sole[static_cast<std::size_t>(Index(Other(plan[ref.step].swing_foot)))].q_W;
+      q = q * Eigen::Quaterniond(Eigen::AngleAxisd(disturbance.rock_pitch_rad, Eigen::Vector3d::UnitY()));
+    }
     if (disturbance.straight_trailing_knee && ref.phase == StepPhase::kDoubleSupport && ref.step >= 1 &&
         ref.step < plan.num_steps) {
       m.knee_pitch_rad[static_cast<std::size_t>(Index(plan[ref.step].swing_foot))] = 0.05;
@@ -125,6 +134,7 @@ WalkResult Walk(const FootstepPlan& plan, const StanceFeet& start, const char* n
       ADD_FAILURE() << name << ": tick " << k << " invalid";
       break;
     }
+    transfer_time_s = (ref.events & kStepStart) != 0u ? 0.0 : transfer_time_s + kDt;
     // Standing still, the VRP is under the CoM: where the walk's first
     // commanded CoP should start.
     if (k == 0) r.first_vrp_offset_m = (ref.dcm.p_WVrp.head<2>() - m.p_WCom.head<2>()).norm();
@@ -463,7 +473,12 @@ TEST(BehaviourWalkLipm, AStanceSoleOnAnEdgeGivesOnlyThePointItRestsOnAsGround) {
   // Said to be off its area (sole_on_ground), the ground is level through
   // the point it rests on: its CoP at the sole's centre changes nothing;
   // at y = +50 mm (7.5 mm above the origin, the sole rolled) it raises the
-  // footholds by that and keeps them level.
+  // footholds by that and keeps them level. A sole that landed level and
+  // tipped 0.07 rad toe down once its ramp was full, as one across a step
+  // down's edge does when the CoP passes the edge (session 18: taken as
+  // ground, the next foot went onto the flat floor toe first and the walk
+  // fell), rocks on the edge too; the rolled soles above settled rolled (as
+  // on a slope) and are read.
   FootstepPlan plan;
   ASSERT_TRUE(WalkStraight(Standing(), 4, 0.175, ThorTiming(), plan));
   Disturbance tilted;
@@ -481,6 +496,12 @@ TEST(BehaviourWalkLipm, AStanceSoleOnAnEdgeGivesOnlyThePointItRestsOnAsGround) {
   EXPECT_GT(edge.footholds_adapted, 0u);
   EXPECT_NEAR(edge.last_foothold.p_W.z(), 0.05 * std::sin(0.15), 1e-9);
   EXPECT_NEAR(std::abs(edge.last_foothold.q_W.normalized().w()), 1.0, 1e-12);  // level, yaw 0
+  Disturbance tipping;
+  tipping.terrain_footholds = true;
+  tipping.rock_pitch_rad = 0.07;
+  const WalkResult tipped = Walk(plan, Standing(), "soles tipping after settling", false, 1e9, 0.0, tipping);
+  EXPECT_TRUE(tipped.finished);
+  EXPECT_EQ(tipped.footholds_adapted, 0u);  // 6 when the tilt is read
 }
 
 TEST(BehaviourWalkLipm, UnplannedDipGivesLateHeelStrikes) {
