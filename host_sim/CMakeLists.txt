@@ -150,7 +150,7 @@ if(WBC_BUILD_TESTS)
     # floor toe first and the walk fell at 18.7 s (seeds 1 and 3 of 1-3).
     # Now a sole that turned under load since its landing settled gives the
     # level through its CoP (docs/unmodelled-terrain.md, "A sole that tips
-    # after it settled (session 18)").
+    # after it settled, and the debris box moved (session 18)").
     add_test(NAME sim_cli_debris_box_at_0.30
              COMMAND wbc-sim --scenario ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/terrain/debris_box_at_0.30.yaml --seed 1
                      --no-capture --out ${CMAKE_BINARY_DIR}/sim_cli_debris_box_at_0.30)

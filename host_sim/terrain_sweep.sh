@@ -21,7 +21,7 @@
 # e.g. host_sim/terrain_sweep.sh build/host/bin/wbc-sim unseen -- --controller-config /tmp/c.yaml
 set -euo pipefail
 usage() {
-  echo "usage: $0 WBC_SIM steps|unseen [FIRST_SEED LAST_SEED] [-- wbc-sim options]" >&2
+  echo "usage: $0 WBC_SIM steps|unseen|boxes [FIRST_SEED LAST_SEED] [-- wbc-sim options]" >&2
   exit 2
 }
 [[ $# -ge 2 ]] || usage
@@ -60,10 +60,13 @@ if [[ -z $out ]]; then
 fi
 mkdir -p "$out"
 if [[ $family == boxes ]]; then
+  box=$scen/walk_debris_box.yaml
+  grep -qF 'start_x: 0.4}' "$box" && grep -qx 'name: walk_debris_box' "$box" ||
+    { echo "$0: $box no longer has 'start_x: 0.4}' and 'name: walk_debris_box' to rewrite" >&2; exit 2; }
   family_runs=()
   for x in 0.25 0.30 0.35 0.40 0.45 0.50 0.55 0.60 0.65 0.70; do
-    grep -q 'start_x: 0.4}' "$scen/walk_debris_box.yaml" || { echo "$0: walk_debris_box.yaml has no start_x: 0.4" >&2; exit 2; }
-    sed "s/start_x: 0.4}/start_x: $x}/" "$scen/walk_debris_box.yaml" >"$out/debris_box_at_$x.yaml"
+    sed -e "/^#/d" -e "s/start_x: 0\.4}/start_x: $x}/" -e "s/^name: walk_debris_box\$/name: debris_box_at_$x/" \
+      -e "s/^description: .*/description: \"walk_debris_box's 1 cm box, its near edge at x = $x m\"/" "$box" >"$out/debris_box_at_$x.yaml"
     family_runs+=("$out/debris_box_at_$x.yaml" 1 3)
   done
 fi

@@ -38,6 +38,10 @@ struct TerrainFootholdConfig {
   double tilt_deadband_rad = 0.035;  // a stance sole tilted less than this (2 deg) reads as level ground
   double max_tilt_rad = 0.2;         // the plane's tilt is clamped to this (11.5 deg)
   double max_height_change_m = 0.1;  // a foothold moves by at most this from its planned height
+  // A stance sole whose normal turned by more than this between its landing
+  // settling (its contact ramp full) and its lift-off rocks on an edge under
+  // it: its tilt is the edge's, not the ground's (walking_controller.cpp).
+  double rock_tilt_rad = 0.035;
 };
 
 /// The ground plane under a landed sole.

@@ -67,9 +67,12 @@ struct Disturbance {
   double measured_sole_roll_rad = 0.0;  // every measured sole rolled by this (the plant's stay level)
   bool soles_on_ground = true;          // WalkingMeasurement::sole_on_ground, both soles
   Eigen::Vector2d sole_cop_S = Eigen::Vector2d::Zero();  // WalkingMeasurement::sole_cop_S, both soles
-  // The sole that landed measured pitched by this from 0.3 s into each later
-  // transfer on (its landing ramp long full): a sole tipping over an edge.
+  // The sole that landed measured pitched by this (toe down) from
+  // rock_after_s into each later transfer on: from 0.3 s its landing ramp is
+  // long full (a sole tipping over an edge); from its start (< 0) it settles
+  // pitched (a sole on a slope).
   double rock_pitch_rad = 0.0;
+  double rock_after_s = 0.3;
 };
 
 WalkResult Walk(const FootstepPlan& plan, const StanceFeet& start, const char* name, bool count_allocations = false,
@@ -122,7 +125,7 @@ WalkResult Walk(const FootstepPlan& plan, const StanceFeet& start, const char* n
   for (int k = 0; k < max_ticks; ++k) {
     measure();
     if (disturbance.rock_pitch_rad != 0.0 && ref.phase == StepPhase::kDoubleSupport && ref.step >= 1 &&
-        ref.step < plan.num_steps && transfer_time_s > 0.3) {
+        ref.step < plan.num_steps && transfer_time_s > disturbance.rock_after_s) {
       Eigen::Quaterniond& q = m.sole[static_cast<std::size_t>(Index(Other(plan[ref.step].swing_foot)))].q_W;
       q = q * Eigen::Quaterniond(Eigen::AngleAxisd(disturbance.rock_pitch_rad, Eigen::Vector3d::UnitY()));
     }
@@ -477,8 +480,9 @@ TEST(BehaviourWalkLipm, AStanceSoleOnAnEdgeGivesOnlyThePointItRestsOnAsGround) {
   // tipped 0.07 rad toe down once its ramp was full, as one across a step
   // down's edge does when the CoP passes the edge (session 18: taken as
   // ground, the next foot went onto the flat floor toe first and the walk
-  // fell), rocks on the edge too; the rolled soles above settled rolled (as
-  // on a slope) and are read.
+  // fell), rocks on the edge too: the level through its CoP (0.05 m ahead of
+  // its centre, 3.5 mm below it) moves the footholds down by that, level. The
+  // same pitch from the landing on settles pitched (as on a slope) and is read.
   FootstepPlan plan;
   ASSERT_TRUE(WalkStraight(Standing(), 4, 0.175, ThorTiming(), plan));
   Disturbance tilted;
@@ -499,9 +503,16 @@ TEST(BehaviourWalkLipm, AStanceSoleOnAnEdgeGivesOnlyThePointItRestsOnAsGround) {
   Disturbance tipping;
   tipping.terrain_footholds = true;
   tipping.rock_pitch_rad = 0.07;
+  tipping.sole_cop_S = Eigen::Vector2d(0.05, 0.0);
   const WalkResult tipped = Walk(plan, Standing(), "soles tipping after settling", false, 1e9, 0.0, tipping);
   EXPECT_TRUE(tipped.finished);
-  EXPECT_EQ(tipped.footholds_adapted, 0u);  // 6 when the tilt is read
+  EXPECT_GT(tipped.footholds_adapted, 0u);
+  EXPECT_NEAR(tipped.last_foothold.p_W.z(), -0.05 * std::sin(0.07), 1e-9);
+  EXPECT_NEAR(std::abs(tipped.last_foothold.q_W.normalized().w()), 1.0, 1e-12);  // level, yaw 0
+  tipping.rock_after_s = -1.0;
+  const WalkResult settled = Walk(plan, Standing(), "soles settling pitched", false, 1e9, 0.0, tipping);
+  EXPECT_GT(settled.footholds_adapted, 0u);
+  EXPECT_GT(1.0 - std::abs(settled.last_foothold.q_W.normalized().w()), 1e-4);  // pitched
 }
 
 TEST(BehaviourWalkLipm, UnplannedDipGivesLateHeelStrikes) {
