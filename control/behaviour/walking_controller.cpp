@@ -22,6 +22,8 @@ Eigen::Matrix3d YawRotation(double yaw) { return Eigen::AngleAxisd(yaw, Eigen::V
 
 // A point on the sole's x axis (the CoP path), `along` ahead of its origin.
 Eigen::Vector3d SolePoint(const SolePose& s, double along) { return s.p_W + s.q_W * Eigen::Vector3d(along, 0.0, 0.0); }
+// The sole's normal, its +z axis in world.
+Eigen::Vector3d SoleNormal(const SolePose& s) { return s.q_W.normalized() * Eigen::Vector3d::UnitZ(); }
 
 dcm::VrpSegment Segment(double T, const Eigen::Vector3d& a, const Eigen::Vector3d& b, double z) {
   dcm::VrpSegment s;
@@ -65,10 +67,7 @@ WalkingStatus WalkingController::Start(const FootstepPlan& plan, const WalkingMe
   recovery_offset_W_.setZero();
   lift_off_replans_ = 0;
   mid_swing_failing_s_ = 0.0;
-  for (std::size_t f = 0; f < 2; ++f) {
-    settled_n_W_[f] = measured.sole[f].q_W.normalized() * Eigen::Vector3d::UnitZ();  // the start's feet stand settled
-    settle_pending_[f] = false;
-  }
+  for (std::size_t f = 0; f < 2; ++f) settled_n_W_[f] = SoleNormal(measured.sole[f]);  // the start's feet stand settled
   planned_ = machine_.Plan();
   started_ = false;
   blend_offset_.setZero();
@@ -240,11 +239,10 @@ void WalkingController::AdaptFootholds(const WalkingMeasurement& measured, int s
   // A sole that turned under load since it settled rocks on an edge too
   // (across a step down's edge, the CoP passing over it tips the sole toe
   // down by 4 deg; taken as ground, that sent the next foot onto flat floor
-  // toe first: session 18). A sole lifting off before its ramp was full has
-  // no settled normal yet and is not judged.
-  const Eigen::Vector3d n_W = landed.q_W.normalized() * Eigen::Vector3d::UnitZ();  // the sole's +z in world
-  const bool rocked = !settle_pending_[stance] &&
-                      std::acos(std::clamp(n_W.dot(settled_n_W_[stance]), -1.0, 1.0)) > config_.terrain.rock_tilt_rad;
+  // toe first: session 18). A sole lifting off before its ramp was full
+  // has its normal of this tick as the settled one and is not judged.
+  const bool rocked = std::acos(std::clamp(SoleNormal(landed).dot(settled_n_W_[stance]), -1.0, 1.0)) >
+                      config_.terrain.rock_tilt_rad;
   if (!measured.sole_on_ground[stance] || rocked) {
     const Eigen::Vector2d& cop_S = measured.sole_cop_S[stance];
     if (!cop_S.allFinite() || !landed.q_W.coeffs().allFinite() || landed.q_W.norm() < 1e-6) return;
@@ -265,20 +263,14 @@ void WalkingController::AdaptFootholds(const WalkingMeasurement& measured, int s
 }
 
 void WalkingController::NoteSettledSoles(const WalkingMeasurement& measured, const StepMachineOutput& mo) {
-  // The foot that landed is loaded over its contact ramp; once the ramp is
+  // A foot that landed is loaded over its contact ramp; once the ramp is
   // full the sole carries its share and is taken to have rolled flat onto
-  // what it hit. The ramp is timed, not sensed: a sole still rolling after it
+  // what it hit, so the normal followed until then is the settled one. The
+  // ramp is timed, not sensed: a sole still rolling after it
   // (contact_ramp_s) would be judged rocked at its lift-off and give only
   // the level through its CoP.
-  if ((mo.events & kStepStart) != 0u && mo.step > 0) {
-    const Foot landed = machine_.Plan()[mo.step - 1].swing_foot;
-    settle_pending_[static_cast<std::size_t>(Index(landed))] = true;
-  }
   for (std::size_t f = 0; f < 2; ++f) {
-    if (settle_pending_[f] && mo.contacts[f].ramp >= 1.0) {
-      settled_n_W_[f] = measured.sole[f].q_W.normalized() * Eigen::Vector3d::UnitZ();
-      settle_pending_[f] = false;
-    }
+    if (mo.contacts[f].ramp < 1.0) settled_n_W_[f] = SoleNormal(measured.sole[f]);
   }
 }
 

@@ -239,12 +239,11 @@ class WalkingController {
   double swing_t0_s_ = 0.0;  // the swing trajectory's start, in the single support's time
   double mid_swing_failing_s_ = 0.0;  // how long the stance has failed the recovery test in this swing
   FootstepPlan planned_{};  // the plan as given (flat-ground footholds)
-  // Each sole's normal (its +z axis in world) once its landing settled (its
-  // contact ramp full; the start's feet at Start): a stance sole whose normal
-  // has turned from it by lift-off rocked on an edge under it, and its tilt is
-  // no ground (TerrainFootholdConfig::rock_tilt_rad).
+  // Each sole's normal (its +z axis in world) as its landing settled: followed
+  // while its contact ramp is below full (the start's feet: at Start). A
+  // stance sole whose normal has turned from it by lift-off rocked on an edge
+  // under it, and its tilt is no ground (TerrainFootholdConfig::rock_tilt_rad).
   std::array<Eigen::Vector3d, 2> settled_n_W_ = {Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitZ()};
-  std::array<bool, 2> settle_pending_ = {false, false};
   Eigen::Vector2d initial_cop_shift_ = Eigen::Vector2d::Zero();
 };
 
