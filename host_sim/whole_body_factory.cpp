@@ -183,13 +183,23 @@ void UseWholeBodyController(SimulationOptions& options, const std::string& contr
       out.push_back({std::string(side) + "_cop_y", o.cop[su].y()});
       out.push_back({std::string(side) + "_contact_mode", static_cast<double>(w.contacts[su].mode)});
       out.push_back({std::string(side) + "_pivoting", o.pivoting[su] ? 1.0 : 0.0});
+      // The CoP box the QP holds this sole's CoP in (a partial foothold's
+      // cut, a toe-off's strip, or the whole sole), sole frame.
+      const whole_body::SoleRectangle box = wbc.SoleCopBox(s);
+      out.push_back({std::string(side) + "_cop_box_x_min", box.x_min});
+      out.push_back({std::string(side) + "_cop_box_x_max", box.x_max});
+      out.push_back({std::string(side) + "_cop_box_y_min", box.y_min});
+      out.push_back({std::string(side) + "_cop_box_y_max", box.y_max});
     }
     // The recovery steps (recovery_step.hpp): how many so far, the replans
     // they and the slid stance soles caused, the last decision's excess of
-    // the hold CoP beyond the stance box (> 0: it recovered).
+    // the hold CoP beyond the stance box (> 0: it recovered), and the test
+    // of the tick logged (NaN when it did not run; with --log-rate 1000
+    // every tick's: a mid-swing decision follows one tick's input).
     out.push_back({"recovery_steps", static_cast<double>(wbc.Walking().RecoverySteps())});
     out.push_back({"lift_off_replans", static_cast<double>(wbc.Walking().LiftOffReplans())});
     out.push_back({"recovery_excess", wbc.Walking().LastRecovery().excess_m});
+    out.push_back({"recovery_test_excess", wbc.Walking().RecoveryTestExcess()});
     out.push_back({"swing_x", w.swing.p_W.x()});
     out.push_back({"swing_y", w.swing.p_W.y()});
     out.push_back({"swing_z", w.swing.p_W.z()});

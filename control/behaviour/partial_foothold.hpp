@@ -43,6 +43,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 
 namespace wbc::behaviour {
 
@@ -73,6 +74,7 @@ class PartialFoothold {
     seen_ = CopBox{full.x_max, full.x_min, full.y_max, full.y_min};
     pinned_s_.fill(0.0);
     turning_s_.fill(0.0);
+    pivot_line_.fill(std::numeric_limits<double>::quiet_NaN());
     shrunk_ = false;
   }
 
@@ -140,8 +142,17 @@ class PartialFoothold {
       const double lo = axis == 0 ? full_.x_min : full_.y_min;
       const double hi = axis == 0 ? full_.x_max : full_.y_max;
       if (line - lo < config.pivot_inset_m || hi - line < config.pivot_inset_m) continue;
-      // Keep the side with the sole's centre.
-      const bool cut_upper = line > 0.5 * (lo + hi);
+      // Keep the side with the sole's centre; the same edge found again
+      // (within edge_margin_m of the last line on this axis) keeps the
+      // side kept then. A line at the centre itself is a tie that the F/T
+      // noise decides: with the 1 cm box's near edge at x = 0.55 m the sole
+      // turned about it twice in 20 ms, the lines 0.4 mm apart on either
+      // side of the centre, and the two cuts left a 4 cm strip of the toe
+      // side, without its toe (session 19).
+      const bool same_edge = std::abs(line - pivot_line_[axis]) <= config.edge_margin_m;
+      const bool cut_upper = same_edge ? pivot_cut_upper_[axis] : line > 0.5 * (lo + hi);
+      pivot_line_[axis] = line;
+      pivot_cut_upper_[axis] = cut_upper;
       const std::size_t side = 2 * axis + (cut_upper ? 1 : 0);
       const double edge = cut_upper ? line - config.edge_margin_m : line + config.edge_margin_m;
       changed = MoveEdge(side, edge, config.edge_margin_m, config.min_box_m, /*keep_seen=*/false) || changed;
@@ -179,6 +190,9 @@ class PartialFoothold {
   std::array<double, 4> pinned_s_{};
   std::array<double, 2> turning_s_{};     // how long each axis has turned the same way
   std::array<double, 2> turning_sign_{};
+  // The last line each axis was cut at by the pivot rule (NaN: none), and the side cut.
+  std::array<double, 2> pivot_line_{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
+  std::array<bool, 2> pivot_cut_upper_{};
   bool shrunk_ = false;
 };
 

@@ -63,6 +63,7 @@ WalkingStatus WalkingController::Start(const FootstepPlan& plan, const WalkingMe
   footholds_adapted_ = 0;
   recovery_steps_ = 0;
   last_recovery_ = RecoveryStepDecision{};
+  recovery_test_excess_m_ = std::numeric_limits<double>::quiet_NaN();
   recovering_ = false;
   recovery_offset_W_.setZero();
   lift_off_replans_ = 0;
@@ -304,6 +305,7 @@ bool WalkingController::DecideRecovery(const WalkingMeasurement& measured, int s
   planner_.Evaluate(plan_time_s_ + t_left, at_touchdown);
   in.xi_ref_touchdown_W = at_touchdown.xi.head<2>();
   const RecoveryStepDecision d = DecideRecoveryStep(in, config_.recovery);
+  recovery_test_excess_m_ = d.excess_m;
   if (t_swing_s > 0.0) {
     // During a swing: only a stance that keeps failing the test.
     mid_swing_failing_s_ = d.recover ? mid_swing_failing_s_ + last_dt_s_ : 0.0;
@@ -354,6 +356,7 @@ Eigen::Vector2d WalkingController::RecoverySwingOffset(const WalkingMeasurement&
 }
 
 bool WalkingController::Tick(const WalkingMeasurement& measured, double dt_s, WalkingReferences& out) {
+  recovery_test_excess_m_ = std::numeric_limits<double>::quiet_NaN();  // until DecideRecovery runs this tick
   if (!started_ || !MeasurementFinite(measured) || !std::isfinite(dt_s) || dt_s < 0.0) {
     status_ = started_ ? WalkingStatus::kBadMeasurement : WalkingStatus::kNotStarted;
     out = last_;

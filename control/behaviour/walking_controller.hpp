@@ -26,6 +26,7 @@
 // DCM plan: keep it static or allocate it once at start-up).
 #include <array>
 #include <cstdint>
+#include <limits>
 
 #include "control/behaviour/feng_integrators.hpp"
 #include "control/behaviour/footstep_plan.hpp"
@@ -189,6 +190,10 @@ class WalkingController {
   std::uint32_t LiftOffReplans() const { return lift_off_replans_; }
   /// The recovery decision at the last lift-off (recover = false: the step as planned).
   const RecoveryStepDecision& LastRecovery() const { return last_recovery_; }
+  /// The recovery test of this tick, whether it recovered or not (its
+  /// excess: > 0 the stance cannot hold the DCM), at a lift-off and on each
+  /// tick of the mid-swing window; NaN on a tick it did not run.
+  double RecoveryTestExcess() const { return recovery_test_excess_m_; }
   /// The footstep plan as it is now (footholds adapted to the terrain).
   const FootstepPlan& Plan() const { return machine_.Plan(); }
   /// The horizontal shift of the first CoP point that met the initial condition at the last replan.
@@ -231,6 +236,7 @@ class WalkingController {
   std::uint32_t footholds_adapted_ = 0;
   std::uint32_t recovery_steps_ = 0;
   RecoveryStepDecision last_recovery_{};
+  double recovery_test_excess_m_ = std::numeric_limits<double>::quiet_NaN();
   bool recovering_ = false;          // the swing under way is a recovery step
   RecoveryStepInput recovery_in_{};    // its lift-off input (the planned foothold, the plan's touchdown DCM)
   Eigen::Vector2d recovery_offset_W_ = Eigen::Vector2d::Zero();  // filtered foothold move since the lift-off

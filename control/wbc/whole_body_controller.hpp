@@ -231,6 +231,16 @@ class WholeBodyController {
     cop_box_set_[static_cast<std::size_t>(contact)] = true;
     return true;
   }
+  /// The CoP box a surface contact's wrench rows use while it does not
+  /// pivot: SetContactCopBox's, else CopRectangleOf. NaN for a bad index.
+  SoleRectangle ContactCopBox(int contact) const {
+    if (contact < 0 || contact >= config_.num_contacts || contact >= kMaxContacts) {
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      return SoleRectangle{nan, nan, nan, nan};
+    }
+    const auto cu = static_cast<std::size_t>(contact);
+    return cop_box_set_[cu] ? cop_box_[cu] : CopRectangleOf(config_.contacts[cu]);
+  }
   /// Back to the contact's whole CoP box (CopRectangleOf).
   bool ResetContactCopBox(int contact) {
     if (contact < 0 || contact >= config_.num_contacts || contact >= kMaxContacts) return Reject();

@@ -173,6 +173,35 @@ TEST(BehaviourPartialFoothold, ASoleTurningAboutAStepEdgeUnderItIsCutThere) {
   EXPECT_EQ(pf.Box().y_min, kSole.y_min);
 }
 
+TEST(BehaviourPartialFoothold, TheSameEdgeFoundAgainKeepsTheSideKeptFirst) {
+  // The 1 cm box's near edge under the sole's centre (x = 0.55 m, seed 1,
+  // session 19): the sole turned toe down about it twice in 20 ms, the
+  // measured CoP at -0.0000 and then +0.0004. The first cut keeps the toe
+  // side (the line is not ahead of the centre); the second, on the other
+  // side of the centre by 0.4 mm, used to cut the toe side too and leave
+  // [+0.010, +0.050]. Now it keeps the toe side as the first did.
+  PartialFoothold pf;
+  pf.Reset(kSole);
+  const PartialFootholdConfig config;
+  const int ticks = static_cast<int>(std::ceil(config.pivot_time_s / kDt));
+  const Eigen::Vector3d w_S(0.0, 1.55, 0.0);
+  ASSERT_TRUE(RunPivot(pf, w_S, {-0.0, -0.06}, 260.0, ticks + 1, config));
+  EXPECT_NEAR(pf.Box().x_min, config.edge_margin_m, 1e-12);
+  EXPECT_EQ(pf.Box().x_max, kSole.x_max);
+  EXPECT_TRUE(RunPivot(pf, w_S, {0.0004, -0.06}, 260.0, ticks + 1, config));
+  EXPECT_NEAR(pf.Box().x_min, 0.0004 + config.edge_margin_m, 1e-12);
+  EXPECT_EQ(pf.Box().x_max, kSole.x_max);
+  // An edge 3 cm ahead is another one, decided by where it is: ahead of
+  // the centre, so the toe side beyond it goes.
+  EXPECT_TRUE(RunPivot(pf, w_S, {0.07, -0.06}, 260.0, ticks + 1, config));
+  EXPECT_NEAR(pf.Box().x_max, 0.07 - config.edge_margin_m, 1e-12);
+  // A new stance forgets the edges.
+  pf.Reset(kSole);
+  EXPECT_TRUE(RunPivot(pf, w_S, {0.0004, -0.06}, 260.0, ticks + 1, config));
+  EXPECT_NEAR(pf.Box().x_max, 0.0004 - config.edge_margin_m, 1e-12);
+  EXPECT_EQ(pf.Box().x_min, kSole.x_min);
+}
+
 TEST(BehaviourPartialFoothold, TurningAboutTheSolesOwnEdgeOrBrieflyOrUnloadedCutsNothing) {
   const PartialFootholdConfig config;
   const int ticks = static_cast<int>(std::ceil(config.pivot_time_s / kDt));

@@ -43,6 +43,10 @@ struct WalkResult {
   std::uint32_t replans = 0;
   std::uint32_t recovery_steps = 0;
   std::uint32_t footholds_adapted = 0;
+  // The per-tick recovery test (RecoveryTestExcess): ticks it ran in single
+  // support and in double support, and its largest excess.
+  int recovery_tests_single = 0, recovery_tests_double = 0;
+  double recovery_test_excess_max_m = -1e9;
   SolePose last_foothold{};  // the plan's last foothold at the end (adapted to the terrain)
   double max_vrp_jump_at_step_start_m = 0.0;  // horizontal VRP reference change in a step-onset tick
   double first_vrp_offset_m = 0.0;  // the walk's first reference VRP from the standing CoM (horizontal)
@@ -138,6 +142,10 @@ WalkResult Walk(const FootstepPlan& plan, const StanceFeet& start, const char* n
       break;
     }
     transfer_time_s = (ref.events & kStepStart) != 0u ? 0.0 : transfer_time_s + kDt;
+    if (const double x = controller->RecoveryTestExcess(); std::isfinite(x)) {
+      ++(ref.phase == StepPhase::kSingleSupport ? r.recovery_tests_single : r.recovery_tests_double);
+      r.recovery_test_excess_max_m = std::max(r.recovery_test_excess_max_m, x);
+    }
     // Standing still, the VRP is under the CoM: where the walk's first
     // commanded CoP should start.
     if (k == 0) r.first_vrp_offset_m = (ref.dcm.p_WVrp.head<2>() - m.p_WCom.head<2>()).norm();
@@ -336,11 +344,18 @@ TEST(BehaviourWalkLipm, APushBeforeALiftOffGetsARecoveryStep) {
   EXPECT_GE(mid_on.recovery_steps, 1u);
   EXPECT_LT(mid_on.final_dcm_error_m, 0.01);
   EXPECT_EQ(mid_on.allocations, 0u);
+  EXPECT_GT(mid_on.recovery_test_excess_max_m, 0.0);  // the tick that decided it
   // Unpushed, the stance soles hold the DCM at every lift-off: the same walk as without it.
   d.push_N.setZero();
   const WalkResult calm = Walk(plan, Standing(), "no push, recovery step on", false, 1e9, 0.0, d);
   EXPECT_EQ(calm.recovery_steps, 0u);
   ExpectWalked(calm, 6, 0.002);
+  // The test ran on every tick of each swing's first half (mid_swing_until_fraction
+  // 0.5 of 2.8 s, 500 Hz: 700 ticks a swing, the lift-off's among them) and
+  // never in a double support, and it held every time.
+  EXPECT_EQ(calm.recovery_tests_double, 0);
+  EXPECT_NEAR(calm.recovery_tests_single, 6 * 700, 6 * 2);
+  EXPECT_LT(calm.recovery_test_excess_max_m, 0.0);
 }
 
 TEST(BehaviourWalkLipm, ReactiveToeOffReachesTheContactReferences) {

@@ -38,7 +38,12 @@ TEST(wbc_controller, ContactCopBoxBoundsTheSolvedCop) {
   EXPECT_FALSE(ctrl->SetContactCopBox(7, full));
   // The toe part only (as on a step's edge): x >= 0.8 of the way to the toe.
   const double x_edge = full.x_min + 0.8 * (full.x_max - full.x_min);
+  const SoleRectangle whole = CopRectangleOf(cfg.contacts[0]);
+  EXPECT_EQ(ctrl->ContactCopBox(0).x_min, whole.x_min);  // none set: the whole sole's
+  EXPECT_TRUE(std::isnan(ctrl->ContactCopBox(7).x_min));
   ASSERT_TRUE(ctrl->SetContactCopBox(0, {x_edge, full.x_max, full.y_min, full.y_max}));
+  EXPECT_EQ(ctrl->ContactCopBox(0).x_min, x_edge);
+  EXPECT_EQ(ctrl->ContactCopBox(0).x_max, full.x_max);
   double cop_x_boxed = 0.0, cop_x_whole = 0.0;
   for (int i = 0; i < 20; ++i) {
     ctrl->SetState(q, model::TangentVector<Model, double>::Zero());
@@ -49,6 +54,7 @@ TEST(wbc_controller, ContactCopBoxBoundsTheSolvedCop) {
     cop_x_boxed = o.cop[0].x();
   }
   ASSERT_TRUE(ctrl->ResetContactCopBox(0));
+  EXPECT_EQ(ctrl->ContactCopBox(0).x_min, whole.x_min);
   for (int i = 0; i < 20; ++i) {
     ctrl->SetState(q, model::TangentVector<Model, double>::Zero());
     const auto& o = ctrl->Solve();

@@ -210,6 +210,13 @@ class WholeBodyRobotController final : public RobotController {
   uint64_t WalksFinished() const { return walks_finished_; }
   uint64_t WalksRefused() const { return walks_refused_; }
 
+  /// The CoP box the QP holds a sole's CoP in (sole frame, by
+  /// behaviour::Index: a partial foothold's or a toe-off's cut, else the
+  /// whole sole; NaN without that contact).
+  whole_body::SoleRectangle SoleCopBox(int side) const {
+    const int c = side == 0 || side == 1 ? contact_[side] : -1;
+    return wbc_->ContactCopBox(c);
+  }
   const typename Wbc::Outputs& LastOutputs() const { return wbc_->outputs(); }
   /// The whole-body controller itself (its model terms, references: traces and tests).
   const Wbc& WholeBody() const { return *wbc_; }
