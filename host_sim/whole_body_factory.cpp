@@ -184,7 +184,8 @@ void UseWholeBodyController(SimulationOptions& options, const std::string& contr
       out.push_back({std::string(side) + "_contact_mode", static_cast<double>(w.contacts[su].mode)});
       out.push_back({std::string(side) + "_pivoting", o.pivoting[su] ? 1.0 : 0.0});
       // The CoP box the QP holds this sole's CoP in (a partial foothold's
-      // cut, a toe-off's strip, or the whole sole), sole frame.
+      // cut, a toe-off's strip, or the whole sole), sole frame; not used
+      // while the sole pivots (_pivoting: its line holds the CoP then).
       const whole_body::SoleRectangle box = wbc.SoleCopBox(s);
       out.push_back({std::string(side) + "_cop_box_x_min", box.x_min});
       out.push_back({std::string(side) + "_cop_box_x_max", box.x_max});
@@ -199,7 +200,8 @@ void UseWholeBodyController(SimulationOptions& options, const std::string& contr
     out.push_back({"recovery_steps", static_cast<double>(wbc.Walking().RecoverySteps())});
     out.push_back({"lift_off_replans", static_cast<double>(wbc.Walking().LiftOffReplans())});
     out.push_back({"recovery_excess", wbc.Walking().LastRecovery().excess_m});
-    out.push_back({"recovery_test_excess", wbc.Walking().RecoveryTestExcess()});
+    out.push_back({"recovery_test_excess",
+                   walking ? wbc.Walking().RecoveryTestExcess() : std::numeric_limits<double>::quiet_NaN()});
     out.push_back({"swing_x", w.swing.p_W.x()});
     out.push_back({"swing_y", w.swing.p_W.y()});
     out.push_back({"swing_z", w.swing.p_W.z()});

@@ -32,7 +32,7 @@
 // 5-10 Hz, until the DCM left the sole (session 13). The box is cut at that
 // line, keeping the side with the sole's centre (the larger one: it holds
 // the ankle, and there the sole rests tilted but still), edge_margin_m
-// inside. A pivot near the sole's own edges (pivot_inset_m) is the sole
+// inside; the same edge found again keeps the side kept the first time. A pivot near the sole's own edges (pivot_inset_m) is the sole
 // landing on its heel or rolling onto its toe, not a foothold's edge. The
 // rocking sole was seen loaded on both sides of the line, so this cut
 // ignores the CoPs seen; it keeps min_box_m.
@@ -57,6 +57,7 @@ struct PartialFootholdConfig {
   double pivot_rate_rad_per_s = 0.8;  // a loaded sole turning faster than this (0: no pivot rule) ...
   double pivot_time_s = 0.02;         // ... the same way for this long turns about an edge under it
   double pivot_inset_m = 0.03;        // a line this close to the box's own edge is the sole's edge
+  double same_edge_m = 0.01;          // a line this close to the one an axis was cut at is that edge again
 };
 
 /// A CoP box in the sole frame (x forward, y left), metres.
@@ -143,19 +144,25 @@ class PartialFoothold {
       const double hi = axis == 0 ? full_.x_max : full_.y_max;
       if (line - lo < config.pivot_inset_m || hi - line < config.pivot_inset_m) continue;
       // Keep the side with the sole's centre; the same edge found again
-      // (within edge_margin_m of the last line on this axis) keeps the
-      // side kept then. A line at the centre itself is a tie that the F/T
-      // noise decides: with the 1 cm box's near edge at x = 0.55 m the sole
-      // turned about it twice in 20 ms, the lines 0.4 mm apart on either
-      // side of the centre, and the two cuts left a 4 cm strip of the toe
-      // side, without its toe (session 19).
-      const bool same_edge = std::abs(line - pivot_line_[axis]) <= config.edge_margin_m;
+      // (within same_edge_m of the line this axis was first cut at) keeps
+      // the side kept then. A line at the centre itself is a tie that the
+      // F/T noise decides: with the 1 cm box's near edge at x = 0.55 m the
+      // sole turned about it twice in 20 ms, the lines 0.4 mm apart on
+      // either side of the centre, and the two cuts left a 4 cm strip of
+      // the toe side, without its toe (session 19). The first line stays
+      // the anchor, so a line creeping across the centre cut by cut keeps
+      // cutting one side only until it is same_edge_m from where it began.
+      const bool same_edge = std::abs(line - pivot_line_[axis]) <= config.same_edge_m;
       const bool cut_upper = same_edge ? pivot_cut_upper_[axis] : line > 0.5 * (lo + hi);
-      pivot_line_[axis] = line;
-      pivot_cut_upper_[axis] = cut_upper;
       const std::size_t side = 2 * axis + (cut_upper ? 1 : 0);
       const double edge = cut_upper ? line - config.edge_margin_m : line + config.edge_margin_m;
-      changed = MoveEdge(side, edge, config.edge_margin_m, config.min_box_m, /*keep_seen=*/false) || changed;
+      if (MoveEdge(side, edge, config.edge_margin_m, config.min_box_m, /*keep_seen=*/false)) {
+        changed = true;
+        if (!same_edge) {
+          pivot_line_[axis] = line;
+          pivot_cut_upper_[axis] = cut_upper;
+        }
+      }
     }
     return changed;
   }
@@ -190,7 +197,7 @@ class PartialFoothold {
   std::array<double, 4> pinned_s_{};
   std::array<double, 2> turning_s_{};     // how long each axis has turned the same way
   std::array<double, 2> turning_sign_{};
-  // The last line each axis was cut at by the pivot rule (NaN: none), and the side cut.
+  // The line each axis was first cut at by the pivot rule in this stance (NaN: none), and the side cut.
   std::array<double, 2> pivot_line_{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
   std::array<bool, 2> pivot_cut_upper_{};
   bool shrunk_ = false;

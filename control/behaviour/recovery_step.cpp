@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace wbc::behaviour {
 
@@ -89,6 +90,7 @@ RecoveryStepDecision DecideRecoveryStep(const RecoveryStepInput& in, const Recov
   const CopBox& box = config.stance_cop_box_S[static_cast<std::size_t>(Index(Other(in.swing_foot)))];
   if (!config.enabled || !Finite(in) || !(in.omega > 0.0) || !(box.x_max > box.x_min) || !(box.y_max > box.y_min) ||
       !(in.swing_duration_s > 0.0)) {
+    out.excess_m = std::numeric_limits<double>::quiet_NaN();  // not tested
     return out;
   }
   const HoldCop hold = HoldCopOnStance(in, config);

@@ -85,13 +85,14 @@ struct RecoveryStepInput {
 
 struct RecoveryStepDecision {
   bool recover = false;
-  double excess_m = 0.0;          // how far p_hold is beyond the inset stance box (<= 0: it can hold)
+  double excess_m = 0.0;          // how far p_hold is beyond the inset stance box (<= 0: it can hold; NaN: not tested)
   double swing_duration_s = 0.0;  // the swing to run
   SolePose target_W;              // the foothold to land on
   Eigen::Vector2d foothold_shift_W = Eigen::Vector2d::Zero();  // target_W - the planned one, horizontal, after the clamp
 };
 
-/// False input (non-finite, omega <= 0, empty box) gives recover = false and the plan unchanged.
+/// Off, or false input (non-finite, omega <= 0, empty box), gives recover =
+/// false, the plan unchanged and excess_m NaN (nothing was tested).
 RecoveryStepDecision DecideRecoveryStep(const RecoveryStepInput& in, const RecoveryStepConfig& config);
 
 /// The recovery foothold for a touchdown `time_to_touchdown_s` from now (the

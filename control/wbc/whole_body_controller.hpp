@@ -232,7 +232,8 @@ class WholeBodyController {
     return true;
   }
   /// The CoP box a surface contact's wrench rows use while it does not
-  /// pivot: SetContactCopBox's, else CopRectangleOf. NaN for a bad index.
+  /// pivot: SetContactCopBox's, else CopRectangleOf (a point contact has
+  /// one too, which its rows never use). NaN for a bad index.
   SoleRectangle ContactCopBox(int contact) const {
     if (contact < 0 || contact >= config_.num_contacts || contact >= kMaxContacts) {
       const double nan = std::numeric_limits<double>::quiet_NaN();

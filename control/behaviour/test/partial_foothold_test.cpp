@@ -191,11 +191,19 @@ TEST(BehaviourPartialFoothold, TheSameEdgeFoundAgainKeepsTheSideKeptFirst) {
   EXPECT_TRUE(RunPivot(pf, w_S, {0.0004, -0.06}, 260.0, ticks + 1, config));
   EXPECT_NEAR(pf.Box().x_min, 0.0004 + config.edge_margin_m, 1e-12);
   EXPECT_EQ(pf.Box().x_max, kSole.x_max);
-  // An edge 3 cm ahead is another one, decided by where it is: ahead of
+  // The first line stays the anchor: one creeping across the centre
+  // (+0.009) is still that edge, and still cuts the heel side.
+  EXPECT_TRUE(RunPivot(pf, w_S, {0.009, -0.06}, 260.0, ticks + 1, config));
+  EXPECT_NEAR(pf.Box().x_min, 0.009 + config.edge_margin_m, 1e-12);
+  EXPECT_EQ(pf.Box().x_max, kSole.x_max);
+  // An edge 7 cm ahead is another one, decided by where it is: ahead of
   // the centre, so the toe side beyond it goes.
   EXPECT_TRUE(RunPivot(pf, w_S, {0.07, -0.06}, 260.0, ticks + 1, config));
   EXPECT_NEAR(pf.Box().x_max, 0.07 - config.edge_margin_m, 1e-12);
-  // A new stance forgets the edges.
+  // A new stance forgets the edge: the line at -0.0000 cut the heel side,
+  // and after a Reset the one at +0.0004 is decided afresh (the toe side).
+  pf.Reset(kSole);
+  ASSERT_TRUE(RunPivot(pf, w_S, {-0.0, -0.06}, 260.0, ticks + 1, config));
   pf.Reset(kSole);
   EXPECT_TRUE(RunPivot(pf, w_S, {0.0004, -0.06}, 260.0, ticks + 1, config));
   EXPECT_NEAR(pf.Box().x_max, 0.0004 - config.edge_margin_m, 1e-12);

@@ -128,9 +128,11 @@ TEST(BehaviourRecoveryStep, OffOrBadInputKeepsThePlan) {
   RecoveryStepConfig c = Enabled();
   c.enabled = false;
   EXPECT_FALSE(DecideRecoveryStep(in, c).recover);
+  EXPECT_TRUE(std::isnan(DecideRecoveryStep(in, c).excess_m));  // not tested, not "on the box's edge"
   c = Enabled();
   c.stance_cop_box_S[static_cast<std::size_t>(Index(Foot::kRight))] = CopBox{};  // not configured
   EXPECT_FALSE(DecideRecoveryStep(in, c).recover);
+  EXPECT_TRUE(std::isnan(DecideRecoveryStep(in, c).excess_m));
   RecoveryStepInput bad = in;
   bad.xi_measured_W.x() = std::nan("");
   EXPECT_FALSE(DecideRecoveryStep(bad, Enabled()).recover);

@@ -212,7 +212,8 @@ class WholeBodyRobotController final : public RobotController {
 
   /// The CoP box the QP holds a sole's CoP in (sole frame, by
   /// behaviour::Index: a partial foothold's or a toe-off's cut, else the
-  /// whole sole; NaN without that contact).
+  /// whole sole; NaN without that contact). Not used while the sole pivots
+  /// (Outputs::pivoting: its line holds the CoP then).
   whole_body::SoleRectangle SoleCopBox(int side) const {
     const int c = side == 0 || side == 1 ? contact_[side] : -1;
     return wbc_->ContactCopBox(c);

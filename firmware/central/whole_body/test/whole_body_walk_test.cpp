@@ -154,12 +154,21 @@ TEST(WholeBodyRobotController, WalkPartialFootholdIsLiveOnTheStartFeet) {
   in.input.sole_wrench[0].torque_S_Nm[1] = static_cast<float>(-(sole.x_min + 0.02) * fz);
   std::vector<hal::JointCommand> commands(kNj);
   ASSERT_NO_FATAL_FAILURE(StartTwoShortSteps(controller, in.input, commands));
+  // SoleCopBox (the traces' l_cop_box_*): the whole CoP box before any cut, NaN for no sole.
+  const whole_body::SoleRectangle whole = whole_body::CopRectangleOf(setup.controller.contacts[0]);
+  EXPECT_EQ(controller.SoleCopBox(0).x_max, whole.x_max);
+  EXPECT_TRUE(std::isnan(controller.SoleCopBox(2).x_min));
+  EXPECT_TRUE(std::isnan(controller.SoleCopBox(-1).x_min));
   const int ticks = static_cast<int>(0.3 / setup.controller.dt);
   for (int i = 0; i < ticks; ++i) controller.Compute(in.input, commands);
   ASSERT_EQ(controller.Mode(), BehaviourMode::kWalk);
   ASSERT_EQ(controller.WalkRefs().phase, behaviour::StepPhase::kDoubleSupport);
   EXPECT_GE(controller.Statistics().walk_cop_boxes_shrunk, 1u);
   EXPECT_EQ(controller.Statistics().walk_foothold_pivots, 0u);  // nothing turned
+  // The toe side was cut, and the QP's box says so: as far in as the box's
+  // minimum length allows (10 mm behind the measured CoP would be less).
+  EXPECT_NEAR(controller.SoleCopBox(0).x_max, whole.x_min + setup.walking.partial_foothold.min_box_m, 1e-9);
+  EXPECT_EQ(controller.SoleCopBox(0).x_min, whole.x_min);
 }
 
 // Reactive toe-off in the pipeline: a trailing knee outside its soft range
