@@ -32,8 +32,9 @@
 // 5-10 Hz, until the DCM left the sole (session 13). The box is cut at that
 // line, keeping the side with the sole's centre (the larger one: it holds
 // the ankle, and there the sole rests tilted but still), edge_margin_m
-// inside; the same edge found again keeps the side kept the first time. A pivot near the sole's own edges (pivot_inset_m) is the sole
-// landing on its heel or rolling onto its toe, not a foothold's edge. The
+// inside; the same edge found again keeps the side kept the first time. A
+// pivot near the sole's own edges (pivot_inset_m) is the sole landing on
+// its heel or rolling onto its toe, not a foothold's edge. The
 // rocking sole was seen loaded on both sides of the line, so this cut
 // ignores the CoPs seen; it keeps min_box_m.
 //
