@@ -194,7 +194,7 @@ class WholeBodyController {
   /// ramps over ContactConfig::ramp_time; a released contact keeps its
   /// variables until the ramp reaches zero, then takes off (LQP (5)).
   bool SetContactActive(int contact, bool active) {
-    if (contact < 0 || contact >= config_.num_contacts || contact >= kMaxContacts) return Reject();
+    if (!ValidContact(contact)) return Reject();
     contact_target_[static_cast<std::size_t>(contact)] = active;
     external_ramp_[static_cast<std::size_t>(contact)] = false;
     return true;
@@ -205,8 +205,7 @@ class WholeBodyController {
   /// off. The caller owns continuity (a jump in value is a jump in the
   /// bound). SetContactActive hands the contact back to the built-in ramp.
   bool SetContactRamp(int contact, double value) {
-    if (contact < 0 || contact >= config_.num_contacts || contact >= kMaxContacts || !(value >= 0.0 && value <= 1.0))
-      return Reject();
+    if (!ValidContact(contact) || !(value >= 0.0 && value <= 1.0)) return Reject();
     const auto cu = static_cast<std::size_t>(contact);
     external_ramp_[cu] = true;
     ramp_[cu] = value;
@@ -220,7 +219,7 @@ class WholeBodyController {
   /// rectangle less the contact's cop_margin); kept
   /// until the next call or ResetContactCopBox.
   bool SetContactCopBox(int contact, const SoleRectangle& box) {
-    if (contact < 0 || contact >= config_.num_contacts || contact >= kMaxContacts) return Reject();
+    if (!ValidContact(contact)) return Reject();
     const SoleRectangle full = CopRectangleOf(config_.contacts[static_cast<std::size_t>(contact)]);
     const bool finite = std::isfinite(box.x_min) && std::isfinite(box.x_max) && std::isfinite(box.y_min) &&
                         std::isfinite(box.y_max);
@@ -235,7 +234,7 @@ class WholeBodyController {
   /// pivot: SetContactCopBox's, else CopRectangleOf (a point contact has
   /// one too, which its rows never use). NaN for a bad index.
   SoleRectangle ContactCopBox(int contact) const {
-    if (contact < 0 || contact >= config_.num_contacts || contact >= kMaxContacts) {
+    if (!ValidContact(contact)) {
       const double nan = std::numeric_limits<double>::quiet_NaN();
       return SoleRectangle{nan, nan, nan, nan};
     }
@@ -244,7 +243,7 @@ class WholeBodyController {
   }
   /// Back to the contact's whole CoP box (CopRectangleOf).
   bool ResetContactCopBox(int contact) {
-    if (contact < 0 || contact >= config_.num_contacts || contact >= kMaxContacts) return Reject();
+    if (!ValidContact(contact)) return Reject();
     cop_box_set_[static_cast<std::size_t>(contact)] = false;
     return true;
   }
@@ -257,7 +256,7 @@ class WholeBodyController {
   /// points outside the corners' rectangle (SoleRectangleOf); kept until
   /// the next call or ClearContactPivotLine.
   bool SetContactPivotLine(int contact, const PivotLine& line) {
-    if (contact < 0 || contact >= config_.num_contacts || contact >= kMaxContacts) return Reject();
+    if (!ValidContact(contact)) return Reject();
     const auto cu = static_cast<std::size_t>(contact);
     const ContactConfig& c = config_.contacts[cu];
     PivotFrame frame;
@@ -275,7 +274,7 @@ class WholeBodyController {
   }
   /// Back to a flat contact (the whole sole held, its CoP box).
   bool ClearContactPivotLine(int contact) {
-    if (contact < 0 || contact >= config_.num_contacts || contact >= kMaxContacts) return Reject();
+    if (!ValidContact(contact)) return Reject();
     pivot_set_[static_cast<std::size_t>(contact)] = false;
     return true;
   }
@@ -413,6 +412,9 @@ class WholeBodyController {
   TaskConfig& Task(int i) { return config_.tasks[static_cast<std::size_t>(i)]; }
   Reference& Ref(int i) { return refs_[static_cast<std::size_t>(i)]; }
   bool ValidTask(int task) const { return task >= 0 && task < config_.num_tasks; }
+  bool ValidContact(int contact) const {
+    return contact >= 0 && contact < config_.num_contacts && contact < kMaxContacts;
+  }
   bool Reject() {
     ++outputs_.rejected_inputs;
     return false;
